@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.25)
+project(cglab VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(DEPS REQUIRED IMPORTED_TARGET glfw3 egl OpenImageIO imgui)
+find_package(glm REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(GTest REQUIRED)
+find_program(GLAD glad REQUIRED)
+
+# glad 2 loaders, generated into the build tree from Debian's python3-glad (never committed).
+# Only the extensions the framework calls are generated.
+set(GLAD_DIR ${CMAKE_BINARY_DIR}/glad)
+set(GLAD_EXTENSIONS GL_KHR_debug,GL_EXT_texture_filter_anisotropic,EGL_EXT_platform_base,EGL_MESA_platform_surfaceless,EGL_KHR_create_context,EGL_KHR_surfaceless_context)
+add_custom_command(
+  OUTPUT ${GLAD_DIR}/src/gl.c ${GLAD_DIR}/src/egl.c ${GLAD_DIR}/include/glad/gl.h ${GLAD_DIR}/include/glad/egl.h
+  COMMAND ${GLAD} --api gl:core=4.5,egl=1.5 --extensions ${GLAD_EXTENSIONS}
+          --out-path ${GLAD_DIR} --reproducible --quiet c --loader
+  COMMENT "Generating glad loaders (GL 4.5 core, EGL 1.5)"
+  VERBATIM)
+add_library(glad STATIC ${GLAD_DIR}/src/gl.c ${GLAD_DIR}/src/egl.c)
+target_include_directories(glad PUBLIC ${GLAD_DIR}/include)
+target_link_libraries(glad PUBLIC ${CMAKE_DL_LIBS})
+set_target_properties(glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+file(GLOB_RECURSE COMMON_SOURCES CONFIGURE_DEPENDS common/*.cpp)
+list(FILTER COMMON_SOURCES EXCLUDE REGEX "common/app/main\\.cpp$")
+add_library(cglab_common STATIC ${COMMON_SOURCES})
+target_include_directories(cglab_common PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(cglab_common PUBLIC glad PkgConfig::DEPS glm::glm nlohmann_json::nlohmann_json)
+target_compile_definitions(cglab_common PUBLIC
+  CGLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  CGLAB_VERSION="${PROJECT_VERSION}"
+  CGLAB_BUILD_DIR="${CMAKE_BINARY_DIR}"
+  GLFW_INCLUDE_NONE GLM_FORCE_CXX17)
+
+# Steps register themselves through static objects: an OBJECT library keeps them all linked.
+file(GLOB_RECURSE CHAPTER_SOURCES CONFIGURE_DEPENDS chapters/*.cpp)
+add_library(cglab_chapters OBJECT ${CHAPTER_SOURCES})
+target_link_libraries(cglab_chapters PUBLIC cglab_common)
+
+add_executable(cglab common/app/main.cpp)
+target_link_libraries(cglab PRIVATE cglab_chapters cglab_common)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

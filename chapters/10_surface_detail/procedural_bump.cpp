@@ -1,0 +1,70 @@
+// Step 10.1: procedural bump mapping (过程式凹凸贴图).
+// The lecture's first answer to "how do we show a bumpy surface": leave the geometry smooth and change
+// the normal with a function, N = normalize(N + a·sin(b·P)), in the fragment shader.
+// Tweak: `a` (height of the bumps; negative inverts them, above 1/√3 normals start to flip), `b` (their
+// width; large b aliases, and float32 loses the phase of sin(b·P) when b·|P| grows), `variant`
+// (the lecture's formula or the surface-gradient projection that never flips), `view` (debug colours).
+#include <cmath>
+#include <cstdio>
+
+#include "common/app/step.h"
+#include "common/scene/lighting.h"
+
+namespace cglab {
+
+class ProceduralBump : public Step {
+ public:
+  StepInfo info() const override { return {"10.1", "procedural_bump", "Procedural bump mapping (过程式凹凸贴图)"}; }
+
+  std::vector<ParamDecl> params() const override {
+    std::vector<ParamDecl> p = {
+        ParamDecl::real("a", 0.25, -2, 2, "", "height of the bumps: amplitude added to each normal component"),
+        ParamDecl::real("b", 100, 0, 1e6, "rad/unit", "width of the bumps: spatial frequency, period 2π/b").log(),
+        ParamDecl::choice("variant", "lecture", {"lecture", "surface_gradient"},
+                          "lecture: N + a·sin(b·P); surface_gradient: perturbation projected on the tangent plane"),
+        ParamDecl::choice("view", "shaded", {"shaded", "normal", "geonormal", "flipped"},
+                          "what the pixels show: lit surface, N or geometric N as colour, flipped normals in red"),
+        ParamDecl::choice("object", "torus", {"torus", "sphere"}, "the bumped object (textbook: the torus)")
+            .cpuOnly(),
+        ParamDecl::integer("prec", 48, 3, 1024, "", "mesh resolution: segments around each circle (textbook 48)")
+            .cpuOnly(),
+    };
+    for (auto& d : adsParams()) p.push_back(d);
+    for (auto& d : cameraParams(0, 35, 2.6)) p.push_back(d);
+    return p;
+  }
+
+  std::vector<std::string> aovs() const override { return {"normal", "geonormal", "position", "eyepos"}; }
+
+  void draw(const ParamSet& p, Frame& f) override {
+    const int prec = p.i("prec");
+    const bool isTorus = p.choice("object") == "torus";
+    // positions and normals only: the procedural bump needs no uv and no tangent
+    const gl::Mesh& mesh = f.gpu.mesh(p.choice("object") + std::to_string(prec), [&] {
+      return isTorus ? torus(0.5f, 0.2f, prec, Position | Normal) : sphere(prec, Position | Normal);
+    });
+    gl::Program& prog =
+        f.gpu.program({"10_surface_detail/procedural_bump.vert", "10_surface_detail/procedural_bump.frag"}, p);
+    if (!prog.ok()) return;
+    f.use(prog, p, glm::mat4(1));
+    uploadAds(prog, p, f.camera.view);
+    mesh.draw();
+  }
+
+  std::vector<Note> notes(const ParamSet& p, const Counters& c) const override {
+    char share[64], fallback[64], phase[96];
+    std::snprintf(share, sizeof share, "%.2f %% of %u fragments", c[0] ? 100.0 * c[1] / c[0] : 0.0, c[0]);
+    std::snprintf(fallback, sizeof fallback, "%u fragments", c[2]);
+    // sin(b·x) in float32: b·x carries a relative error of 2^-24, an absolute phase error of |b·x|·2^-24
+    const double maxCoord = p.choice("object") == "torus" ? 0.7 : 1.0;
+    const double phaseErr = p.f("b") * maxCoord * std::ldexp(1.0, -24);
+    std::snprintf(phase, sizeof phase, "%.2g rad at |b·P| = %.3g", phaseErr, p.f("b") * maxCoord);
+    return {{"normals facing away", share, c[1] > 0},
+            {"zero-length fallback", fallback, c[2] > 0},
+            {"float32 phase error", phase, phaseErr > 1e-2}};
+  }
+};
+
+CGLAB_STEP(ProceduralBump);
+
+}  // namespace cglab

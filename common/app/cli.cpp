@@ -1,0 +1,173 @@
+#include "common/app/cli.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include "common/app/headless.h"
+
+namespace cglab {
+
+namespace {
+
+const char* kUsage =
+    "usage: cglab [COMMAND] ...\n"
+    "  (none)                          launcher window with a display; exports the figures without one\n"
+    "  list                            the steps: id, slug, title\n"
+    "  params STEP [--json]            a step's parameters\n"
+    "  run STEP [--set k=v]... [--frames N --screenshot F.png]\n"
+    "  render STEP [--set k=v]... [--size WxH] [--aov LIST] -o PATH\n"
+    "  render --from FIG.png -o PATH   re-render a figure from its metadata\n"
+    "  bench [STEP...]                 speed / accuracy tables\n"
+    "  test                            the whole test suite\n";
+
+// The arguments after the subcommand: options with values, and positionals.
+struct Args {
+  std::vector<std::string> positional, sets, aovs;
+  std::string out, size, screenshot, from;
+  int frames = 0;
+  bool json = false;
+};
+
+std::string need(const std::vector<std::string>& a, size_t& i) {
+  if (i + 1 >= a.size()) throw InputError(a[i] + " needs a value; see cglab --help");
+  return a[++i];
+}
+
+Args parseArgs(const std::vector<std::string>& a, size_t start) {
+  Args r;
+  for (size_t i = start; i < a.size(); ++i) {
+    const std::string& o = a[i];
+    if (o == "--set") r.sets.push_back(need(a, i));
+    else if (o == "-o" || o == "--output") r.out = need(a, i);
+    else if (o == "--size") r.size = need(a, i);
+    else if (o == "--screenshot") r.screenshot = need(a, i);
+    else if (o == "--from") r.from = need(a, i);
+    else if (o == "--json") r.json = true;
+    else if (o == "--aov") {
+      const std::string list = need(a, i);
+      for (size_t s = 0, c; s <= list.size(); s = c + 1) {
+        c = list.find(',', s);
+        if (c == std::string::npos) c = list.size();
+        if (c > s) r.aovs.push_back(list.substr(s, c - s));
+      }
+    } else if (o == "--frames") {
+      const std::string v = need(a, i);
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end || n < 1 || n > 1000000)
+        throw InputError("--frames '" + v + "': give a whole number of frames, 1..1000000");
+      r.frames = int(n);
+    } else if (o.size() > 1 && o[0] == '-')
+      throw InputError("unknown option '" + o + "'; see cglab --help");
+    else
+      r.positional.push_back(o);
+  }
+  return r;
+}
+
+const std::string& oneStep(const Args& a, const char* cmd) {
+  if (a.positional.size() != 1)
+    throw InputError(std::string(cmd) + " takes one step (an id like 10.1 or a slug); see cglab list");
+  return a.positional[0];
+}
+
+int list() {
+  for (const auto& f : steps()) {
+    const StepInfo i = f()->info();
+    std::printf("%-6s %-20s %s\n", i.id.c_str(), i.slug.c_str(), i.title.c_str());
+  }
+  return 0;
+}
+
+int params(const Args& a) {
+  PreparedStep s = prepare(oneStep(a, "params"), {});
+  if (a.json) {
+    std::cout << s.params.json().dump(2) << "\n";
+    return 0;
+  }
+  for (const auto& d : s.params.decls())
+    std::printf("%-16s %-5s %-12s %-28s %-9s %s\n", d.name.c_str(), d.typeName().c_str(), d.format(d.def).c_str(),
+                d.rangeText().c_str(), d.unit.c_str(), d.doc.c_str());
+  return 0;
+}
+
+int renderCmd(const Args& a) {
+  RenderJob job;
+  if (!a.from.empty()) {
+    if (!a.positional.empty()) throw InputError("render --from takes no step: the figure's metadata names it");
+    job = jobFromMetadata(readMetadata(a.from));
+    job.sets.insert(job.sets.end(), a.sets.begin(), a.sets.end());  // explicit --set wins
+  } else {
+    job.step = oneStep(a, "render");
+    job.sets = a.sets;
+  }
+  if (!a.size.empty()) parseSize(a.size, job.width, job.height);
+  job.aovs = a.aovs;
+  job.out = a.out;
+  render(job);
+  std::printf("wrote %s.png", job.out.c_str());
+  for (const auto& v : job.aovs) std::printf(" %s.%s.exr", job.out.c_str(), v.c_str());
+  std::printf("\n");
+  return 0;
+}
+
+int testCmd() {
+  const std::string cmd = "ctest --test-dir '" CGLAB_BUILD_DIR "' --output-on-failure -j2";
+  std::fflush(stdout);
+  execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+  std::perror("cglab test: cannot run ctest");
+  return 1;
+}
+
+bool haveDisplay() {
+  const char* d = std::getenv("DISPLAY");
+  const char* w = std::getenv("WAYLAND_DISPLAY");
+  return (d && *d) || (w && *w);
+}
+
+}  // namespace
+
+void parseSize(const std::string& text, int& w, int& h) {
+  int a = 0, b = 0;
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%dx%d%c", &a, &b, &tail) != 2 || a < 1 || b < 1 || a > 16384 || b > 16384)
+    throw InputError("--size '" + text + "': give WIDTHxHEIGHT, each 1..16384, e.g. --size 640x480");
+  w = a, h = b;
+}
+
+int runCli(const std::vector<std::string>& argv) {
+  try {
+    if (argv.empty()) {
+      if (haveDisplay()) return runWindow("", {}, 0, "");
+      std::vector<std::string> exportArgs = {"export", CGLAB_SOURCE_DIR "/slides/figures.toml", "-o", "figures"};
+      std::printf("no display: exporting the chapter's figures headless into ./figures\n");
+      return runCli(exportArgs);
+    }
+    const std::string& cmd = argv[0];
+    if (cmd == "-h" || cmd == "--help" || cmd == "help") return std::printf("%s", kUsage), 0;
+    const Args a = parseArgs(argv, 1);
+    if (cmd == "list") return list();
+    if (cmd == "params") return params(a);
+    if (cmd == "render") return renderCmd(a);
+    if (cmd == "run") {
+      if (a.frames > 0 && a.screenshot.empty() == false && a.screenshot.size() < 5)
+        throw InputError("--screenshot '" + a.screenshot + "': give a file name ending in .png");
+      return runWindow(oneStep(a, "run"), a.sets, a.frames, a.screenshot);
+    }
+    if (cmd == "bench") return runBench(a.positional);
+    if (cmd == "test") return testCmd();
+    throw InputError("unknown command '" + cmd + "'; commands: list, params, run, render, export, bench, test");
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "cglab: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "cglab: internal error: %s\n", e.what());
+    return 1;
+  }
+}
+
+}  // namespace cglab

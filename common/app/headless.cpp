@@ -1,0 +1,77 @@
+#include "common/app/headless.h"
+
+#include <filesystem>
+
+namespace cglab {
+
+namespace fs = std::filesystem;
+
+PreparedStep prepare(const std::string& stepName, const std::vector<std::string>& sets) {
+  PreparedStep s{makeStep(stepName), {}};
+  s.params = ParamSet(s.step->params());
+  for (const auto& a : sets) s.params.set(a);
+  return s;
+}
+
+Metadata renderMetadata(const Step& step, const ParamSet& p, int w, int h) {
+  Metadata m{{"cglab.step", step.info().id},
+             {"cglab.size", std::to_string(w) + "x" + std::to_string(h)},
+             {"cglab.renderer", gl::rendererString()},
+             {"cglab.version", CGLAB_VERSION},
+             {"Software", std::string("CG Lab ") + CGLAB_VERSION}};
+  for (const auto& [k, v] : p.texts()) m["cglab.param." + k] = v;
+  return m;
+}
+
+RenderJob jobFromMetadata(const Metadata& m) {
+  auto step = m.find("cglab.step"), size = m.find("cglab.size");
+  if (step == m.end() || size == m.end())
+    throw InputError("the image carries no CG Lab metadata (cglab.step, cglab.size); use a PNG written by cglab render");
+  RenderJob job;
+  job.step = step->second;
+  if (std::sscanf(size->second.c_str(), "%dx%d", &job.width, &job.height) != 2)
+    throw InputError("metadata cglab.size '" + size->second + "' is not WxH");
+  const std::string prefix = "cglab.param.";
+  for (const auto& [k, v] : m)
+    if (k.rfind(prefix, 0) == 0) job.sets.push_back(k.substr(prefix.size()) + "=" + v);
+  return job;
+}
+
+Headless& Headless::get() {
+  static Headless h;
+  return h;
+}
+
+Headless::Headless() : renderer_(std::make_unique<Renderer>()) {}
+
+FrameStats Headless::draw(Step& step, const ParamSet& p, gl::Framebuffer& fb) {
+  FrameStats s = renderer_->drawFrame(step, p, fb);
+  if (!s.errors.empty()) {
+    std::string first = s.errors.front().substr(0, s.errors.front().find('\n'));
+    throw InputError("shader does not compile: " + first + "; fix the shader (cglab run shows the whole log)");
+  }
+  return s;
+}
+
+void render(const RenderJob& job) {
+  // everything that can be wrong with the input is checked before anything is drawn or written
+  PreparedStep s = prepare(job.step, job.sets);
+  checkAovs(*s.step, job.aovs);
+  if (job.out.empty()) throw InputError("render: no output given; add -o PATH (writes PATH.png)");
+  const fs::path base(job.out);
+  if (base.has_parent_path() && !fs::is_directory(base.parent_path()))
+    throw InputError("-o " + job.out + ": folder '" + base.parent_path().string() + "' does not exist; create it");
+  if (job.width < 1 || job.height < 1 || job.width > 16384 || job.height > 16384)
+    throw InputError("--size " + std::to_string(job.width) + "x" + std::to_string(job.height) +
+                     ": each side must be 1..16384");
+  Headless& h = Headless::get();
+  gl::Framebuffer fb(job.width, job.height);
+  h.draw(*s.step, s.params, fb);  // throws on a shader error before any file exists
+  const auto rgb = fb.readColor();
+  std::vector<std::pair<std::string, std::vector<float>>> aovs;
+  for (const auto& a : job.aovs) aovs.emplace_back(a, h.renderer().renderAov(*s.step, s.params, fb, a));
+  for (const auto& [name, data] : aovs) writeExr(job.out + "." + name + ".exr", job.width, job.height, data);
+  writePng(job.out + ".png", job.width, job.height, 3, rgb, renderMetadata(*s.step, s.params, job.width, job.height));
+}
+
+}  // namespace cglab

@@ -1,0 +1,51 @@
+// Headless rendering (EGL surfaceless): a step with its parameters into PNG + EXR AOV files.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/app/render.h"
+#include "common/gl/context.h"
+#include "common/image/image_io.h"
+
+namespace cglab {
+
+struct RenderJob {
+  std::string step;
+  std::vector<std::string> sets;  // "name=value"
+  int width = 640, height = 480;
+  std::vector<std::string> aovs;
+  std::string out;  // base path: OUT.png, OUT.<aov>.exr
+};
+
+// A step made ready to render: validated parameters, checked AOVs. Throws InputError before any GL work.
+struct PreparedStep {
+  std::unique_ptr<Step> step;
+  ParamSet params;
+};
+PreparedStep prepare(const std::string& step, const std::vector<std::string>& sets);
+
+// The PNG metadata of a render: step, every parameter, size, renderer, version.
+Metadata renderMetadata(const Step& step, const ParamSet& p, int w, int h);
+// Back from metadata to --set assignments; throws InputError when the PNG carries no cglab metadata.
+RenderJob jobFromMetadata(const Metadata& m);
+
+// One headless context and renderer for the process (created on first use).
+class Headless {
+ public:
+  static Headless& get();
+  Renderer& renderer() { return *renderer_; }
+  // Draws the colour pass; throws InputError when the step's shaders do not compile (file:line).
+  FrameStats draw(Step& step, const ParamSet& p, gl::Framebuffer& fb);
+
+ private:
+  Headless();
+  gl::HeadlessContext context_;
+  std::unique_ptr<Renderer> renderer_;
+};
+
+// Validates everything, renders, then writes OUT.png and one OUT.<aov>.exr per AOV.
+void render(const RenderJob& job);
+
+}  // namespace cglab

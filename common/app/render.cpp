@@ -1,0 +1,60 @@
+#include "common/app/render.h"
+
+#include <algorithm>
+#include <chrono>
+
+namespace cglab {
+
+Renderer::Renderer() {
+  glCreateBuffers(1, &counterBuffer_);
+  glNamedBufferStorage(counterBuffer_, sizeof(Counters), nullptr, GL_DYNAMIC_STORAGE_BIT | GL_MAP_READ_BIT);
+}
+
+Renderer::~Renderer() { glDeleteBuffers(1, &counterBuffer_); }
+
+void Renderer::pass(Step& step, const ParamSet& p, gl::Framebuffer& fb, int aov) {
+  res_.beginFrame();
+  fb.bind();
+  fb.clear();
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  const Counters zero{};
+  glNamedBufferSubData(counterBuffer_, 0, sizeof zero, zero.data());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, counterBuffer_);
+  Frame f{orbitCamera(p, float(fb.width()) / float(fb.height())), fb.width(), fb.height(), aov, res_};
+  step.draw(p, f);
+}
+
+FrameStats Renderer::drawFrame(Step& step, const ParamSet& p, gl::Framebuffer& fb) {
+  const auto t0 = std::chrono::steady_clock::now();
+  res_.reloadChanged();
+  timer_.begin();
+  pass(step, p, fb, 0);
+  timer_.end();
+  FrameStats s;
+  glGetNamedBufferSubData(counterBuffer_, 0, sizeof s.counters, s.counters.data());  // waits for the pass
+  s.cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  s.gpuMs = timer_.lastMs();
+  s.vertices = res_.vertices(), s.triangles = res_.triangles();
+  s.bufferBytes = res_.meshBytes(), s.textureBytes = res_.textureBytes();
+  s.errors = res_.errors();
+  return last_ = s;
+}
+
+std::vector<float> Renderer::renderAov(Step& step, const ParamSet& p, gl::Framebuffer& fb, const std::string& aov) {
+  checkAovs(step, {aov});
+  pass(step, p, fb, aovIndex(aov));
+  return fb.readAov();
+}
+
+void checkAovs(const Step& step, const std::vector<std::string>& aovs) {
+  const auto have = step.aovs();
+  for (const auto& a : aovs)
+    if (std::find(have.begin(), have.end(), a) == have.end()) {
+      std::string list;
+      for (const auto& h : have) list += (list.empty() ? "" : ",") + h;
+      throw InputError("--aov " + a + ": step " + step.info().id + " does not write it; choose from " + list);
+    }
+}
+
+}  // namespace cglab

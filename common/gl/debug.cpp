@@ -1,0 +1,36 @@
+#include <cstdio>
+#include <string>
+
+#include "common/gl/context.h"
+#include "common/gl/gl.h"
+
+namespace cglab::gl {
+
+namespace {
+int g_errors = 0;
+std::string g_last;
+
+void GLAPIENTRY onMessage(GLenum, GLenum type, GLuint, GLenum severity, GLsizei, const GLchar* msg, const void*) {
+  if (type != GL_DEBUG_TYPE_ERROR && severity != GL_DEBUG_SEVERITY_HIGH) return;
+  ++g_errors;
+  g_last = msg;
+  std::fprintf(stderr, "GL error: %s\n", msg);
+}
+}  // namespace
+
+void installDebugOutput() {
+  if (!GLAD_GL_KHR_debug && !GLAD_GL_VERSION_4_3) return;
+  glEnable(GL_DEBUG_OUTPUT);
+  glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);  // the error is reported inside the call that made it
+  glDebugMessageCallback(onMessage, nullptr);
+}
+
+int debugErrorCount() { return g_errors; }
+std::string lastDebugError() { return g_last; }
+
+std::string rendererString() {
+  auto s = [](GLenum e) { auto p = glGetString(e); return p ? std::string(reinterpret_cast<const char*>(p)) : "?"; };
+  return s(GL_RENDERER) + " (OpenGL " + s(GL_VERSION) + ")";
+}
+
+}  // namespace cglab::gl

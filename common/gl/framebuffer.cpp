@@ -1,0 +1,107 @@
+#include "common/gl/framebuffer.h"
+
+#include <cstring>
+#include <stdexcept>
+
+namespace cglab::gl {
+
+Framebuffer::Framebuffer(int width, int height) : w_(width), h_(height) { create(); }
+Framebuffer::~Framebuffer() { destroy(); }
+
+void Framebuffer::create() {
+  GLint maxSize = 0;
+  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
+  if (w_ < 1 || h_ < 1 || w_ > maxSize || h_ > maxSize)
+    throw std::invalid_argument("framebuffer size " + std::to_string(w_) + "x" + std::to_string(h_) +
+                                " outside 1.." + std::to_string(maxSize));
+  glCreateFramebuffers(1, &fbo_);
+  glCreateRenderbuffers(1, &color_);
+  glNamedRenderbufferStorage(color_, GL_RGBA8, w_, h_);
+  glCreateRenderbuffers(1, &aov_);
+  glNamedRenderbufferStorage(aov_, GL_RGBA32F, w_, h_);
+  glCreateRenderbuffers(1, &depth_);
+  glNamedRenderbufferStorage(depth_, GL_DEPTH_COMPONENT24, w_, h_);
+  glNamedFramebufferRenderbuffer(fbo_, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
+  glNamedFramebufferRenderbuffer(fbo_, GL_COLOR_ATTACHMENT1, GL_RENDERBUFFER, aov_);
+  glNamedFramebufferRenderbuffer(fbo_, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+  const GLenum bufs[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+  glNamedFramebufferDrawBuffers(fbo_, 2, bufs);
+  if (glCheckNamedFramebufferStatus(fbo_, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("framebuffer incomplete");
+}
+
+void Framebuffer::destroy() {
+  glDeleteFramebuffers(1, &fbo_);
+  GLuint rbs[] = {color_, aov_, depth_};
+  glDeleteRenderbuffers(3, rbs);
+}
+
+void Framebuffer::resize(int width, int height) {
+  if (width == w_ && height == h_) return;
+  destroy();
+  w_ = width, h_ = height;
+  create();
+}
+
+void Framebuffer::bind() const {
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glViewport(0, 0, w_, h_);
+}
+
+void Framebuffer::clear() const {
+  const float black[] = {0, 0, 0, 1}, none[] = {0, 0, 0, 0};
+  const float far = 1;
+  glClearNamedFramebufferfv(fbo_, GL_COLOR, 0, black);
+  glClearNamedFramebufferfv(fbo_, GL_COLOR, 1, none);
+  glClearNamedFramebufferfv(fbo_, GL_DEPTH, 0, &far);
+}
+
+namespace {
+template <class T>
+std::vector<T> readFlipped(GLuint fbo, GLenum attachment, int w, int h, int channels, GLenum format, GLenum type) {
+  std::vector<T> raw(size_t(w) * h * channels), out(raw.size());
+  glNamedFramebufferReadBuffer(fbo, attachment);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w, h, format, type, raw.data());
+  const size_t row = size_t(w) * channels;
+  for (int y = 0; y < h; ++y)  // GL's row 0 is the bottom; images start at the top
+    std::memcpy(&out[size_t(h - 1 - y) * row], &raw[size_t(y) * row], row * sizeof(T));
+  return out;
+}
+}  // namespace
+
+std::vector<unsigned char> Framebuffer::readColor() const {
+  return readFlipped<unsigned char>(fbo_, GL_COLOR_ATTACHMENT0, w_, h_, 3, GL_RGB, GL_UNSIGNED_BYTE);
+}
+
+std::vector<float> Framebuffer::readAov() const {
+  return readFlipped<float>(fbo_, GL_COLOR_ATTACHMENT1, w_, h_, 4, GL_RGBA, GL_FLOAT);
+}
+
+GpuTimer::GpuTimer() { glCreateQueries(GL_TIME_ELAPSED, 2, q_); }
+GpuTimer::~GpuTimer() { glDeleteQueries(2, q_); }
+
+void GpuTimer::begin() {
+  // before reusing a query object, collect the result it holds from two frames ago
+  GLuint q = q_[frame_ % 2];
+  if (frame_ >= 2) {
+    GLuint64 ns = 0;
+    glGetQueryObjectui64v(q, GL_QUERY_RESULT, &ns);
+    last_ = ns * 1e-6;
+  }
+  glBeginQuery(GL_TIME_ELAPSED, q);
+}
+
+void GpuTimer::end() {
+  glEndQuery(GL_TIME_ELAPSED);
+  ++frame_;
+}
+
+double GpuTimer::waitMs() {
+  GLuint64 ns = 0;
+  glGetQueryObjectui64v(q_[(frame_ - 1) % 2], GL_QUERY_RESULT, &ns);
+  return last_ = ns * 1e-6;
+}
+
+}  // namespace cglab::gl

@@ -1,0 +1,52 @@
+// The framework-owned framebuffer every step draws into, in a window and headless alike:
+// attachment 0 = the shaded colour (RGBA8, what the PNG holds), attachment 1 = the AOV being captured
+// (RGBA32F: xyz value, w = coverage), depth 24.
+#pragma once
+
+#include <vector>
+
+#include "common/gl/gl.h"
+
+namespace cglab::gl {
+
+class Framebuffer {
+ public:
+  Framebuffer(int width, int height);
+  ~Framebuffer();
+  Framebuffer(const Framebuffer&) = delete;
+  Framebuffer& operator=(const Framebuffer&) = delete;
+  void resize(int width, int height);
+  void bind() const;
+  void clear() const;  // colour black, AOV (0,0,0,0), depth 1
+  int width() const { return w_; }
+  int height() const { return h_; }
+  GLuint id() const { return fbo_; }
+  // Read back, top row first (image order).
+  std::vector<unsigned char> readColor() const;  // RGB8
+  std::vector<float> readAov() const;            // RGBA32F
+
+ private:
+  void create();
+  void destroy();
+  int w_, h_;
+  GLuint fbo_ = 0, color_ = 0, aov_ = 0, depth_ = 0;
+};
+
+// GPU time of the commands between begin() and end(), from GL_TIME_ELAPSED queries (two in flight, so
+// reading the previous frame's result never stalls the pipeline).
+class GpuTimer {
+ public:
+  GpuTimer();
+  ~GpuTimer();
+  void begin();
+  void end();
+  double lastMs() const { return last_; }  // most recent finished measurement
+  double waitMs();                          // blocks until the latest measurement is available
+
+ private:
+  GLuint q_[2] = {};
+  int frame_ = 0;
+  double last_ = 0;
+};
+
+}  // namespace cglab::gl

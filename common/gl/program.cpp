@@ -1,0 +1,177 @@
+#include "common/gl/program.h"
+
+#include <cstdlib>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+
+namespace cglab::gl {
+
+namespace fs = std::filesystem;
+
+fs::path shaderRoot() {
+  const char* env = std::getenv("CGLAB_SHADER_DIR");
+  return env && *env ? fs::path(env) : fs::path(CGLAB_SOURCE_DIR) / "shaders";
+}
+
+namespace {
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw std::runtime_error(p.string() + ": cannot read shader file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+GLenum stageOf(const std::string& path) {
+  const std::string ext = fs::path(path).extension().string();
+  if (ext == ".vert") return GL_VERTEX_SHADER;
+  if (ext == ".frag") return GL_FRAGMENT_SHADER;
+  if (ext == ".geom") return GL_GEOMETRY_SHADER;
+  if (ext == ".tesc") return GL_TESS_CONTROL_SHADER;
+  if (ext == ".tese") return GL_TESS_EVALUATION_SHADER;
+  if (ext == ".comp") return GL_COMPUTE_SHADER;
+  throw std::runtime_error(path + ": unknown shader stage (use .vert .frag .geom .tesc .tese .comp)");
+}
+
+void expand(const fs::path& file, std::vector<fs::path>& files, std::ostringstream& out, const std::string& preamble,
+            int depth) {
+  if (depth > 16) throw std::runtime_error(file.string() + ": #include nested too deep (a cycle?)");
+  const int id = int(files.size());
+  files.push_back(file);
+  std::istringstream in(readFile(file));
+  static const std::regex inc(R"(^\s*#\s*include\s+"([^"]+)\"\s*$)");
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    std::smatch m;
+    if (std::regex_match(line, m, inc)) {
+      const fs::path target = shaderRoot() / m[1].str();
+      if (!fs::exists(target))
+        throw std::runtime_error(file.string() + ":" + std::to_string(n) + ": #include \"" + m[1].str() +
+                                 "\" not found under " + shaderRoot().string());
+      expand(target, files, out, "", depth + 1);
+      out << "#line " << n + 1 << " " << id << "\n";
+    } else {
+      out << line << "\n";
+      if (line.rfind("#version", 0) == 0) out << preamble << "#line " << n + 1 << " " << id << "\n";
+    }
+  }
+}
+
+// Mesa reports "ID:LINE(COL): error: ..."; rewrite ID to the file's path.
+std::string mapLog(const std::string& log, const std::vector<fs::path>& files) {
+  static const std::regex loc(R"((\d+):(\d+)\((\d+)\))");
+  std::string out;
+  std::istringstream in(log);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::smatch m;
+    if (std::regex_search(line, m, loc) && std::stoul(m[1]) < files.size())
+      line = m.prefix().str() + files[std::stoul(m[1])].string() + ":" + m[2].str() + m.suffix().str();
+    out += line + "\n";
+  }
+  while (!out.empty() && out.back() == '\n') out.pop_back();
+  return out;
+}
+
+}  // namespace
+
+std::string preprocess(const fs::path& file, const std::string& preamble, std::vector<fs::path>& files) {
+  std::ostringstream out;
+  expand(file, files, out, preamble, 0);
+  return out.str();
+}
+
+Program::Program(std::vector<std::string> stages, std::string preamble)
+    : stages_(std::move(stages)), preamble_(std::move(preamble)) {
+  build();
+}
+
+Program::~Program() {
+  if (id_) glDeleteProgram(id_);
+}
+
+bool Program::build() {
+  std::vector<GLuint> shaders;
+  std::map<fs::path, fs::file_time_type> watched;
+  auto cleanup = [&] {
+    for (GLuint s : shaders) glDeleteShader(s);
+  };
+  try {
+    for (const auto& rel : stages_) {
+      std::vector<fs::path> files;
+      const std::string src = preprocess(shaderRoot() / rel, preamble_, files);
+      for (const auto& f : files) watched[f] = fs::last_write_time(f);
+      GLuint s = glCreateShader(stageOf(rel));
+      shaders.push_back(s);
+      const char* p = src.c_str();
+      glShaderSource(s, 1, &p, nullptr);
+      glCompileShader(s);
+      GLint ok = 0;
+      glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+      if (!ok) {
+        GLint len = 0;
+        glGetShaderiv(s, GL_INFO_LOG_LENGTH, &len);
+        std::string log(size_t(std::max(len, 1)), '\0');
+        glGetShaderInfoLog(s, len, nullptr, log.data());
+        throw std::runtime_error(mapLog(log.c_str(), files));
+      }
+    }
+    GLuint prog = glCreateProgram();
+    for (GLuint s : shaders) glAttachShader(prog, s);
+    glLinkProgram(prog);
+    GLint ok = 0;
+    glGetProgramiv(prog, GL_LINK_STATUS, &ok);
+    if (!ok) {
+      GLint len = 0;
+      glGetProgramiv(prog, GL_INFO_LOG_LENGTH, &len);
+      std::string log(size_t(std::max(len, 1)), '\0');
+      glGetProgramInfoLog(prog, len, nullptr, log.data());
+      glDeleteProgram(prog);
+      std::string names;
+      for (const auto& s : stages_) names += (names.empty() ? "" : " + ") + s;
+      throw std::runtime_error(names + ": link error: " + std::string(log.c_str()));
+    }
+    cleanup();
+    if (id_) glDeleteProgram(id_);
+    id_ = prog;
+    locations_.clear();
+    error_.clear();
+    watched_ = std::move(watched);
+    return true;
+  } catch (const std::exception& e) {
+    cleanup();
+    error_ = e.what();
+    // A file that failed to read is still watched, so fixing it triggers a rebuild.
+    for (auto& [f, t] : watched) watched_[f] = t;
+    return false;
+  }
+}
+
+bool Program::reloadIfChanged() {
+  bool changed = watched_.empty();
+  for (auto& [f, t] : watched_) {
+    std::error_code ec;
+    auto now = fs::last_write_time(f, ec);
+    if (!ec && now != t) changed = true;
+  }
+  if (!changed) return false;
+  for (auto& [f, t] : watched_) {
+    std::error_code ec;
+    auto now = fs::last_write_time(f, ec);
+    if (!ec) t = now;  // a failed build is not retried until the next save
+  }
+  return build();
+}
+
+GLint Program::location(const std::string& name) {
+  auto it = locations_.find(name);
+  if (it != locations_.end()) return it->second;
+  return locations_[name] = glGetUniformLocation(id_, name.c_str());
+}
+
+}  // namespace cglab::gl

@@ -1,0 +1,58 @@
+// Shader programs from files under shaders/, with `#include "common/x.glsl"`, generated #defines for
+// enum parameters, compile errors reported as file:line, and hot reload that keeps the last good program.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "common/gl/gl.h"
+
+namespace cglab::gl {
+
+std::filesystem::path shaderRoot();  // $CGLAB_SHADER_DIR, else the source tree's shaders/
+
+class Program {
+ public:
+  // stages: paths relative to shaderRoot(), stage taken from the extension (.vert .frag .tesc .tese .geom)
+  // preamble: lines inserted after the file's #version line (e.g. #defines)
+  Program(std::vector<std::string> stages, std::string preamble = "");
+  ~Program();
+  Program(const Program&) = delete;
+  Program& operator=(const Program&) = delete;
+
+  bool ok() const { return id_ != 0; }
+  const std::string& error() const { return error_; }  // "file:line: message" of the last failed build
+  GLuint id() const { return id_; }
+  // Recompiles when a source or included file changed on disk; returns true when a new program took over.
+  bool reloadIfChanged();
+
+  GLint location(const std::string& name);
+  void use() const { glUseProgram(id_); }
+  void set(const std::string& name, float v) { glProgramUniform1f(id_, location(name), v); }
+  void set(const std::string& name, int v) { glProgramUniform1i(id_, location(name), v); }
+  void set(const std::string& name, const glm::vec3& v) { glProgramUniform3fv(id_, location(name), 1, &v[0]); }
+  void set(const std::string& name, const glm::vec4& v) { glProgramUniform4fv(id_, location(name), 1, &v[0]); }
+  void set(const std::string& name, const glm::mat4& m) {
+    glProgramUniformMatrix4fv(id_, location(name), 1, GL_FALSE, &m[0][0]);
+  }
+
+ private:
+  bool build();  // false keeps the previous program
+  std::vector<std::string> stages_;
+  std::string preamble_;
+  GLuint id_ = 0;
+  std::string error_;
+  std::map<std::string, GLint> locations_;
+  std::map<std::filesystem::path, std::filesystem::file_time_type> watched_;
+};
+
+// Expands #include lines (paths relative to shaderRoot()), emitting #line so that errors name the right
+// file; `files` receives the source-string number -> path table. Throws on a missing include.
+std::string preprocess(const std::filesystem::path& file, const std::string& preamble,
+                       std::vector<std::filesystem::path>& files);
+
+}  // namespace cglab::gl

@@ -1,0 +1,88 @@
+#include "common/image/image_io.h"
+
+#include <filesystem>
+#include <stdexcept>
+#include <unistd.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include "common/params/params.h"
+
+namespace cglab {
+
+namespace fs = std::filesystem;
+using namespace OIIO;
+
+namespace {
+
+// Writes through `write(tmpPath)` then renames; the temporary keeps the extension so OIIO picks the format.
+template <class F>
+void atomicWrite(const std::string& path, F&& write) {
+  const fs::path target(path);
+  if (target.has_parent_path() && !fs::is_directory(target.parent_path()))
+    throw InputError("cannot write '" + path + "': folder '" + target.parent_path().string() +
+                     "' does not exist; create it first");
+  const fs::path tmp = target.parent_path() / ("." + target.stem().string() + ".tmp" + std::to_string(getpid()) +
+                                               target.extension().string());
+  try {
+    write(tmp.string());
+    fs::rename(tmp, target);
+  } catch (...) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw;
+  }
+}
+
+void writeWith(const std::string& path, const ImageSpec& spec, const void* data) {
+  auto out = ImageOutput::create(path);
+  if (!out) throw std::runtime_error("OpenImageIO cannot write " + path + ": " + geterror());
+  if (!out->open(path, spec) || !out->write_image(spec.format, data) || !out->close())
+    throw std::runtime_error("OpenImageIO failed writing " + path + ": " + out->geterror());
+}
+
+}  // namespace
+
+void writePng(const std::string& path, int w, int h, int channels, const std::vector<unsigned char>& pixels,
+              const Metadata& meta) {
+  atomicWrite(path, [&](const std::string& tmp) {
+    ImageSpec spec(w, h, channels, TypeDesc::UINT8);
+    for (const auto& [k, v] : meta) spec.attribute(k, v);
+    writeWith(tmp, spec, pixels.data());
+  });
+}
+
+void writeExr(const std::string& path, int w, int h, const std::vector<float>& rgba) {
+  atomicWrite(path, [&](const std::string& tmp) {
+    ImageSpec spec(w, h, 4, TypeDesc::FLOAT);
+    spec.attribute("compression", "zip");
+    writeWith(tmp, spec, rgba.data());
+  });
+}
+
+Image readImage(const std::string& path) {
+  if (!fs::exists(path)) throw InputError("image '" + path + "' does not exist; check the path");
+  auto in = ImageInput::open(path);
+  if (!in) throw InputError("image '" + path + "' cannot be read (" + geterror() + "); give a PNG, JPEG, EXR or TIFF file");
+  const ImageSpec& spec = in->spec();
+  Image img;
+  img.width = spec.width, img.height = spec.height, img.channels = spec.nchannels;
+  img.pixels.resize(size_t(img.width) * img.height * img.channels);
+  if (!in->read_image(0, 0, 0, img.channels, TypeDesc::FLOAT, img.pixels.data()))
+    throw InputError("image '" + path + "' is corrupt (" + in->geterror() + "); re-create or replace it");
+  for (const auto& p : spec.extra_attribs)
+    if (p.type() == TypeDesc::STRING) img.meta[p.name().string()] = p.get_string();
+  return img;
+}
+
+Metadata readMetadata(const std::string& path) {
+  if (!fs::exists(path)) throw InputError("image '" + path + "' does not exist; check the path");
+  auto in = ImageInput::open(path);
+  if (!in) throw InputError("image '" + path + "' cannot be read (" + geterror() + ")");
+  Metadata m;
+  for (const auto& p : in->spec().extra_attribs)
+    if (p.type() == TypeDesc::STRING) m[p.name().string()] = p.get_string();
+  return m;
+}
+
+}  // namespace cglab

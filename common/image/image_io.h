@@ -1,0 +1,26 @@
+// Every image read and write goes through OpenImageIO. Writes are atomic: a temporary file in the same
+// folder, renamed over the target, so no half-written file is ever left behind.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace cglab {
+
+using Metadata = std::map<std::string, std::string>;  // PNG text chunks
+
+void writePng(const std::string& path, int w, int h, int channels, const std::vector<unsigned char>& pixels,
+              const Metadata& meta = {});
+void writeExr(const std::string& path, int w, int h, const std::vector<float>& rgba);  // float32 RGBA
+
+struct Image {
+  int width = 0, height = 0, channels = 0;
+  std::vector<float> pixels;  // top row first, values as stored (8-bit scaled to [0,1])
+  Metadata meta;
+};
+// Throws InputError naming the file when it is missing or not an image OpenImageIO reads.
+Image readImage(const std::string& path);
+Metadata readMetadata(const std::string& path);
+
+}  // namespace cglab

@@ -1,0 +1,92 @@
+// The parameter registry: a parameter is declared once (name, type, default, range, unit, meaning) and
+// that declaration drives the ImGui widget, `--set name=value`, the uniform of the same name, the PNG
+// metadata, `cglab params --json` and the benchmark sweeps.
+#pragma once
+
+#include <array>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+namespace cglab {
+
+// Bad input from a user: the message names the thing and the fix; the CLI turns it into exit status 2.
+struct InputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+enum class ParamType { Float, Int, Bool, Enum, Vec3 };
+
+struct ParamDecl {
+  std::string name;
+  ParamType type = ParamType::Float;
+  std::array<double, 3> def{};  // Enum: index of the default choice; Bool: 0/1
+  double min = 0, max = 0;      // inclusive range (Vec3: per component)
+  std::string unit;
+  std::string doc;
+  std::vector<std::string> choices;  // Enum only
+  bool logarithmic = false;          // slider spacing (UI only)
+  bool uniform = true;               // uploaded as a GLSL uniform of the same name
+
+  // Builders, so a declaration reads as one line in a step.
+  static ParamDecl real(std::string name, double def, double min, double max, std::string unit, std::string doc);
+  static ParamDecl integer(std::string name, int def, int min, int max, std::string unit, std::string doc);
+  static ParamDecl flag(std::string name, bool def, std::string doc);
+  static ParamDecl choice(std::string name, std::string def, std::vector<std::string> choices, std::string doc);
+  static ParamDecl vec3(std::string name, std::array<double, 3> def, double min, double max, std::string unit,
+                        std::string doc);
+  ParamDecl& log() { logarithmic = true; return *this; }
+  ParamDecl& cpuOnly() { uniform = false; return *this; }
+
+  std::string typeName() const;
+  std::string rangeText() const;               // "[-2, 2]" or "one of torus|sphere"
+  std::string format(const std::array<double, 3>& v) const;  // canonical text, parses back exactly
+  // Parses and validates text for this parameter; throws InputError naming parameter, range and value.
+  std::array<double, 3> parse(const std::string& text) const;
+  nlohmann::json json() const;
+};
+
+// The values of one step's parameters. Declaration order is kept (it is the panel's order).
+class ParamSet {
+ public:
+  ParamSet() = default;
+  explicit ParamSet(std::vector<ParamDecl> decls);
+
+  const std::vector<ParamDecl>& decls() const { return decls_; }
+  const ParamDecl& decl(const std::string& name) const;
+  bool has(const std::string& name) const { return index_.count(name) != 0; }
+
+  double f(const std::string& name) const { return value(name)[0]; }
+  int i(const std::string& name) const { return static_cast<int>(value(name)[0]); }
+  bool b(const std::string& name) const { return value(name)[0] != 0; }
+  const std::string& choice(const std::string& name) const;
+  std::array<double, 3> v3(const std::string& name) const { return value(name); }
+
+  const std::array<double, 3>& value(const std::string& name) const;
+  void setValue(const std::string& name, const std::array<double, 3>& v);  // validates range
+  // `--set name=value`: throws InputError for an unknown name or a bad value.
+  void set(const std::string& assignment);
+  void set(const std::string& name, const std::string& text);
+  void reset();
+
+  // Every value as canonical text: name -> text (PNG metadata, figure manifests).
+  std::map<std::string, std::string> texts() const;
+  std::string text(const std::string& name) const;
+  nlohmann::json json() const;  // the declarations as `cglab params --json` prints them
+
+  // Incremented on every change: caches (meshes, measurements) compare it.
+  unsigned long revision() const { return revision_; }
+  // Raw access for UI widgets, which validate through their own ranges; bumps the revision.
+  std::array<double, 3>& edit(const std::string& name);
+
+ private:
+  std::vector<ParamDecl> decls_;
+  std::vector<std::array<double, 3>> values_;
+  std::map<std::string, size_t> index_;
+  unsigned long revision_ = 0;
+};
+
+}  // namespace cglab

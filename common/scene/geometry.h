@@ -1,0 +1,37 @@
+// Geometry builders. Each makes only the attributes asked for, so a step that needs no tangents pays
+// for none. Attribute locations are the lecture's: vertPos 0, vertNormal 1, texCoord 2, vertTangent 3.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace cglab {
+
+enum Attr : unsigned { Position = 1, Normal = 2, UV = 4, Tangent = 8 };
+
+struct MeshData {
+  unsigned attrs = 0;
+  std::vector<glm::vec3> positions, normals;
+  std::vector<glm::vec2> uvs;
+  // xyz = T = dP/du; w = sign such that B = dP/dv = w * cross(T, N). The lecture's shader builds
+  // B = cross(T, N), which for a right-handed (unmirrored) uv layout is -dP/dv: there w = -1.
+  std::vector<glm::vec4> tangents;
+  std::vector<uint32_t> indices;    // triangles
+  size_t vertexCount() const { return positions.size(); }
+  size_t triangleCount() const { return indices.size() / 3; }
+  size_t vertexBytes() const;  // bytes of the attribute arrays actually built
+  size_t indexBytes() const { return indices.size() * sizeof(uint32_t); }
+};
+
+// The lecture's sphere: unit radius, (prec+1)^2 vertices, seam vertices duplicated, uv = (j/prec, i/prec);
+// its tangents are cross((0,1,0), P) with the lecture's pole value (0,0,-1).
+MeshData sphere(int prec, unsigned attrs);
+// The textbook's torus: ring radius `inner` in the xz plane, tube radius `outer`, (prec+1)^2 vertices.
+MeshData torus(float inner, float outer, int prec, unsigned attrs);
+// A square grid in the xz plane (y = 0, normal +y), side `size`, n vertices per side, uv in [0,1]^2.
+MeshData planeGrid(float size, int n, unsigned attrs);
+
+}  // namespace cglab
