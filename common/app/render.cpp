@@ -32,6 +32,7 @@ FrameStats Renderer::drawFrame(Step& step, const ParamSet& p, gl::Framebuffer& f
   pass(step, p, fb, 0);
   timer_.end();
   FrameStats s;
+  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);  // shader atomics become visible to the read-back
   glGetNamedBufferSubData(counterBuffer_, 0, sizeof s.counters, s.counters.data());  // waits for the pass
   s.cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   s.gpuMs = timer_.lastMs();

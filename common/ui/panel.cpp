@@ -1,0 +1,101 @@
+#include "common/ui/panel.h"
+
+#include <cmath>
+
+namespace cglab {
+
+namespace {
+void section(const char* label) {  // ImGui 1.86 has no SeparatorText
+  ImGui::Spacing();
+  ImGui::Separator();
+  ImGui::TextDisabled("%s", label);
+}
+}  // namespace
+
+bool Panel::widget(const ParamDecl& d, ParamSet& p) {
+  std::array<double, 3> v = p.value(d.name);
+  const char* name = d.name.c_str();
+  const ImGuiSliderFlags flags = ImGuiSliderFlags_AlwaysClamp | (d.logarithmic ? ImGuiSliderFlags_Logarithmic : 0);
+  bool changed = false;
+  switch (d.type) {
+    case ParamType::Float:
+      changed = ImGui::SliderScalar(name, ImGuiDataType_Double, &v[0], &d.min, &d.max, "%.4g", flags);
+      break;
+    case ParamType::Int: {
+      int x = int(v[0]), lo = int(d.min), hi = int(d.max);
+      changed = ImGui::SliderInt(name, &x, lo, hi, "%d", flags);
+      v[0] = x;
+      break;
+    }
+    case ParamType::Bool: {
+      bool x = v[0] != 0;
+      changed = ImGui::Checkbox(name, &x);
+      v[0] = x;
+      break;
+    }
+    case ParamType::Enum: {
+      int x = int(v[0]);
+      changed = ImGui::Combo(
+          name, &x,
+          [](void* data, int k, const char** out) {
+            *out = static_cast<const ParamDecl*>(data)->choices[size_t(k)].c_str();
+            return true;
+          },
+          const_cast<ParamDecl*>(&d), int(d.choices.size()));
+      v[0] = x;
+      break;
+    }
+    case ParamType::Vec3:
+      changed = ImGui::SliderScalarN(name, ImGuiDataType_Double, v.data(), 3, &d.min, &d.max, "%.3g", flags);
+      break;
+  }
+  rects_[d.name] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("%s%s%s", d.doc.c_str(), d.unit.empty() ? "" : "\nunit: ", d.unit.c_str());
+  if (changed) p.setValue(d.name, v);
+  return changed;
+}
+
+bool Panel::draw(const std::vector<StepInfo>& stepList, int& current, ParamSet& p, const FrameStats& s,
+                 const std::vector<Note>& notes) {
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(display.x - kWidth, 0), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(kWidth, display.y), ImGuiCond_Always);
+  ImGui::Begin("CG Lab", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  ImGui::PushItemWidth(-130);
+
+  if (ImGui::BeginCombo("step", (stepList[size_t(current)].id + "  " + stepList[size_t(current)].slug).c_str())) {
+    for (size_t k = 0; k < stepList.size(); ++k)
+      if (ImGui::Selectable((stepList[k].id + "  " + stepList[k].slug).c_str(), int(k) == current)) current = int(k);
+    ImGui::EndCombo();
+  }
+  ImGui::TextWrapped("%s", stepList[size_t(current)].title.c_str());
+
+  bool changed = false;
+  section("parameters");
+  for (const auto& d : p.decls()) changed |= widget(d, p);
+  if (ImGui::Button("reset to defaults")) p.reset(), changed = true;
+
+  section("cost of this frame");
+  ImGui::Text("vertices %zu   triangles %zu", s.vertices, s.triangles);
+  ImGui::Text("buffers %.1f KiB   textures %.1f KiB", s.bufferBytes / 1024.0, s.textureBytes / 1024.0);
+  ImGui::Text("CPU %.2f ms   GPU %.2f ms", s.cpuMs, s.gpuMs);
+
+  if (!notes.empty()) section("measured");
+  for (const auto& n : notes) {
+    if (n.warning) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.6f, 0.2f, 1));
+    ImGui::TextWrapped("%s: %s", n.label.c_str(), n.text.c_str());
+    if (n.warning) ImGui::PopStyleColor();
+  }
+  for (const auto& e : s.errors) {
+    section("shader error (last good program still running)");
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.35f, 0.35f, 1));
+    ImGui::TextWrapped("%s", e.c_str());
+    ImGui::PopStyleColor();
+  }
+  ImGui::PopItemWidth();
+  ImGui::End();
+  return changed;
+}
+
+}  // namespace cglab

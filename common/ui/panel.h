@@ -1,0 +1,34 @@
+// The ImGui panel: a widget per parameter (from its declaration), the step switcher, the frame's cost
+// and the step's measured notes, and shader errors. ImGui only: no window system, so tests drive it
+// headless.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include <imgui.h>
+
+#include "common/app/render.h"
+
+namespace cglab {
+
+class Panel {
+ public:
+  // Draws the panel docked at the right of a display of the given size. `current` is the index of the
+  // shown step in `stepList`; the switcher may change it. Returns true when a parameter changed.
+  bool draw(const std::vector<StepInfo>& stepList, int& current, ParamSet& p, const FrameStats& stats,
+            const std::vector<Note>& notes);
+  // Screen rectangle of each parameter's widget in the last drawn frame (for tests and screenshots).
+  struct Rect {
+    ImVec2 min, max;
+  };
+  const std::map<std::string, Rect>& widgetRects() const { return rects_; }
+  static constexpr float kWidth = 380;  // panel width in pixels
+
+ private:
+  bool widget(const ParamDecl& d, ParamSet& p);
+  std::map<std::string, Rect> rects_;
+};
+
+}  // namespace cglab
