@@ -21,6 +21,7 @@ const char* kUsage =
     "  run STEP [--set k=v]... [--frames N --screenshot F.png]\n"
     "  render STEP [--set k=v]... [--size WxH] [--aov LIST] -o PATH\n"
     "  render --from FIG.png -o PATH   re-render a figure from its metadata\n"
+    "  export MANIFEST [-o DIR]        every figure the manifest names (default DIR: figures)\n"
     "  bench [STEP...]                 speed / accuracy tables\n"
     "  test                            the whole test suite\n";
 
@@ -159,6 +160,10 @@ int runCli(const std::vector<std::string>& argv) {
       return runWindow(oneStep(a, "run"), a.sets, a.frames, a.screenshot);
     }
     if (cmd == "bench") return runBench(a.positional);
+    if (cmd == "export") {
+      if (a.positional.size() != 1) throw InputError("export takes one manifest, e.g. cglab export slides/figures.toml -o figures");
+      return runExport(a.positional[0], a.out.empty() ? "figures" : a.out);
+    }
     if (cmd == "test") return testCmd();
     throw InputError("unknown command '" + cmd + "'; commands: list, params, run, render, export, bench, test");
   } catch (const InputError& e) {

@@ -10,7 +10,9 @@ namespace {
 int g_errors = 0;
 std::string g_last;
 
-void GLAPIENTRY onMessage(GLenum, GLenum type, GLuint, GLenum severity, GLsizei, const GLchar* msg, const void*) {
+void GLAPIENTRY onMessage(GLenum source, GLenum type, GLuint, GLenum severity, GLsizei, const GLchar* msg,
+                          const void*) {
+  if (source == GL_DEBUG_SOURCE_SHADER_COMPILER) return;  // Program reports those, with file names
   if (type != GL_DEBUG_TYPE_ERROR && severity != GL_DEBUG_SEVERITY_HIGH) return;
   ++g_errors;
   g_last = msg;

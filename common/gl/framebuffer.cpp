@@ -1,5 +1,7 @@
 #include "common/gl/framebuffer.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 
@@ -16,7 +18,7 @@ void Framebuffer::create() {
                                 " outside 1.." + std::to_string(maxSize));
   glCreateFramebuffers(1, &fbo_);
   glCreateRenderbuffers(1, &color_);
-  glNamedRenderbufferStorage(color_, GL_RGBA8, w_, h_);
+  glNamedRenderbufferStorage(color_, GL_RGBA32F, w_, h_);
   glCreateRenderbuffers(1, &aov_);
   glNamedRenderbufferStorage(aov_, GL_RGBA32F, w_, h_);
   glCreateRenderbuffers(1, &depth_);
@@ -71,8 +73,19 @@ std::vector<T> readFlipped(GLuint fbo, GLenum attachment, int w, int h, int chan
 }
 }  // namespace
 
+std::vector<float> Framebuffer::readColorFloat() const {
+  return readFlipped<float>(fbo_, GL_COLOR_ATTACHMENT0, w_, h_, 4, GL_RGBA, GL_FLOAT);
+}
+
 std::vector<unsigned char> Framebuffer::readColor() const {
-  return readFlipped<unsigned char>(fbo_, GL_COLOR_ATTACHMENT0, w_, h_, 3, GL_RGB, GL_UNSIGNED_BYTE);
+  const std::vector<float> f = readColorFloat();
+  std::vector<unsigned char> rgb(size_t(w_) * h_ * 3);
+  for (size_t i = 0, n = size_t(w_) * h_; i < n; ++i)
+    for (size_t c = 0; c < 3; ++c) {
+      const float v = f[4 * i + c];
+      rgb[3 * i + c] = v > 0 ? (unsigned char)(std::lround(std::min(v, 1.0f) * 255.0f)) : 0;  // NaN fails v > 0
+    }
+  return rgb;
 }
 
 std::vector<float> Framebuffer::readAov() const {

@@ -1,6 +1,7 @@
 // The framework-owned framebuffer every step draws into, in a window and headless alike:
-// attachment 0 = the shaded colour (RGBA8, what the PNG holds), attachment 1 = the AOV being captured
-// (RGBA32F: xyz value, w = coverage), depth 24.
+// attachment 0 = the shaded colour as the shader computed it (RGBA32F, so a test sees a NaN or a value
+// above 1; the PNG gets it rounded to 8 bits), attachment 1 = the AOV being captured (RGBA32F: xyz value,
+// w = coverage), depth 24.
 #pragma once
 
 #include <vector>
@@ -22,7 +23,8 @@ class Framebuffer {
   int height() const { return h_; }
   GLuint id() const { return fbo_; }
   // Read back, top row first (image order).
-  std::vector<unsigned char> readColor() const;  // RGB8
+  std::vector<unsigned char> readColor() const;  // RGB8: round(clamp(c, 0, 1) · 255), NaN as 0
+  std::vector<float> readColorFloat() const;     // RGBA32F as written
   std::vector<float> readAov() const;            // RGBA32F
 
  private:

@@ -42,6 +42,7 @@ void expand(const fs::path& file, std::vector<fs::path>& files, std::ostringstre
   const int id = int(files.size());
   files.push_back(file);
   std::istringstream in(readFile(file));
+  if (depth > 0) out << "#line 1 " << id << "\n";  // the top file cannot: #version must come first
   static const std::regex inc(R"(^\s*#\s*include\s+"([^"]+)\"\s*$)");
   std::string line;
   int n = 0;

@@ -1,0 +1,178 @@
+// The command line as users call it: a child process, its exit status, its one-line messages, and the
+// files it leaves (or, on bad input, does not leave).
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "common/image/image_io.h"
+
+using namespace cglab;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int status;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Each test has its own folder: CTest runs them in parallel.
+fs::path testDir() {
+  return fs::path(CGLAB_TEST_TMP) / "cli" / ::testing::UnitTest::GetInstance()->current_test_info()->name();
+}
+
+// Runs `cglab ARGS` (shell words) with optional environment assignments in front.
+Result runCglab(const std::string& args, const std::string& env = "") {
+  fs::create_directories(testDir() / "log");
+  const std::string cmd = env + " " CGLAB_BINARY " " + args + " > " + (testDir() / "log/stdout").string() + " 2> " +
+                          (testDir() / "log/stderr").string();
+  const int rc = std::system(cmd.c_str());
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(testDir() / "log/stdout"), slurp(testDir() / "log/stderr")};
+}
+
+size_t lines(const std::string& s) { return size_t(std::count(s.begin(), s.end(), '\n')); }
+
+}  // namespace
+
+TEST(Cli, ListsTheSteps) {
+  const Result r = runCglab("list");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("10.1"), std::string::npos);
+  EXPECT_NE(r.out.find("procedural_bump"), std::string::npos);
+}
+
+TEST(Cli, ParamsJsonIsTheDeclaration) {
+  const Result r = runCglab("params 10.1 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j.is_array());
+  bool sawA = false, sawVariant = false;
+  for (const auto& p : j) {
+    for (const char* k : {"name", "type", "default", "min", "max", "unit", "doc"}) ASSERT_TRUE(p.contains(k)) << p;
+    if (p["name"] == "a") {
+      sawA = true;
+      EXPECT_EQ(p["default"], 0.25);
+      EXPECT_EQ(p["min"], -2.0);
+    }
+    if (p["name"] == "variant") {
+      sawVariant = true;
+      EXPECT_EQ(p["choices"], (nlohmann::json{"lecture", "surface_gradient"}));
+    }
+  }
+  EXPECT_TRUE(sawA && sawVariant);
+  EXPECT_EQ(runCglab("params procedural_bump --json").out, r.out);  // by slug too
+}
+
+// Every kind of bad input: exit 2, one line on stderr naming the thing and the fix, and no file.
+TEST(Cli, BadInputExitsTwoWithOneLineAndNoFile) {
+  struct Case {
+    std::string args, mustContain;
+  };
+  const std::string out = (testDir() / "bad").string();
+  const Case cases[] = {
+      {"render 10.1 --set a=3 -o " + out, "parameter 'a': out of range: '3'; give float [-2, 2]"},
+      {"render 10.1 --set a=nan -o " + out, "'a': not a finite number: 'nan'"},
+      {"render 10.1 --set a=inf -o " + out, "'a': not a finite number: 'inf'"},
+      {"render 10.1 --set b=-1 -o " + out, "[0, 1e+06]"},
+      {"render 10.1 --set b=fast -o " + out, "'b': not a number: 'fast'"},
+      {"render 10.1 --set variant=flat -o " + out, "one of lecture|surface_gradient"},
+      {"render 10.1 --set prec=2.5 -o " + out, "'prec': not an integer"},
+      {"render 10.1 --set light_pos=1,2 -o " + out, "three comma-separated numbers"},
+      {"render 10.1 --set height=1 -o " + out, "unknown parameter 'height'"},
+      {"render 10.1 --set a -o " + out, "expected name=value"},
+      {"render 10.1 --size 0x10 -o " + out, "--size '0x10'"},
+      {"render 10.1 --size big -o " + out, "WIDTHxHEIGHT"},
+      {"render 10.1 --aov tangent -o " + out, "--aov tangent: step 10.1 does not write it"},
+      {"render 10.1 --aov shiny -o " + out, "does not write it"},
+      {"render 10.1", "no output given; add -o PATH"},
+      {"render 10.1 -o " + (testDir() / "nowhere" / "x").string(), "does not exist; create it"},
+      {"render 99.9 -o " + out, "unknown step '99.9'"},
+      {"render 10.1 --frobnicate -o " + out, "unknown option '--frobnicate'"},
+      {"render 10.1 --set", "--set needs a value"},
+      {"render --from " + (testDir() / "missing.png").string() + " -o " + out, "does not exist"},
+      {"params", "takes one step"},
+      {"frobnicate", "unknown command 'frobnicate'"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.args);
+    fs::remove(out + ".png");
+    const Result r = runCglab(c.args);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(lines(r.err), 1u) << r.err;
+    EXPECT_NE(r.err.find(c.mustContain), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out + ".png"));
+  }
+  for (const auto& e : fs::directory_iterator(testDir()))  // no temporary left behind either
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+}
+
+TEST(Cli, NotAnImageIsABadInput) {
+  std::ofstream(testDir() / "corrupt.png") << "this is not a png";
+  const Result r = runCglab("render --from " + (testDir() / "corrupt.png").string() + " -o " + (testDir() / "x").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(lines(r.err), 1u) << r.err;
+  EXPECT_NE(r.err.find("corrupt.png"), std::string::npos) << r.err;
+}
+
+TEST(Cli, BrokenShaderNamesFileAndLineAndWritesNothing) {
+  const fs::path shaders = testDir() / "shaders";
+  fs::remove_all(shaders);
+  fs::create_directories(testDir());
+  fs::copy(fs::path(CGLAB_SOURCE_DIR) / "shaders", shaders, fs::copy_options::recursive);
+  const fs::path frag = shaders / "10_surface_detail/procedural_bump.frag";
+  std::string src = slurp(frag);
+  src.replace(src.find("N = safeNormalize(N, geoN);"), 27, "N = safeNormalize(N, geoN)");  // a missing ;
+  std::ofstream(frag) << src;
+  const std::string out = (testDir() / "broken").string();
+  const Result r = runCglab("render 10.1 -o " + out, "CGLAB_SHADER_DIR=" + shaders.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(lines(r.err), 1u) << r.err;
+  EXPECT_NE(r.err.find("shader does not compile: " + frag.string() + ":"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out + ".png"));
+}
+
+TEST(Cli, RenderWritesPngWithMetadataAndEveryAov) {
+  const std::string out = (testDir() / "fig").string();
+  const Result r = runCglab("render 10.1 --set a=0.4 --set object=sphere --size 64x48 --aov normal,geonormal,position,eyepos -o " + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Metadata m = readMetadata(out + ".png");
+  EXPECT_EQ(m.at("cglab.step"), "10.1");
+  EXPECT_EQ(m.at("cglab.size"), "64x48");
+  EXPECT_EQ(m.at("cglab.param.a"), "0.4");
+  EXPECT_EQ(m.at("cglab.param.object"), "sphere");
+  EXPECT_EQ(m.at("cglab.param.b"), "100");
+  EXPECT_NE(m.at("cglab.renderer").find("OpenGL"), std::string::npos);
+  EXPECT_EQ(m.at("cglab.version"), CGLAB_VERSION);
+  for (const char* aov : {"normal", "geonormal", "position", "eyepos"}) {
+    const Image img = readImage(out + "." + aov + ".exr");
+    EXPECT_EQ(img.channels, 4) << aov;
+    EXPECT_EQ(img.width, 64);
+  }
+}
+
+// The parameters read back from a PNG re-render the same image, bit for bit: through --set and --from.
+TEST(Cli, MetadataRoundTripIsBitExact) {
+  const std::string first = (testDir() / "first").string(), viaSet = (testDir() / "viaset").string(),
+                    viaFrom = (testDir() / "viafrom").string();
+  ASSERT_EQ(runCglab("render 10.1 --set a=-0.3 --set b=37.5 --set cam_yaw=20 --set variant=surface_gradient "
+                  "--size 96x64 -o " + first).status, 0);
+  std::string sets;
+  for (const auto& [k, v] : readMetadata(first + ".png"))
+    if (k.rfind("cglab.param.", 0) == 0) sets += " --set '" + k.substr(12) + "=" + v + "'";
+  ASSERT_EQ(runCglab("render 10.1 --size 96x64" + sets + " -o " + viaSet).status, 0);
+  ASSERT_EQ(runCglab("render --from " + first + ".png -o " + viaFrom).status, 0);
+  const Image a = readImage(first + ".png"), b = readImage(viaSet + ".png"), c = readImage(viaFrom + ".png");
+  EXPECT_EQ(a.pixels, b.pixels);
+  EXPECT_EQ(a.pixels, c.pixels);
+  EXPECT_EQ(c.meta.at("cglab.param.variant"), "surface_gradient");
+}

@@ -1,0 +1,52 @@
+// Helpers shared by the tests: headless renders of a step with its AOVs, and per-pixel access.
+#pragma once
+
+#include <cmath>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "common/app/headless.h"
+
+namespace cglab::test {
+
+struct Render {
+  int w = 0, h = 0;
+  std::vector<float> color;                         // RGBA32F, as the shader wrote it
+  std::map<std::string, std::vector<float>> aovs;  // RGBA32F, A = coverage
+  FrameStats stats;
+  glm::dvec3 at(const std::string& aov, size_t pixel) const {
+    const auto& v = aovs.at(aov);
+    return {v[4 * pixel], v[4 * pixel + 1], v[4 * pixel + 2]};
+  }
+  bool covered(size_t pixel) const { return aovs.begin()->second[4 * pixel + 3] > 0.5f; }
+  size_t pixels() const { return size_t(w) * h; }
+};
+
+// Renders `step` with --set assignments: the colour pass and every AOV the step writes.
+inline Render renderStep(const std::string& step, const std::vector<std::string>& sets, int w = 160, int h = 120) {
+  PreparedStep s = prepare(step, sets);
+  Headless& hl = Headless::get();
+  gl::Framebuffer fb(w, h);
+  Render r;
+  r.w = w, r.h = h;
+  r.stats = hl.draw(*s.step, s.params, fb);
+  r.color = fb.readColorFloat();
+  for (const auto& a : s.step->aovs()) r.aovs[a] = hl.renderer().renderAov(*s.step, s.params, fb, a);
+  return r;
+}
+
+inline double angleDeg(const glm::dvec3& a, const glm::dvec3& b) {
+  const double c = glm::dot(glm::normalize(a), glm::normalize(b));
+  return glm::degrees(std::acos(std::clamp(c, -1.0, 1.0)));
+}
+
+inline bool allFinite(const std::vector<float>& v) {
+  for (float x : v)
+    if (!std::isfinite(x)) return false;
+  return true;
+}
+
+}  // namespace cglab::test

@@ -1,0 +1,138 @@
+// The parameter registry: parsing, validation and the one-line messages of every bad-input case.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "common/params/params.h"
+
+using namespace cglab;
+
+namespace {
+
+ParamSet sample() {
+  return ParamSet({ParamDecl::real("a", 0.25, -2, 2, "", "height of the bumps"),
+                   ParamDecl::real("b", 100, 0, 1e6, "rad/unit", "width").log(),
+                   ParamDecl::integer("prec", 48, 3, 1024, "", "resolution"),
+                   ParamDecl::flag("wire", false, "wireframe"),
+                   ParamDecl::choice("variant", "lecture", {"lecture", "surface_gradient"}, "formula"),
+                   ParamDecl::vec3("light_pos", {5, 2, 2}, -50, 50, "units", "light")});
+}
+
+// The message of the InputError thrown by f, or "" when none is thrown.
+template <class F>
+std::string errorOf(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(Params, DefaultsAndTypedAccess) {
+  ParamSet p = sample();
+  EXPECT_DOUBLE_EQ(p.f("a"), 0.25);
+  EXPECT_EQ(p.i("prec"), 48);
+  EXPECT_FALSE(p.b("wire"));
+  EXPECT_EQ(p.choice("variant"), "lecture");
+  EXPECT_EQ(p.v3("light_pos"), (std::array<double, 3>{5, 2, 2}));
+}
+
+TEST(Params, SetParsesEveryType) {
+  ParamSet p = sample();
+  p.set("a=-1.5");
+  p.set("b=1e4");
+  p.set("prec=1024");
+  p.set("wire=true");
+  p.set("variant=surface_gradient");
+  p.set("light_pos=-50, 0.5,50");
+  EXPECT_DOUBLE_EQ(p.f("a"), -1.5);
+  EXPECT_DOUBLE_EQ(p.f("b"), 1e4);
+  EXPECT_EQ(p.i("prec"), 1024);
+  EXPECT_TRUE(p.b("wire"));
+  EXPECT_EQ(p.choice("variant"), "surface_gradient");
+  EXPECT_EQ(p.v3("light_pos"), (std::array<double, 3>{-50, 0.5, 50}));
+}
+
+TEST(Params, RangeBoundsAreInclusive) {
+  ParamSet p = sample();
+  EXPECT_NO_THROW(p.set("a=-2"));
+  EXPECT_NO_THROW(p.set("a=2"));
+  EXPECT_NO_THROW(p.set("b=0"));
+}
+
+TEST(Params, BadValuesNameParameterRangeAndValue) {
+  ParamSet p = sample();
+  struct Case {
+    std::string assignment, mustContain;
+  };
+  const Case cases[] = {
+      {"a=2.0001", "out of range"}, {"a=-3", "out of range"},    {"a=nan", "not a finite"},
+      {"a=inf", "not a finite"},    {"a=-inf", "not a finite"},  {"a=abc", "not a number"},
+      {"a=", "not a number"},       {"a=0.5x", "not a number"},  {"a=1,2", "not a number"},
+      {"prec=2", "out of range"},   {"prec=4.5", "not an integer"}, {"wire=maybe", "not a boolean"},
+      {"variant=flat", "unknown choice"}, {"light_pos=1,2", "three"}, {"light_pos=1,2,99", "out of range"},
+      {"light_pos=1,nan,2", "not a finite"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.assignment);
+    const std::string name = c.assignment.substr(0, c.assignment.find('='));
+    const std::string value = c.assignment.substr(c.assignment.find('=') + 1);
+    const std::string msg = errorOf([&] { p.set(c.assignment); });
+    EXPECT_NE(msg.find("parameter '" + name + "'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find(c.mustContain), std::string::npos) << msg;
+    EXPECT_NE(msg.find("'" + value + "'"), std::string::npos) << msg;  // the value given
+    EXPECT_NE(msg.find(p.decl(name).rangeText()), std::string::npos) << msg;  // and the range
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << "one line: " << msg;
+  }
+  // nothing changed
+  EXPECT_DOUBLE_EQ(p.f("a"), 0.25);
+  EXPECT_EQ(p.i("prec"), 48);
+}
+
+TEST(Params, UnknownParameterListsTheKnownOnes) {
+  ParamSet p = sample();
+  const std::string msg = errorOf([&] { p.set("height=3"); });
+  EXPECT_NE(msg.find("unknown parameter 'height'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("a, b, prec"), std::string::npos) << msg;
+  EXPECT_NE(errorOf([&] { p.set("noequals"); }).find("name=value"), std::string::npos);
+  EXPECT_NE(errorOf([&] { p.set("=3"); }).find("name=value"), std::string::npos);
+}
+
+TEST(Params, CanonicalTextRoundTripsExactly) {
+  ParamSet p = sample();
+  p.set("a=0.1");
+  p.set("b=12345.678901234567");
+  p.set("light_pos=0.3,-1e-7,49.999999999999");
+  ParamSet q = sample();
+  for (const auto& [name, text] : p.texts()) q.set(name, text);
+  for (const auto& d : p.decls()) EXPECT_EQ(p.value(d.name), q.value(d.name)) << d.name;
+}
+
+TEST(Params, JsonListsEveryDeclarationField) {
+  const nlohmann::json j = sample().json();
+  ASSERT_EQ(j.size(), 6u);
+  for (const auto& e : j)
+    for (const char* key : {"name", "type", "default", "min", "max", "unit", "doc"})
+      EXPECT_TRUE(e.contains(key)) << e.dump() << " lacks " << key;
+  EXPECT_EQ(j[0]["default"], 0.25);
+  EXPECT_EQ(j[4]["type"], "enum");
+  EXPECT_EQ(j[4]["choices"], (nlohmann::json{"lecture", "surface_gradient"}));
+  EXPECT_EQ(j[4]["default"], "lecture");
+  EXPECT_EQ(j[2]["default"], 48);
+}
+
+TEST(Params, RevisionCountsChanges) {
+  ParamSet p = sample();
+  const auto r0 = p.revision();
+  p.set("a=1");
+  EXPECT_GT(p.revision(), r0);
+  p.reset();
+  EXPECT_DOUBLE_EQ(p.f("a"), 0.25);
+}
+
+TEST(Params, DuplicateDeclarationIsAProgrammingError) {
+  EXPECT_THROW(ParamSet({ParamDecl::real("a", 0, 0, 1, "", ""), ParamDecl::real("a", 0, 0, 1, "", "")}),
+               std::logic_error);
+}
