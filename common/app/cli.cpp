@@ -1,5 +1,6 @@
 #include "common/app/cli.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -19,7 +20,7 @@ const char* kUsage =
     "  list                            the steps: id, slug, title\n"
     "  params STEP [--json]            a step's parameters\n"
     "  run STEP [--set k=v]... [--frames N --screenshot F.png]\n"
-    "  render STEP [--set k=v]... [--size WxH] [--aov LIST] -o PATH\n"
+    "  render STEP [--set k=v]... [--size WxH] [--aov LIST] [--frames N [--dt S]] -o PATH\n"
     "  render --from FIG.png -o PATH   re-render a figure from its metadata\n"
     "  export MANIFEST [-o DIR]        every figure the manifest names (default DIR: figures)\n"
     "  bench [STEP...]                 speed / accuracy tables\n"
@@ -30,6 +31,7 @@ struct Args {
   std::vector<std::string> positional, sets, aovs;
   std::string out, size, screenshot, from;
   int frames = 0;
+  double dt = 1.0 / 30;
   bool json = false;
 };
 
@@ -48,6 +50,13 @@ Args parseArgs(const std::vector<std::string>& a, size_t start) {
     else if (o == "--screenshot") r.screenshot = need(a, i);
     else if (o == "--from") r.from = need(a, i);
     else if (o == "--json") r.json = true;
+    else if (o == "--dt") {
+      const std::string v = need(a, i);
+      char* end = nullptr;
+      r.dt = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end || !(r.dt > 0) || !std::isfinite(r.dt))
+        throw InputError("--dt '" + v + "': give a positive time step in seconds, e.g. --dt 0.04");
+    }
     else if (o == "--aov") {
       const std::string list = need(a, i);
       for (size_t s = 0, c; s <= list.size(); s = c + 1) {
@@ -91,7 +100,7 @@ int params(const Args& a) {
     return 0;
   }
   for (const auto& d : s.params.decls())
-    std::printf("%-16s %-5s %-12s %-28s %-9s %s\n", d.name.c_str(), d.typeName().c_str(), d.format(d.def).c_str(),
+    std::printf("%-16s %-5s %-12s %-28s %-9s %s\n", d.name.c_str(), d.typeName().c_str(), d.defaultText().c_str(),
                 d.rangeText().c_str(), d.unit.c_str(), d.doc.c_str());
   return 0;
 }
@@ -109,7 +118,10 @@ int renderCmd(const Args& a) {
   if (!a.size.empty()) parseSize(a.size, job.width, job.height);
   job.aovs = a.aovs;
   job.out = a.out;
+  job.frames = a.frames;
+  job.dt = a.dt;
   render(job);
+  if (job.frames > 0) return std::printf("wrote %s.0000.png ... %s.%04d.png\n", job.out.c_str(), job.out.c_str(), job.frames - 1), 0;
   std::printf("wrote %s.png", job.out.c_str());
   for (const auto& v : job.aovs) std::printf(" %s.%s.exr", job.out.c_str(), v.c_str());
   std::printf("\n");

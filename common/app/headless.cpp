@@ -1,5 +1,7 @@
 #include "common/app/headless.h"
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 namespace cglab {
@@ -64,14 +66,27 @@ void render(const RenderJob& job) {
   if (job.width < 1 || job.height < 1 || job.width > 16384 || job.height > 16384)
     throw InputError("--size " + std::to_string(job.width) + "x" + std::to_string(job.height) +
                      ": each side must be 1..16384");
+  if (job.frames > 0 && !s.params.has("time"))
+    throw InputError("--frames: step " + s.step->info().id + " has no time parameter, so every frame would be the same; drop --frames");
+  if (!(job.dt > 0) || !std::isfinite(job.dt)) throw InputError("--dt must be a positive number of seconds");
   Headless& h = Headless::get();
   gl::Framebuffer fb(job.width, job.height);
-  h.draw(*s.step, s.params, fb);  // throws on a shader error before any file exists
-  const auto rgb = fb.readColor();
-  std::vector<std::pair<std::string, std::vector<float>>> aovs;
-  for (const auto& a : job.aovs) aovs.emplace_back(a, h.renderer().renderAov(*s.step, s.params, fb, a));
-  for (const auto& [name, data] : aovs) writeExr(job.out + "." + name + ".exr", job.width, job.height, data);
-  writePng(job.out + ".png", job.width, job.height, 3, rgb, renderMetadata(*s.step, s.params, job.width, job.height));
+  const double t0 = job.frames > 0 ? s.params.f("time") : 0;
+  for (int frame = 0; frame < std::max(job.frames, 1); ++frame) {
+    std::string out = job.out;
+    if (job.frames > 0) {
+      char num[16];
+      std::snprintf(num, sizeof num, ".%04d", frame);
+      out += num;
+      s.params.set("time", std::to_string(t0 + frame * job.dt));
+    }
+    h.draw(*s.step, s.params, fb);  // throws on a shader error before any file exists
+    const auto rgb = fb.readColor();
+    std::vector<std::pair<std::string, std::vector<float>>> aovs;
+    for (const auto& a : job.aovs) aovs.emplace_back(a, h.renderer().renderAov(*s.step, s.params, fb, a));
+    for (const auto& [name, data] : aovs) writeExr(out + "." + name + ".exr", job.width, job.height, data);
+    writePng(out + ".png", job.width, job.height, 3, rgb, renderMetadata(*s.step, s.params, job.width, job.height));
+  }
 }
 
 }  // namespace cglab

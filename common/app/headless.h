@@ -17,6 +17,8 @@ struct RenderJob {
   int width = 640, height = 480;
   std::vector<std::string> aovs;
   std::string out;  // base path: OUT.png, OUT.<aov>.exr
+  int frames = 0;   // > 0: a sequence OUT.0000.png ..., the step's `time` advancing by dt per frame
+  double dt = 1.0 / 30;
 };
 
 // A step made ready to render: validated parameters, checked AOVs. Throws InputError before any GL work.
@@ -45,7 +47,7 @@ class Headless {
   std::unique_ptr<Renderer> renderer_;
 };
 
-// Validates everything, renders, then writes OUT.png and one OUT.<aov>.exr per AOV.
+// Validates everything, renders, then writes OUT.png and one OUT.<aov>.exr per AOV (per frame with --frames).
 void render(const RenderJob& job);
 
 }  // namespace cglab

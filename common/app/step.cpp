@@ -5,6 +5,8 @@
 
 #include <glm/gtc/matrix_inverse.hpp>
 
+#include "common/assets/assets.h"
+
 namespace cglab {
 
 const std::vector<std::string>& aovNames() {
@@ -42,9 +44,36 @@ gl::Program& Resources::program(const std::vector<std::string>& stages, const Pa
   return *c.program;
 }
 
+const gl::Texture& Resources::texture(const ParamSet& p, const std::string& param, gl::TextureOptions opt) {
+  const std::string value = p.str(param);
+  const Asset* asset = findAsset(value);
+  opt.flipGreen = opt.flipGreen || (asset && asset->convention == "dx");
+  const std::string key = value + "|" + std::to_string(int(opt.min)) + "|" + std::to_string(opt.anisotropy) +
+                          "|" + std::to_string(opt.flipGreen) + std::to_string(opt.repeatU) + std::to_string(opt.repeatV);
+  auto it = textures_.find(key);
+  if (it == textures_.end()) {
+    const Image img = readImage(resolveInput(param, value));
+    try {
+      it = textures_.emplace(key, CachedTexture{std::make_unique<gl::Texture>(img, opt)}).first;
+    } catch (const std::invalid_argument& e) {
+      throw InputError(param + "=" + value + ": " + e.what() + "; give a smaller image");
+    }
+  }
+  it->second.used = true;
+  return *it->second.texture;
+}
+
+size_t Resources::textureBytes() const {
+  size_t n = 0;
+  for (const auto& [k, c] : textures_) n += c.texture->bytes;
+  return n;
+}
+
 void Resources::beginFrame() {
   std::erase_if(meshes_, [](const auto& kv) { return !kv.second.used; });
+  std::erase_if(textures_, [](const auto& kv) { return !kv.second.used; });
   for (auto& [k, c] : meshes_) c.used = false;
+  for (auto& [k, c] : textures_) c.used = false;
   for (auto& [k, c] : programs_) c.used = false;
 }
 

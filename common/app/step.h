@@ -11,6 +11,7 @@
 
 #include "common/gl/mesh.h"
 #include "common/gl/program.h"
+#include "common/gl/texture.h"
 #include "common/params/params.h"
 #include "common/scene/camera.h"
 
@@ -40,11 +41,14 @@ class Resources {
   const gl::Mesh& mesh(const std::string& key, const std::function<MeshData()>& build);
   // A program cached by its stages; its preamble #defines NAME_CHOICE for every enum parameter.
   gl::Program& program(const std::vector<std::string>& stages, const ParamSet& params);
+  // The texture of an image parameter (asset name or file), loaded once per value and options. A normal
+  // map asset the manifest declares DirectX-style is turned to OpenGL's convention here.
+  const gl::Texture& texture(const ParamSet& p, const std::string& param, gl::TextureOptions opt);
   void beginFrame();
   void reloadChanged();                     // hot reload of every program
   std::vector<std::string> errors() const;  // compile errors of the programs used in the last frame
   size_t meshBytes() const, vertices() const, triangles() const;
-  size_t textureBytes() const { return 0; }  // no step of this build samples a texture yet
+  size_t textureBytes() const;
 
  private:
   struct CachedMesh {
@@ -60,7 +64,12 @@ class Resources {
     for (const auto& [k, c] : meshes_) n += (*c.mesh).*field;
     return n;
   }
+  struct CachedTexture {
+    std::unique_ptr<gl::Texture> texture;
+    bool used = false;
+  };
   std::map<std::string, CachedMesh> meshes_;
+  std::map<std::string, CachedTexture> textures_;
   std::map<std::string, CachedProgram> programs_;
 };
 

@@ -7,6 +7,7 @@
 #include <backends/imgui_impl_opengl3.h>
 
 #include "common/app/cli.h"
+#include "common/assets/assets.h"
 #include "common/app/headless.h"
 #include "common/gl/context.h"
 #include "common/gl/gl.h"
@@ -22,6 +23,28 @@ struct Session {  // every step of the chapter, each with its own parameter valu
   std::vector<StepInfo> infos;
   double scroll = 0;
 };
+
+// The CJK UI font (asset cjk_font) with just the glyphs the steps' texts use, so the atlas stays small.
+// Without the asset the panel falls back to ImGui's own font and says why on stderr.
+ImVector<ImWchar> loadUiFont(const Session& s) {
+  ImVector<ImWchar> ranges;
+  std::string file;
+  try {
+    file = resolveInput("cjk_font", "cjk_font");
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "cglab: %s; the panel shows Chinese as '?'\n", e.what());
+    return ranges;
+  }
+  ImFontGlyphRangesBuilder builder;
+  builder.AddRanges(ImGui::GetIO().Fonts->GetGlyphRangesDefault());
+  for (size_t k = 0; k < s.steps.size(); ++k) {
+    builder.AddText(s.infos[k].title.c_str());
+    for (const auto& d : s.params[k].decls()) builder.AddText(d.doc.c_str());
+  }
+  builder.BuildRanges(&ranges);
+  ImGui::GetIO().Fonts->AddFontFromFileTTF(file.c_str(), 16.0f, nullptr, ranges.Data);
+  return ranges;  // must outlive the font atlas build
+}
 
 void onScroll(GLFWwindow* w, double, double dy) { static_cast<Session*>(glfwGetWindowUserPointer(w))->scroll += dy; }
 
@@ -73,6 +96,7 @@ int runWindow(const std::string& stepName, const std::vector<std::string>& sets,
 
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini litter in the user's folder
+  ImVector<ImWchar> glyphs = loadUiFont(s);
   ImGui_ImplGlfw_InitForOpenGL(win, true);
   ImGui_ImplOpenGL3_Init("#version 450");
   {
@@ -101,7 +125,12 @@ int runWindow(const std::string& stepName, const std::vector<std::string>& sets,
       if (!io.WantCaptureMouse && s.scroll != 0) orbitZoom(p, s.scroll);
       s.scroll = 0, lastX = x, lastY = y;
 
-      const FrameStats& stats = renderer.drawFrame(step, p, fb);
+      FrameStats stats;
+      try {
+        stats = renderer.drawFrame(step, p, fb);
+      } catch (const InputError& e) {  // a bad image path typed in the panel, say: shown, not fatal
+        stats.errors = {e.what()};
+      }
       glBindFramebuffer(GL_FRAMEBUFFER, 0);
       glViewport(0, 0, fbw, fbh);
       glClearColor(0, 0, 0, 1);

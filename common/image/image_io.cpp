@@ -52,6 +52,15 @@ void writePng(const std::string& path, int w, int h, int channels, const std::ve
   });
 }
 
+void writePng16(const std::string& path, int w, int h, int channels, const std::vector<std::uint16_t>& pixels,
+                const Metadata& meta) {
+  atomicWrite(path, [&](const std::string& tmp) {
+    ImageSpec spec(w, h, channels, TypeDesc::UINT16);
+    for (const auto& [k, v] : meta) spec.attribute(k, v);
+    writeWith(tmp, spec, pixels.data());
+  });
+}
+
 void writeExr(const std::string& path, int w, int h, const std::vector<float>& rgba) {
   atomicWrite(path, [&](const std::string& tmp) {
     ImageSpec spec(w, h, 4, TypeDesc::FLOAT);
@@ -67,6 +76,7 @@ Image readImage(const std::string& path) {
   const ImageSpec& spec = in->spec();
   Image img;
   img.width = spec.width, img.height = spec.height, img.channels = spec.nchannels;
+  img.bits = int(spec.format.basesize()) * 8;
   img.pixels.resize(size_t(img.width) * img.height * img.channels);
   if (!in->read_image(0, 0, 0, img.channels, TypeDesc::FLOAT, img.pixels.data()))
     throw InputError("image '" + path + "' is corrupt (" + in->geterror() + "); re-create or replace it");

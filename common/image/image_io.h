@@ -2,6 +2,7 @@
 // folder, renamed over the target, so no half-written file is ever left behind.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -12,10 +13,14 @@ using Metadata = std::map<std::string, std::string>;  // PNG text chunks
 
 void writePng(const std::string& path, int w, int h, int channels, const std::vector<unsigned char>& pixels,
               const Metadata& meta = {});
+// The same at 16 bits a channel (values 0..65535), e.g. RGB16 normal maps and 16-bit height maps.
+void writePng16(const std::string& path, int w, int h, int channels, const std::vector<std::uint16_t>& pixels,
+                const Metadata& meta = {});
 void writeExr(const std::string& path, int w, int h, const std::vector<float>& rgba);  // float32 RGBA
 
 struct Image {
   int width = 0, height = 0, channels = 0;
+  int bits = 8;               // bits per channel in the file (8, 16, 32 for float)
   std::vector<float> pixels;  // top row first, values as stored (8-bit scaled to [0,1])
   Metadata meta;
 };

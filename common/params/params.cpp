@@ -60,6 +60,13 @@ ParamDecl ParamDecl::vec3(std::string name, std::array<double, 3> def, double mi
   return d;
 }
 
+ParamDecl ParamDecl::file(std::string name, ParamType type, std::string defaultAsset, std::string doc) {
+  ParamDecl d;
+  d.name = std::move(name), d.type = type, d.defText = std::move(defaultAsset), d.doc = std::move(doc);
+  d.uniform = false;  // a texture or mesh is bound by the step, not uploaded as a value
+  return d;
+}
+
 std::string ParamDecl::typeName() const {
   switch (type) {
     case ParamType::Float: return "float";
@@ -67,6 +74,8 @@ std::string ParamDecl::typeName() const {
     case ParamType::Bool: return "bool";
     case ParamType::Enum: return "enum";
     case ParamType::Vec3: return "vec3";
+    case ParamType::Image: return "image";
+    case ParamType::Mesh: return "mesh";
   }
   return "?";
 }
@@ -78,6 +87,7 @@ std::string ParamDecl::rangeText() const {
     return s;
   }
   if (type == ParamType::Bool) return "true|false";
+  if (isText()) return std::string("an asset name or a file path") + (type == ParamType::Mesh ? " (.obj)" : "");
   std::string r = "[" + shortest(min) + ", " + shortest(max) + "]";
   return type == ParamType::Vec3 ? "x,y,z each in " + r : r;
 }
@@ -88,7 +98,7 @@ std::string ParamDecl::format(const std::array<double, 3>& v) const {
     case ParamType::Enum: return choices.at(size_t(v[0]));
     case ParamType::Int: return std::to_string(long(v[0]));
     case ParamType::Vec3: return shortest(v[0]) + "," + shortest(v[1]) + "," + shortest(v[2]);
-    case ParamType::Float: break;
+    case ParamType::Float: case ParamType::Image: case ParamType::Mesh: break;
   }
   return shortest(v[0]);
 }
@@ -141,6 +151,7 @@ nlohmann::json ParamDecl::json() const {
     case ParamType::Vec3: j["default"] = def; break;
     case ParamType::Int: j["default"] = long(def[0]); break;
     case ParamType::Float: j["default"] = def[0]; break;
+    case ParamType::Image: case ParamType::Mesh: j["default"] = defText; break;
   }
   j["min"] = min;
   j["max"] = max;
@@ -154,6 +165,7 @@ ParamSet::ParamSet(std::vector<ParamDecl> decls) : decls_(std::move(decls)) {
     if (!index_.emplace(decls_[k].name, k).second)
       throw std::logic_error("parameter '" + decls_[k].name + "' declared twice");
     values_.push_back(decls_[k].def);
+    strings_.push_back(decls_[k].defText);
   }
 }
 
@@ -185,7 +197,21 @@ void ParamSet::setValue(const std::string& name, const std::array<double, 3>& v)
   edit(name) = d.parse(d.format(v));
 }
 
-void ParamSet::set(const std::string& name, const std::string& text) { edit(name) = decl(name).parse(text); }
+const std::string& ParamSet::str(const std::string& name) const {
+  return strings_[index_.find(decl(name).name)->second];
+}
+
+void ParamSet::set(const std::string& name, const std::string& raw) {
+  const ParamDecl& d = decl(name);
+  if (!d.isText()) {
+    edit(name) = d.parse(raw);
+    return;
+  }
+  const std::string text = trim(raw);
+  if (text.empty()) throw InputError("parameter '" + name + "': empty; give " + d.rangeText());
+  ++revision_;
+  strings_[index_.find(name)->second] = text;
+}
 
 void ParamSet::set(const std::string& assignment) {
   size_t eq = assignment.find('=');
@@ -197,11 +223,14 @@ void ParamSet::set(const std::string& assignment) {
 }
 
 void ParamSet::reset() {
-  for (size_t k = 0; k < decls_.size(); ++k) values_[k] = decls_[k].def;
+  for (size_t k = 0; k < decls_.size(); ++k) values_[k] = decls_[k].def, strings_[k] = decls_[k].defText;
   ++revision_;
 }
 
-std::string ParamSet::text(const std::string& name) const { return decl(name).format(value(name)); }
+std::string ParamSet::text(const std::string& name) const {
+  const ParamDecl& d = decl(name);
+  return d.isText() ? str(name) : d.format(value(name));
+}
 
 std::map<std::string, std::string> ParamSet::texts() const {
   std::map<std::string, std::string> m;

@@ -18,7 +18,8 @@ struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-enum class ParamType { Float, Int, Bool, Enum, Vec3 };
+// Image and Mesh parameters hold text: an asset name from assets/manifest or a file path.
+enum class ParamType { Float, Int, Bool, Enum, Vec3, Image, Mesh };
 
 struct ParamDecl {
   std::string name;
@@ -28,6 +29,7 @@ struct ParamDecl {
   std::string unit;
   std::string doc;
   std::vector<std::string> choices;  // Enum only
+  std::string defText;               // Image, Mesh: the default asset
   bool logarithmic = false;          // slider spacing (UI only)
   bool uniform = true;               // uploaded as a GLSL uniform of the same name
 
@@ -38,11 +40,15 @@ struct ParamDecl {
   static ParamDecl choice(std::string name, std::string def, std::vector<std::string> choices, std::string doc);
   static ParamDecl vec3(std::string name, std::array<double, 3> def, double min, double max, std::string unit,
                         std::string doc);
+  // An image or mesh input: an asset name or a file path (checked to exist when set; read when used).
+  static ParamDecl file(std::string name, ParamType type, std::string defaultAsset, std::string doc);
   ParamDecl& log() { logarithmic = true; return *this; }
   ParamDecl& cpuOnly() { uniform = false; return *this; }
 
   std::string typeName() const;
+  bool isText() const { return type == ParamType::Image || type == ParamType::Mesh; }
   std::string rangeText() const;               // "[-2, 2]" or "one of torus|sphere"
+  std::string defaultText() const { return isText() ? defText : format(def); }
   std::string format(const std::array<double, 3>& v) const;  // canonical text, parses back exactly
   // Parses and validates text for this parameter; throws InputError naming parameter, range and value.
   std::array<double, 3> parse(const std::string& text) const;
@@ -64,6 +70,7 @@ class ParamSet {
   bool b(const std::string& name) const { return value(name)[0] != 0; }
   const std::string& choice(const std::string& name) const;
   std::array<double, 3> v3(const std::string& name) const { return value(name); }
+  const std::string& str(const std::string& name) const;  // Image and Mesh parameters
 
   const std::array<double, 3>& value(const std::string& name) const;
   void setValue(const std::string& name, const std::array<double, 3>& v);  // validates range
@@ -85,6 +92,7 @@ class ParamSet {
  private:
   std::vector<ParamDecl> decls_;
   std::vector<std::array<double, 3>> values_;
+  std::vector<std::string> strings_;  // the text of Image and Mesh parameters
   std::map<std::string, size_t> index_;
   unsigned long revision_ = 0;
 };

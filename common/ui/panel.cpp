@@ -1,6 +1,7 @@
 #include "common/ui/panel.h"
 
 #include <cmath>
+#include <cstdio>
 
 namespace cglab {
 
@@ -13,8 +14,17 @@ void section(const char* label) {  // ImGui 1.86 has no SeparatorText
 }  // namespace
 
 bool Panel::widget(const ParamDecl& d, ParamSet& p) {
-  std::array<double, 3> v = p.value(d.name);
   const char* name = d.name.c_str();
+  if (d.isText()) {  // an asset name or a file path, taken when Enter is pressed
+    char buf[1024];
+    std::snprintf(buf, sizeof buf, "%s", p.str(d.name).c_str());
+    const bool changed = ImGui::InputText(name, buf, sizeof buf, ImGuiInputTextFlags_EnterReturnsTrue);
+    rects_[d.name] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\n%s", d.doc.c_str(), d.rangeText().c_str());
+    if (changed && buf[0]) p.set(d.name, buf);
+    return changed;
+  }
+  std::array<double, 3> v = p.value(d.name);
   const ImGuiSliderFlags flags = ImGuiSliderFlags_AlwaysClamp | (d.logarithmic ? ImGuiSliderFlags_Logarithmic : 0);
   bool changed = false;
   switch (d.type) {
@@ -48,6 +58,7 @@ bool Panel::widget(const ParamDecl& d, ParamSet& p) {
     case ParamType::Vec3:
       changed = ImGui::SliderScalarN(name, ImGuiDataType_Double, v.data(), 3, &d.min, &d.max, "%.3g", flags);
       break;
+    case ParamType::Image: case ParamType::Mesh: break;  // handled above
   }
   rects_[d.name] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
   if (ImGui::IsItemHovered())

@@ -1,0 +1,25 @@
+// The real assets of assets/manifest (fetched at set-up by assets/fetch into the cache, never committed)
+// and the resolution of image / mesh parameters: an asset name or a file path.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace cglab {
+
+struct Asset {
+  std::string name, source, inside, sha256, licence, kind, convention;  // the manifest's columns
+  std::string file() const;  // its path in the cache
+};
+
+const std::vector<Asset>& assetManifest();   // parsed once from assets/manifest
+const Asset* findAsset(const std::string& name);
+std::string assetCache();  // $CGLAB_ASSETS, else ${XDG_CACHE_HOME:-$HOME/.cache}/cglab
+
+// An input file for parameter `param`: an asset name gives its cache file, checked against its SHA-256;
+// anything else must be an existing file. Throws InputError naming the asset or file and the fix.
+std::string resolveInput(const std::string& param, const std::string& nameOrPath);
+
+std::string sha256File(const std::string& path);  // hex digest (sha256sum), "" if unreadable
+
+}  // namespace cglab

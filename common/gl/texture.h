@@ -1,0 +1,36 @@
+// 2D textures from images. Image row 0 is the top of the picture, v = 1: the loader flips rows so that
+// texture coordinates follow the lecture's convention (v up), once, here.
+#pragma once
+
+#include "common/gl/gl.h"
+#include "common/image/image_io.h"
+
+namespace cglab::gl {
+
+// How a texture is minified; `Linear` allocates no mip chain at all.
+enum class MinFilter { Linear, NearestMip, Trilinear };
+
+struct TextureOptions {
+  MinFilter min = MinFilter::Trilinear;
+  float anisotropy = 1;     // > 1: anisotropic filtering of that degree (needs a mip chain)
+  bool flipGreen = false;   // a DirectX-convention normal map, turned to OpenGL's green = +V on load
+  bool repeatU = true;      // wrap in u (equirectangular maps, tiling textures); else clamp
+  bool repeatV = true;      // wrap in v (tiling textures); an equirectangular map clamps at the poles
+};
+
+class Texture {
+ public:
+  Texture(const Image& img, const TextureOptions& opt);
+  ~Texture();
+  Texture(const Texture&) = delete;
+  Texture& operator=(const Texture&) = delete;
+  void bind(GLuint unit) const { glBindTextureUnit(unit, id_); }
+  GLuint id() const { return id_; }
+  size_t bytes = 0;   // GPU bytes, the mip chain included
+  int width = 0, height = 0, levels = 1;
+
+ private:
+  GLuint id_ = 0;
+};
+
+}  // namespace cglab::gl
