@@ -13,6 +13,7 @@ pkg_check_modules(DEPS REQUIRED IMPORTED_TARGET glfw3 egl OpenImageIO imgui)
 find_package(glm REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(GTest REQUIRED)
+find_package(tinyobjloader REQUIRED)
 find_program(GLAD glad REQUIRED)
 
 # glad 2 loaders, generated into the build tree from Debian's python3-glad (never committed).
@@ -34,7 +35,8 @@ file(GLOB_RECURSE COMMON_SOURCES CONFIGURE_DEPENDS common/*.cpp)
 list(FILTER COMMON_SOURCES EXCLUDE REGEX "common/app/main\\.cpp$")
 add_library(cglab_common STATIC ${COMMON_SOURCES})
 target_include_directories(cglab_common PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(cglab_common PUBLIC glad PkgConfig::DEPS glm::glm nlohmann_json::nlohmann_json)
+target_link_libraries(cglab_common PUBLIC glad PkgConfig::DEPS glm::glm nlohmann_json::nlohmann_json
+                      tinyobjloader::tinyobjloader)
 target_compile_definitions(cglab_common PUBLIC
   CGLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   CGLAB_VERSION="${PROJECT_VERSION}"

@@ -9,6 +9,8 @@
 #include <unistd.h>
 
 #include "common/app/headless.h"
+#include "common/app/normalmap_cmd.h"
+#include "common/app/tangents_cmd.h"
 
 namespace cglab {
 
@@ -24,6 +26,9 @@ const char* kUsage =
     "  render --from FIG.png -o PATH   re-render a figure from its metadata\n"
     "  export MANIFEST [-o DIR]        every figure the manifest names (default DIR: figures)\n"
     "  bench [STEP...]                 speed / accuracy tables\n"
+    "  normalmap --from-height H.png -o N.png [--scale S] [--method central|sobel|forward] [--bits 8|16]\n"
+    "            [--convention gl|dx] [--wrap]   height map to tangent-space normal map\n"
+    "  tangents FILE.obj [--json]      generated tangents of every face corner\n"
     "  test                            the whole test suite\n";
 
 // The arguments after the subcommand: options with values, and positionals.
@@ -162,6 +167,8 @@ int runCli(const std::vector<std::string>& argv) {
     }
     const std::string& cmd = argv[0];
     if (cmd == "-h" || cmd == "--help" || cmd == "help") return std::printf("%s", kUsage), 0;
+    if (cmd == "normalmap") return runNormalmapCmd({argv.begin() + 1, argv.end()});  // has its own options
+    if (cmd == "tangents") return runTangentsCmd({argv.begin() + 1, argv.end()});
     const Args a = parseArgs(argv, 1);
     if (cmd == "list") return list();
     if (cmd == "params") return params(a);
@@ -177,7 +184,7 @@ int runCli(const std::vector<std::string>& argv) {
       return runExport(a.positional[0], a.out.empty() ? "figures" : a.out);
     }
     if (cmd == "test") return testCmd();
-    throw InputError("unknown command '" + cmd + "'; commands: list, params, run, render, export, bench, test");
+    throw InputError("unknown command '" + cmd + "'; commands: list, params, run, render, export, bench, normalmap, tangents, test");
   } catch (const InputError& e) {
     std::fprintf(stderr, "cglab: %s\n", e.what());
     return 2;

@@ -34,6 +34,7 @@ class Program {
   void use() const { glUseProgram(id_); }
   void set(const std::string& name, float v) { glProgramUniform1f(id_, location(name), v); }
   void set(const std::string& name, int v) { glProgramUniform1i(id_, location(name), v); }
+  void set(const std::string& name, const glm::vec2& v) { glProgramUniform2fv(id_, location(name), 1, &v[0]); }
   void set(const std::string& name, const glm::vec3& v) { glProgramUniform3fv(id_, location(name), 1, &v[0]); }
   void set(const std::string& name, const glm::vec4& v) { glProgramUniform4fv(id_, location(name), 1, &v[0]); }
   void set(const std::string& name, const glm::mat4& m) {

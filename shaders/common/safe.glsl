@@ -11,3 +11,9 @@ vec3 safeNormalize(vec3 v, vec3 fallback)
 {
     return normalizable(v) ? normalize(v) : fallback;
 }
+
+// A unit vector perpendicular to the unit vector n (a tangent where no tangent is defined).
+vec3 anyPerpendicular(vec3 n)
+{
+    return normalize(abs(n.x) < 0.9 ? cross(n, vec3(1.0, 0.0, 0.0)) : cross(n, vec3(0.0, 1.0, 0.0)));
+}

@@ -1,0 +1,118 @@
+// Step 10.2: tangent-space normal mapping (法线贴图, 切线空间).
+// The normal comes from a map (RGB = (N+1)/2) whose x and y tilt away from "straight up" in the surface's
+// own frame: tangent T, bitangent B, normal N, assembled per fragment into the TBN matrix.
+// Tweak: `tangents` (the lecture's pole value, the exact linear one, per-vertex normalized, generated for
+// any mesh, or none at all from screen derivatives), `space=world` (why tangent space: try wall vs floor),
+// `view` (the map, T, B, N, the tangent error against the sphere's exact frame), `normal_map`, `mesh`.
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "common/app/step.h"
+#include "common/assets/assets.h"
+#include "common/scene/lighting.h"
+#include "common/scene/obj.h"
+#include "common/scene/tangents.h"
+
+namespace cglab {
+
+class NormalMapping : public Step {
+ public:
+  StepInfo info() const override { return {"10.2", "normal_mapping", "Normal mapping in tangent space (法线贴图)"}; }
+
+  std::vector<ParamDecl> params() const override {
+    std::vector<ParamDecl> p = {
+        ParamDecl::file("normal_map", ParamType::Image, "stone_normal", "tangent-space normal map, RGB = (N+1)/2"),
+        ParamDecl::choice("tangents", "linear", {"lecture", "linear", "vertex_normalized", "generated", "derivative"},
+                          "sphere tangents: lecture (pole = (0,0,-1)), linear (cross(Y,P), exact), per-vertex "
+                          "normalized, generated (MikkTSpace), derivative (no attribute)"),
+        ParamDecl::choice("handedness", "w", {"w", "lecture"},
+                          "w: B = w·cross(T,N), green = +V; lecture: B = cross(T,N), the relief lit upside down"),
+        ParamDecl::choice("space", "tangent", {"tangent", "world"}, "the map's normals taken in tangent or world space"),
+        ParamDecl::choice("view", "shaded", {"shaded", "normal_map", "tangent", "bitangent", "normal", "tangent_error"},
+                          "shaded, the map, T, B, N as colours, or the tangent's error against the exact frame"),
+        ParamDecl::choice("object", "sphere", {"sphere", "torus", "floor", "wall"},
+                          "the mapped surface: the lecture's sphere, the torus, a floor facing +y, a wall facing +z")
+            .cpuOnly(),
+        ParamDecl::file("mesh", ParamType::Mesh, "", "an OBJ file to map instead of `object` (needs vt)"),
+        ParamDecl::integer("prec", 48, 3, 1024, "", "sphere and torus resolution (textbook 48)").cpuOnly(),
+        ParamDecl::real("tile_u", 4, 0.25, 64, "", "map repeats around u").cpuOnly(),
+        ParamDecl::real("tile_v", 2, 0.25, 64, "", "map repeats along v").cpuOnly(),
+    };
+    for (auto& d : adsParams()) p.push_back(d);
+    for (auto& d : cameraParams(0, 20, 2.6)) p.push_back(d);
+    return p;
+  }
+
+  std::vector<std::string> aovs() const override {
+    return {"normal", "geonormal", "tangent", "bitangent", "position", "eyepos", "uv"};
+  }
+
+  void draw(const ParamSet& p, Frame& f) override {
+    const std::string mode = p.choice("tangents"), object = p.choice("object"), obj = p.str("mesh");
+    const int prec = p.i("prec");
+    const gl::Mesh& mesh = f.gpu.mesh(obj + object + mode + std::to_string(prec), [&] { return buildMesh(p); });
+    gl::Program& prog =
+        f.gpu.program({"10_surface_detail/normal_mapping.vert", "10_surface_detail/normal_mapping.frag"}, p);
+    if (!prog.ok()) return;
+    const bool wall = obj.empty() && object == "wall";
+    f.use(prog, p, wall ? glm::rotate(glm::mat4(1), glm::radians(90.0f), glm::vec3(1, 0, 0)) : glm::mat4(1));
+    uploadAds(prog, p, f.camera.view);
+    prog.set("v_matrix", f.camera.view);
+    prog.set("tiling", glm::vec2(p.f("tile_u"), p.f("tile_v")));
+    prog.set("analyticSphere", int(obj.empty() && object == "sphere"));
+    prog.set("capY", float(std::cos(glm::pi<double>() / prec)));  // y of the first ring below a pole
+    f.gpu.texture(p, "normal_map", {}).bind(0);
+    mesh.draw();
+  }
+
+  std::vector<Note> notes(const ParamSet& p, const Counters& c) const override {
+    char all[64], cap[64], fallback[64];
+    std::snprintf(all, sizeof all, "%.3g°", asFloat(c[1]));
+    std::snprintf(cap, sizeof cap, "%.3g°", asFloat(c[2]));
+    std::snprintf(fallback, sizeof fallback, "%u of %u fragments", c[3], c[0]);
+    if (!p.str("mesh").empty() || p.choice("object") != "sphere")
+      return {{"tangent error", "exact frame known for the sphere only"}, {"zero-length tangent fallback", fallback}};
+    return {{"max tangent error", all, asFloat(c[1]) > 1},
+            {"max tangent error, polar caps", cap, asFloat(c[2]) > 1},
+            {"zero-length tangent fallback", fallback}};
+  }
+
+ private:
+  static float asFloat(unsigned bits) {
+    float x;
+    std::memcpy(&x, &bits, sizeof x);
+    return x;
+  }
+
+  // The mesh with the tangents the chosen mode stores (none for `derivative`).
+  static MeshData buildMesh(const ParamSet& p) {
+    const std::string mode = p.choice("tangents"), object = p.choice("object");
+    const unsigned all = Position | Normal | UV | Tangent;
+    if (!p.str("mesh").empty()) {
+      MeshData m = loadObj(resolveInput("mesh", p.str("mesh")), Position | Normal | UV);
+      return mode == "derivative" ? m : generateTangents(m);  // an OBJ has no analytic tangents
+    }
+    MeshData m = object == "sphere" ? sphere(p.i("prec"), all)
+                 : object == "torus" ? torus(0.5f, 0.2f, p.i("prec"), all)
+                                     : planeGrid(2.0f, 2, all);
+    if (mode == "generated") return generateTangents(m);
+    if (mode == "derivative") m.tangents.assign(m.positions.size(), glm::vec4(0, 0, 0, -1));
+    if (object != "sphere") return m;
+    for (size_t k = 0; k < m.positions.size(); ++k) {
+      const glm::vec3 exact = glm::cross(glm::vec3(0, 1, 0), m.positions[k]);  // zero at the poles
+      const bool pole = glm::length(exact) < 1e-6f;
+      if (mode == "linear") m.tangents[k] = glm::vec4(exact, -1);
+      // the naive fix normalizes per vertex: NaN at the poles, guarded with the lecture's (0,0,-1)
+      if (mode == "vertex_normalized")
+        m.tangents[k] = glm::vec4(pole ? glm::vec3(0, 0, -1) : glm::normalize(exact), -1);
+    }
+    return m;
+  }
+};
+
+CGLAB_STEP(NormalMapping);
+
+}  // namespace cglab

@@ -1,0 +1,98 @@
+#include "common/app/tangents_cmd.h"
+
+#include <charconv>
+#include <cstdio>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "common/params/params.h"
+#include "common/scene/obj.h"
+
+namespace cglab {
+
+namespace {
+
+const char* kUsage = "usage: cglab tangents FILE.obj [--json]";
+
+struct TangentsArgs {
+  std::string file;
+  bool json = false;
+};
+
+TangentsArgs parseTangentsArgs(const std::vector<std::string>& args) {
+  TangentsArgs r;
+  for (const std::string& a : args) {
+    if (a == "--json") r.json = true;
+    else if (a.size() > 1 && a[0] == '-') throw InputError("tangents: unknown option '" + a + "'; " + kUsage);
+    else if (r.file.empty()) r.file = a;
+    else throw InputError("tangents takes one mesh file, got '" + r.file + "' and '" + a + "'; " + kUsage);
+  }
+  if (r.file.empty()) throw InputError(std::string("tangents needs a mesh file; ") + kUsage);
+  return r;
+}
+
+// The shortest decimal that reads back as the float, so the JSON shows 0.1 rather than 0.10000000149011612.
+double shortest(float x) {
+  char text[32];
+  const char* end = std::to_chars(text, text + sizeof text, x).ptr;
+  double d = 0;
+  std::from_chars(text, end, d);
+  return d;
+}
+
+template <int N>
+nlohmann::ordered_json numbers(const glm::vec<N, float>& v) {
+  nlohmann::ordered_json a = nlohmann::ordered_json::array();
+  for (int k = 0; k < N; ++k) a.push_back(shortest(v[k]));
+  return a;
+}
+
+// Calls row(face, corner, vertex) for every file corner, in file order.
+template <class Row>
+void forEachCorner(const ObjMesh& obj, Row row) {
+  size_t corner = 0;
+  for (size_t face = 0; face < obj.faceSizes.size(); ++face)
+    for (unsigned k = 0; k < obj.faceSizes[face]; ++k) row(face, k, obj.cornerVertex[corner++]);
+}
+
+// One corner an output line, so the array reads (and greps) like the table.
+void printJson(const ObjMesh& obj) {
+  const MeshData& m = obj.mesh;
+  const char* separator = "[\n";
+  forEachCorner(obj, [&](size_t face, unsigned corner, uint32_t v) {
+    const nlohmann::ordered_json row = {{"face", face},
+                                        {"corner", corner},
+                                        {"position", numbers(m.positions[v])},
+                                        {"normal", numbers(m.normals[v])},
+                                        {"uv", numbers(m.uvs[v])},
+                                        {"tangent", numbers(m.tangents[v])}};
+    std::cout << separator << "  " << row.dump();
+    separator = ",\n";
+  });
+  std::cout << "\n]\n";
+}
+
+void printTable(const ObjMesh& obj) {
+  const MeshData& m = obj.mesh;
+  std::printf("%4s %6s  %-29s  %-29s  %-19s  %s\n", "face", "corner", "position", "normal", "uv", "tangent (xyz, w)");
+  forEachCorner(obj, [&](size_t face, unsigned corner, uint32_t v) {
+    const glm::vec3 p = m.positions[v], n = m.normals[v];
+    const glm::vec2 uv = m.uvs[v];
+    const glm::vec4 t = m.tangents[v];
+    std::printf("%4zu %6u  %9.5f %9.5f %9.5f  %9.5f %9.5f %9.5f  %9.5f %9.5f  %9.5f %9.5f %9.5f %+3.0f\n", face, corner,
+                p.x, p.y, p.z, n.x, n.y, n.z, uv.x, uv.y, t.x, t.y, t.z, t.w);
+  });
+}
+
+}  // namespace
+
+int runTangentsCmd(const std::vector<std::string>& args) {
+  const TangentsArgs a = parseTangentsArgs(args);
+  const ObjMesh obj = loadObjMesh(a.file, Position | Normal | UV | Tangent);
+  if (a.json) printJson(obj);
+  else printTable(obj);
+  return 0;
+}
+
+}  // namespace cglab

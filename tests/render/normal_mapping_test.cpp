@@ -1,0 +1,169 @@
+// Step 10.2 against references computed on the CPU: the sphere's exact tangent frame, and the TBN
+// product of the lecture's calcNewNormal evaluated from the AOVs and the map itself.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "common/gl/context.h"
+#include "common/image/normalmap.h"
+#include "tests/support.h"
+
+using namespace cglab;
+using namespace cglab::test;
+
+namespace {
+
+// A smooth generated normal map (the heights of sin·sin bumps), written once per test process.
+const std::string& smoothMap() {
+  static const std::string path = [] {
+    const int n = 64;
+    Image h;
+    h.width = h.height = n, h.channels = 1, h.bits = 16;
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x)
+        h.pixels.push_back(float(0.5 + 0.5 * std::sin(2 * M_PI * x / n) * std::sin(2 * M_PI * y / n)));
+    const auto bytes = encodeNormalMap(heightToNormals(h, 6.0, SlopeMethod::Central, true), n, n, 8,
+                                       NormalConvention::OpenGL);
+    const std::string p = std::string(CGLAB_TEST_TMP) + "/smooth_normals_" + std::to_string(getpid()) + ".png";
+    writePng(p, n, n, 3, bytes);
+    return p;
+  }();
+  return path;
+}
+
+// The exact sphere tangent cross(Y, P) in camera space, for the view the step renders with.
+glm::dvec3 exactTangent(const glm::dvec3& p, const glm::dmat3& view) {
+  return glm::normalize(view * glm::cross(glm::dvec3(0, 1, 0), p));
+}
+
+glm::dmat3 viewRotation(const std::vector<std::string>& sets, int w, int h) {
+  const PreparedStep s = prepare("10.2", sets);
+  return glm::dmat3(glm::mat3(orbitCamera(s.params, float(w) / float(h)).view));
+}
+
+struct TangentError {
+  double maxDeg = 0, maxCapDeg = 0;
+  size_t capPixels = 0;
+};
+
+// Largest angle between the tangent AOV and the exact one, overall and in the polar-cap triangles.
+TangentError tangentError(const std::vector<std::string>& sets, int w = 200, int h = 200) {
+  const Render r = renderStep("10.2", sets, w, h);
+  const glm::dmat3 view = viewRotation(sets, w, h);
+  const double capY = std::cos(M_PI / 48);
+  TangentError e;
+  for (size_t k = 0; k < r.pixels(); ++k) {
+    if (!r.covered(k)) continue;
+    const glm::dvec3 p = r.at("position", k);
+    if (glm::length(glm::cross(glm::dvec3(0, 1, 0), p)) < 1e-6) continue;  // the pole itself has no tangent
+    const double deg = angleDeg(r.at("tangent", k), exactTangent(p, view));
+    e.maxDeg = std::max(e.maxDeg, deg);
+    if (std::abs(p.y) > capY) e.maxCapDeg = std::max(e.maxCapDeg, deg), ++e.capPixels;
+  }
+  return e;
+}
+
+const std::vector<std::string> kTopView = {"cam_pitch=75", "prec=48"};  // the north pole in sight
+
+}  // namespace
+
+// `linear` stores cross(Y, P) unnormalized; linear in P, it interpolates exactly. What bounds 0.05°: the
+// float32 interpolation and normalization, ~1e-6 rad, far below it.
+TEST(SphereTangents, LinearIsExactEverywhereIncludingThePolarCaps) {
+  std::vector<std::string> sets = kTopView;
+  sets.push_back("tangents=linear");
+  const TangentError e = tangentError(sets);
+  RecordProperty("max_deg", std::to_string(e.maxDeg));
+  std::printf("linear: max %.4f°, cap %.4f° over %zu cap pixels\n", e.maxDeg, e.maxCapDeg, e.capPixels);
+  EXPECT_LT(e.maxDeg, 0.05);
+  EXPECT_LT(e.maxCapDeg, 0.05);
+  EXPECT_GT(e.capPixels, 50u) << "the polar cap must be in view";
+}
+
+// The lecture's pole value (0,0,-1) dominates the cap triangles (design.md §5: up to 72° at 256×128);
+// assert the error so that the demonstration cannot silently vanish, and that it stays in the cap.
+TEST(SphereTangents, LecturePoleValueShowsItsError) {
+  std::vector<std::string> sets = kTopView;
+  sets.push_back("tangents=lecture");
+  const TangentError e = tangentError(sets);
+  EXPECT_GT(e.capPixels, 50u);
+  EXPECT_GT(e.maxCapDeg, 30.0);
+  EXPECT_EQ(e.maxDeg, e.maxCapDeg);  // outside the caps the lecture's tangent is the exact one
+}
+
+TEST(SphereTangents, NoModeGivesNaNAndEachKeepsItsCharacter) {
+  std::map<std::string, TangentError> err;
+  for (const char* mode : {"lecture", "linear", "vertex_normalized", "generated", "derivative"}) {
+    std::vector<std::string> sets = kTopView;
+    sets.push_back(std::string("tangents=") + mode);
+    const Render r = renderStep("10.2", sets, 96, 96);
+    EXPECT_TRUE(allFinite(r.color)) << mode;
+    for (const auto& [name, data] : r.aovs) EXPECT_TRUE(allFinite(data)) << mode << " " << name;
+    err[mode] = tangentError(sets, 96, 96);
+  }
+  // the per-vertex normalized and generated tangents are close to exact away from the poles; the frame
+  // from screen derivatives is the flat triangle's, a few degrees off a smooth sphere at prec 48
+  for (const auto& [mode, e] : err) std::printf("%-18s max %.3f°  cap %.3f°\n", mode.c_str(), e.maxDeg, e.maxCapDeg);
+  EXPECT_LT(err["generated"].maxDeg, 10.0);
+  EXPECT_GT(err["derivative"].maxDeg, err["linear"].maxDeg);
+  EXPECT_GT(err["vertex_normalized"].maxCapDeg, err["linear"].maxCapDeg);
+}
+
+// normal = normalize(TBN · (2·texel − 1)) with T, B, N the tangent, bitangent and normalized geonormal AOVs,
+// the texel sampled bilinearly from the map on the CPU at the uv AOV. What bounds 1° on 99 %: the map's
+// 8-bit quantization is shared, the GPU's trilinear filtering differs from one bilinear sample only where
+// the map is minified (near the silhouette) and the smooth map changes little over a texel.
+TEST(NormalMapping, NormalIsTheTbnTimesTheMap) {
+  const Image map = readImage(smoothMap());
+  auto texel = [&](double u, double v) {  // GL_LINEAR, GL_REPEAT; image row 0 is v = 1
+    const double x = u * map.width - 0.5, y = (1 - v) * map.height - 0.5;
+    const int x0 = int(std::floor(x)), y0 = int(std::floor(y));
+    const double fx = x - x0, fy = y - y0;
+    auto at = [&](int xi, int yi) {
+      xi = ((xi % map.width) + map.width) % map.width, yi = ((yi % map.height) + map.height) % map.height;
+      const float* p = &map.pixels[(size_t(yi) * map.width + xi) * map.channels];
+      return glm::dvec3(p[0], p[1], p[2]);
+    };
+    return glm::mix(glm::mix(at(x0, y0), at(x0 + 1, y0), fx), glm::mix(at(x0, y0 + 1), at(x0 + 1, y0 + 1), fx), fy);
+  };
+  for (const char* object : {"object=sphere", "object=torus", "object=floor"}) {
+    SCOPED_TRACE(object);
+    const Render r = renderStep("10.2", {"normal_map=" + smoothMap(), "tile_u=1", "tile_v=1", object}, 240, 180);
+    size_t covered = 0, within = 0;
+    for (size_t k = 0; k < r.pixels(); ++k) {
+      if (!r.covered(k)) continue;
+      const glm::dvec3 uv = r.at("uv", k), n = texel(uv.x, uv.y) * 2.0 - 1.0;
+      const glm::dvec3 ref = r.at("tangent", k) * n.x + r.at("bitangent", k) * n.y +
+                             glm::normalize(r.at("geonormal", k)) * n.z;
+      ++covered;
+      within += angleDeg(r.at("normal", k), ref) <= 1.0;
+    }
+    ASSERT_GT(covered, r.pixels() / 10);
+    EXPECT_GE(double(within), 0.99 * covered);
+  }
+}
+
+// Why tangent space: a map taken as world-space normals is right on a wall facing +z (its tangent frame is
+// the world's) and wrong on a floor facing +y, where tangent space stays right.
+TEST(NormalMapping, WorldSpaceMapWorksOnTheWallOnly) {
+  auto meanAngle = [](const char* object) {
+    const std::vector<std::string> base = {"normal_map=" + smoothMap(), object};
+    std::vector<std::string> world = base;
+    world.push_back("space=world");
+    const Render t = renderStep("10.2", base, 120, 90), w = renderStep("10.2", world, 120, 90);
+    double sum = 0;
+    size_t n = 0;
+    for (size_t k = 0; k < t.pixels(); ++k)
+      if (t.covered(k)) sum += angleDeg(t.at("normal", k), w.at("normal", k)), ++n;
+    return sum / double(n);
+  };
+  EXPECT_LT(meanAngle("object=wall"), 0.01);
+  EXPECT_GT(meanAngle("object=floor"), 45.0);
+}
+
+// The lecture's B = cross(T, N) is the opposite of B = w·cross(T, N) on unmirrored uvs (w = -1).
+TEST(NormalMapping, LectureHandednessFlipsTheBitangent) {
+  const Render w = renderStep("10.2", {"handedness=w"}, 80, 60), l = renderStep("10.2", {"handedness=lecture"}, 80, 60);
+  for (size_t k = 0; k < w.pixels(); ++k)
+    if (w.covered(k)) ASSERT_NEAR(glm::dot(w.at("bitangent", k), l.at("bitangent", k)), -1.0, 1e-5);
+}
