@@ -33,7 +33,8 @@ set_target_properties(glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 file(GLOB_RECURSE COMMON_SOURCES CONFIGURE_DEPENDS common/*.cpp)
 list(FILTER COMMON_SOURCES EXCLUDE REGEX "common/app/main\\.cpp$")
-add_library(cglab_common STATIC ${COMMON_SOURCES})
+# OBJECT, like the chapters: benchmarks register themselves through static objects too
+add_library(cglab_common OBJECT ${COMMON_SOURCES})
 target_include_directories(cglab_common PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(cglab_common PUBLIC glad PkgConfig::DEPS glm::glm nlohmann_json::nlohmann_json
                       tinyobjloader::tinyobjloader)

@@ -6,21 +6,22 @@
 namespace cglab {
 
 Renderer::Renderer() {
-  glCreateBuffers(1, &counterBuffer_);
-  glNamedBufferStorage(counterBuffer_, sizeof(Counters), nullptr, GL_DYNAMIC_STORAGE_BIT | GL_MAP_READ_BIT);
+  glCreateBuffers(2, counterBuffers_);
+  for (unsigned b : counterBuffers_) glNamedBufferStorage(b, sizeof(Counters), nullptr, GL_DYNAMIC_STORAGE_BIT);
 }
 
-Renderer::~Renderer() { glDeleteBuffers(1, &counterBuffer_); }
+Renderer::~Renderer() { glDeleteBuffers(2, counterBuffers_); }
 
 void Renderer::pass(Step& step, const ParamSet& p, gl::Framebuffer& fb, int aov) {
   res_.beginFrame();
-  fb.bind();
+  fb.bind(aov != 0);
   fb.clear();
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
   const Counters zero{};
-  glNamedBufferSubData(counterBuffer_, 0, sizeof zero, zero.data());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, counterBuffer_);
+  const unsigned counters = counterBuffers_[frame_ % 2];
+  glNamedBufferSubData(counters, 0, sizeof zero, zero.data());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, counters);
   Frame f{orbitCamera(p, float(fb.width()) / float(fb.height())), fb.width(), fb.height(), aov, res_};
   step.draw(p, f);
 }
@@ -33,7 +34,10 @@ FrameStats Renderer::drawFrame(Step& step, const ParamSet& p, gl::Framebuffer& f
   timer_.end();
   FrameStats s;
   glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);  // shader atomics become visible to the read-back
-  glGetNamedBufferSubData(counterBuffer_, 0, sizeof s.counters, s.counters.data());  // waits for the pass
+  if (!lateCounters_ || frame_ > 0)  // waits for the pass that wrote them: this one, or the previous one
+    glGetNamedBufferSubData(counterBuffers_[(frame_ + (lateCounters_ ? 1 : 0)) % 2], 0, sizeof s.counters,
+                            s.counters.data());
+  ++frame_;
   s.cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   s.gpuMs = timer_.lastMs();
   s.vertices = res_.vertices(), s.triangles = res_.triangles();

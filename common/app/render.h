@@ -21,8 +21,11 @@ class Renderer {
  public:
   Renderer();
   ~Renderer();
-  // The shaded colour pass into fb (attachment 0). Counters are read back after the pass.
+  // The shaded colour pass into fb (attachment 0). Counters are read back after the pass, or with
+  // setLateCounters(true) those of the previous frame, so that a loop never waits for the frame it
+  // just submitted (the window; measured +7..20 % per frame otherwise).
   FrameStats drawFrame(Step& step, const ParamSet& p, gl::Framebuffer& fb);
+  void setLateCounters(bool late) { lateCounters_ = late; }
   // One AOV pass: returns RGBA32F, top row first, A = coverage. `aov` must be one the step lists.
   std::vector<float> renderAov(Step& step, const ParamSet& p, gl::Framebuffer& fb, const std::string& aov);
   Resources& resources() { return res_; }
@@ -32,7 +35,9 @@ class Renderer {
   void pass(Step& step, const ParamSet& p, gl::Framebuffer& fb, int aov);
   Resources res_;
   gl::GpuTimer timer_;
-  unsigned counterBuffer_ = 0;
+  unsigned counterBuffers_[2] = {};  // this frame's and the previous frame's
+  unsigned long frame_ = 0;
+  bool lateCounters_ = false;
   FrameStats last_;
 };
 

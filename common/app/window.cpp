@@ -101,6 +101,7 @@ int runWindow(const std::string& stepName, const std::vector<std::string>& sets,
   ImGui_ImplOpenGL3_Init("#version 450");
   {
     Renderer renderer;
+    renderer.setLateCounters(true);  // the panel shows the previous frame's counts; the loop never waits
     Panel panel;
     int fbw = 0, fbh = 0;
     glfwGetFramebufferSize(win, &fbw, &fbh);

@@ -26,8 +26,7 @@ void Framebuffer::create() {
   glNamedFramebufferRenderbuffer(fbo_, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
   glNamedFramebufferRenderbuffer(fbo_, GL_COLOR_ATTACHMENT1, GL_RENDERBUFFER, aov_);
   glNamedFramebufferRenderbuffer(fbo_, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
-  const GLenum bufs[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-  glNamedFramebufferDrawBuffers(fbo_, 2, bufs);
+  bind(false);
   if (glCheckNamedFramebufferStatus(fbo_, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw std::runtime_error("framebuffer incomplete");
 }
@@ -45,7 +44,10 @@ void Framebuffer::resize(int width, int height) {
   create();
 }
 
-void Framebuffer::bind() const {
+void Framebuffer::bind(bool aov) const {
+  const GLenum bufs[] = {GL_COLOR_ATTACHMENT0, aov ? GLenum(GL_COLOR_ATTACHMENT1) : GLenum(GL_NONE)};
+  glNamedFramebufferDrawBuffers(fbo_, 2, bufs);
+  aovBound_ = aov;
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
   glViewport(0, 0, w_, h_);
 }
@@ -54,7 +56,7 @@ void Framebuffer::clear() const {
   const float black[] = {0, 0, 0, 1}, none[] = {0, 0, 0, 0};
   const float far = 1;
   glClearNamedFramebufferfv(fbo_, GL_COLOR, 0, black);
-  glClearNamedFramebufferfv(fbo_, GL_COLOR, 1, none);
+  if (aovBound_) glClearNamedFramebufferfv(fbo_, GL_COLOR, 1, none);
   glClearNamedFramebufferfv(fbo_, GL_DEPTH, 0, &far);
 }
 

@@ -17,8 +17,10 @@ class Framebuffer {
   Framebuffer(const Framebuffer&) = delete;
   Framebuffer& operator=(const Framebuffer&) = delete;
   void resize(int width, int height);
-  void bind() const;
-  void clear() const;  // colour black, AOV (0,0,0,0), depth 1
+  // Binds for drawing; the AOV attachment takes the shader's second output only when `aov` is set, so a
+  // shaded pass neither clears nor writes it (measured: 20-25 % of a 10.1 frame on llvmpipe).
+  void bind(bool aov = false) const;
+  void clear() const;  // colour black, depth 1, and the AOV (0,0,0,0) when bound for it
   int width() const { return w_; }
   int height() const { return h_; }
   GLuint id() const { return fbo_; }
@@ -32,6 +34,7 @@ class Framebuffer {
   void destroy();
   int w_, h_;
   GLuint fbo_ = 0, color_ = 0, aov_ = 0, depth_ = 0;
+  mutable bool aovBound_ = false;
 };
 
 // GPU time of the commands between begin() and end(), from GL_TIME_ELAPSED queries (two in flight, so

@@ -1,2 +1,113 @@
+#include "common/measure/bench.h"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <thread>
+
 #include "common/app/cli.h"
-namespace cglab { int runBench(const std::vector<std::string>&) { return 1; } }
+#include "common/app/headless.h"
+
+extern char** environ;
+
+namespace cglab {
+namespace bench {
+
+double quantile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  const double x = q * double(v.size() - 1);
+  const size_t i = size_t(x);
+  return i + 1 < v.size() ? v[i] + (x - double(i)) * (v[i + 1] - v[i]) : v[i];
+}
+
+
+void timeFinished(int frames, Timing& t, const std::function<void()>& submit, const std::function<double()>& gpuMs) {
+  for (int k = -kWarmup; k < frames; ++k) {
+    const auto t0 = Clock::now();
+    submit();
+    glFinish();
+    const double wall = msSince(t0);
+    if (k >= 0) t.wallMs.push_back(wall), t.gpuMs.push_back(gpuMs());
+  }
+}
+void timePipelined(int frames, Timing& t, const std::function<void()>& submit) {
+  const auto t0 = Clock::now();
+  for (int k = 0; k < frames; ++k) submit();
+  glFinish();
+  t.pipelinedMs.push_back(msSince(t0) / frames);
+}
+
+double timeFreshRender(const std::string& step, bool shaderCache) {
+  const std::string out = (std::filesystem::temp_directory_path() / ("cglab-bench-" + std::to_string(getpid()))).string();
+  const std::string size = std::to_string(kWidth) + "x" + std::to_string(kHeight);
+  std::vector<std::string> args = {"cglab", "render", step, "--size", size, "-o", out}, env;
+  for (char** e = environ; *e; ++e) env.emplace_back(*e);
+  if (!shaderCache) env.emplace_back("MESA_SHADER_CACHE_DISABLE=true");
+  auto pointers = [](std::vector<std::string>& v) {
+    std::vector<char*> p;
+    for (auto& s : v) p.push_back(s.data());
+    p.push_back(nullptr);
+    return p;
+  };
+  auto argv = pointers(args), envp = pointers(env);
+  posix_spawn_file_actions_t quiet;  // the child's "wrote ..." line would break the table
+  posix_spawn_file_actions_init(&quiet);
+  posix_spawn_file_actions_addopen(&quiet, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  const auto t0 = Clock::now();
+  pid_t pid = 0;
+  int status = -1;
+  if (posix_spawn(&pid, CGLAB_BUILD_DIR "/cglab", &quiet, nullptr, argv.data(), envp.data()) == 0) waitpid(pid, &status, 0);
+  const double ms = msSince(t0);
+  posix_spawn_file_actions_destroy(&quiet);
+  std::filesystem::remove(out + ".png");
+  if (status != 0) throw std::runtime_error("bench: the child `cglab render " + step + "` failed");
+  return ms;
+}
+
+std::map<std::string, std::function<void(double)>>& registry() {
+  static std::map<std::string, std::function<void(double)>> r;
+  return r;
+}
+
+bool registerBench(const std::string& name, std::function<void(double)> fn) {
+  registry()[name] = std::move(fn);
+  return true;
+}
+
+}  // namespace bench
+
+using namespace bench;
+
+int runBench(const std::vector<std::string>& names) {
+  std::vector<std::string> ids;  // every name is checked before any GL work
+  if (names.empty())
+    for (const auto& [id, fn] : registry()) ids.push_back(id);
+  for (const auto& name : names) {
+    const std::string id = registry().count(name) ? name : makeStep(name)->info().id;  // InputError if unknown
+    if (!registry().count(id)) {
+      std::string known;
+      for (const auto& [k, fn] : registry()) known += (known.empty() ? "" : ", ") + k;
+      throw InputError("bench: " + id + " has no benchmark; benchmarks: " + known);
+    }
+    ids.push_back(id);
+  }
+  const bool firstGlUse = !GLAD_GL_VERSION_4_5;  // glad loads GL with the process's first context
+  const auto t0 = Clock::now();
+  Headless::get();
+  const double contextMs = firstGlUse ? msSince(t0) : -1;
+  std::printf("GL renderer: %s\n", gl::rendererString().c_str());
+  double load = 0;  // other processes on these cores inflate every time below
+  if (getloadavg(&load, 1) == 1)
+    std::printf("CPU load: %.2f (1-minute average) on %u cores\n", load, std::thread::hardware_concurrency());
+  for (const auto& id : ids) registry().at(id)(id == ids.front() ? contextMs : -1);
+  return 0;
+}
+
+}  // namespace cglab

@@ -165,5 +165,7 @@ TEST(NormalMapping, WorldSpaceMapWorksOnTheWallOnly) {
 TEST(NormalMapping, LectureHandednessFlipsTheBitangent) {
   const Render w = renderStep("10.2", {"handedness=w"}, 80, 60), l = renderStep("10.2", {"handedness=lecture"}, 80, 60);
   for (size_t k = 0; k < w.pixels(); ++k)
-    if (w.covered(k)) ASSERT_NEAR(glm::dot(w.at("bitangent", k), l.at("bitangent", k)), -1.0, 1e-5);
+    if (w.covered(k)) {
+      ASSERT_NEAR(glm::dot(w.at("bitangent", k), l.at("bitangent", k)), -1.0, 1e-5);
+    }
 }

@@ -58,7 +58,9 @@ TEST_P(LectureFormula, NormalMatchesTheAnalyticBump) {
   EXPECT_GE(double(ag.within), 0.99 * ag.covered) << "max " << ag.maxDeg << "°";
   // normal is unit length as the contract says
   for (size_t k = 0; k < r.pixels(); ++k)
-    if (r.covered(k)) ASSERT_NEAR(glm::length(r.at("normal", k)), 1.0, 1e-5);
+    if (r.covered(k)) {
+      ASSERT_NEAR(glm::length(r.at("normal", k)), 1.0, 1e-5);
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Objects, LectureFormula, ::testing::Values("torus", "sphere"));
@@ -136,6 +138,8 @@ TEST_F(BumpTest, ExtremesOfEveryRangeStayFinite) {
     EXPECT_TRUE(allFinite(r.color));
     for (const auto& [name, data] : r.aovs) EXPECT_TRUE(allFinite(data)) << name;
     for (size_t k = 0; k < r.pixels(); ++k)
-      if (r.covered(k)) ASSERT_NEAR(glm::length(r.at("normal", k)), 1.0, 1e-4);
+      if (r.covered(k)) {
+      ASSERT_NEAR(glm::length(r.at("normal", k)), 1.0, 1e-4);
+    }
   }
 }

@@ -1,0 +1,47 @@
+// The benchmark harness of `cglab bench` (design.md §3): timing helpers and the registry of benchmarks.
+// A benchmark prints tables, headless, in the process's EGL context; it is not a test. Wall time is taken
+// with std::chrono around submit + glFinish; tables give medians (and 90th percentiles) over many frames.
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace cglab::bench {
+
+using Clock = std::chrono::steady_clock;
+inline double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+constexpr int kWidth = 1280, kHeight = 720;  // the issues' frame size for ms per frame
+constexpr int kWarmup = 3;                   // at least 2, the lag of the Renderer's GPU timer
+
+// The q-quantile, interpolated between the two nearest samples.
+double quantile(std::vector<double> v, double q);
+
+struct Timing {
+  std::vector<double> wallMs, gpuMs, pipelinedMs;
+  double wall(double q = 0.5) const { return quantile(wallMs, q); }
+  double gpu(double q = 0.5) const { return quantile(gpuMs, q); }
+  double pipelined() const { return quantile(pipelinedMs, 0.5); }
+};
+
+// Two ways to time `frames` frames, after a warm-up:
+// - finished: each frame is submit() + glFinish, timed alone; gpuMs() gives its GPU time after the finish;
+// - pipelined: submit() back to back, one glFinish at the end, ms per frame: the throughput of a loop that
+//   never waits, as a window's swap loop does. Anything that waits for a frame inside submit() shows here.
+void timeFinished(int frames, Timing& t, const std::function<void()>& submit, const std::function<double()>& gpuMs);
+void timePipelined(int frames, Timing& t, const std::function<void()>& submit);
+
+// Wall time of a fresh `cglab render STEP --size WxH` from spawn to exit (the cglab binary of this build).
+double timeFreshRender(const std::string& step, bool shaderCache);
+
+// Registers the benchmark `name` (a step id such as "10.1", or a name such as "export"). `fn` receives the
+// milliseconds the process's GL context took to create when it is the first benchmark run, else -1.
+bool registerBench(const std::string& name, std::function<void(double contextMs)> fn);
+
+}  // namespace cglab::bench
+
+#define CGLAB_BENCH(name, fn) static const bool cglab_bench_registered_##fn = ::cglab::bench::registerBench(name, fn)
