@@ -14,7 +14,7 @@
 #include "common/assets/assets.h"
 #include "common/scene/lighting.h"
 #include "common/scene/obj.h"
-#include "common/scene/tangents.h"
+#include "tangent_frames.h"
 
 namespace cglab {
 
@@ -25,11 +25,6 @@ class NormalMapping : public Step {
   std::vector<ParamDecl> params() const override {
     std::vector<ParamDecl> p = {
         ParamDecl::file("normal_map", ParamType::Image, "stone_normal", "tangent-space normal map, RGB = (N+1)/2"),
-        ParamDecl::choice("tangents", "linear", {"lecture", "linear", "vertex_normalized", "generated", "derivative"},
-                          "sphere tangents: lecture (pole = (0,0,-1)), linear (cross(Y,P), exact), per-vertex "
-                          "normalized, generated (MikkTSpace), derivative (no attribute)"),
-        ParamDecl::choice("handedness", "w", {"w", "lecture"},
-                          "w: B = w·cross(T,N), green = +V; lecture: B = cross(T,N), the relief lit upside down"),
         ParamDecl::choice("space", "tangent", {"tangent", "world"}, "the map's normals taken in tangent or world space"),
         ParamDecl::choice("view", "shaded", {"shaded", "normal_map", "tangent", "bitangent", "normal", "tangent_error"},
                           "shaded, the map, T, B, N as colours, or the tangent's error against the exact frame"),
@@ -41,6 +36,7 @@ class NormalMapping : public Step {
         ParamDecl::real("tile_u", 4, 0.25, 64, "", "map repeats around u").cpuOnly(),
         ParamDecl::real("tile_v", 2, 0.25, 64, "", "map repeats along v").cpuOnly(),
     };
+    for (auto& d : tangentFrameParams()) p.push_back(d);
     for (auto& d : adsParams()) p.push_back(d);
     for (auto& d : cameraParams(0, 20, 2.6)) p.push_back(d);
     return p;
@@ -90,26 +86,13 @@ class NormalMapping : public Step {
   // The mesh with the tangents the chosen mode stores (none for `derivative`).
   static MeshData buildMesh(const ParamSet& p) {
     const std::string mode = p.choice("tangents"), object = p.choice("object");
-    const unsigned all = Position | Normal | UV | Tangent;
-    if (!p.str("mesh").empty()) {
+    if (!p.str("mesh").empty()) {  // an OBJ has no analytic tangents: generated unless derivative
       MeshData m = loadObj(resolveInput("mesh", p.str("mesh")), Position | Normal | UV);
-      return mode == "derivative" ? m : generateTangents(m);  // an OBJ has no analytic tangents
+      return withTangents(m, mode == "derivative" ? mode : "generated");
     }
-    MeshData m = object == "sphere" ? sphere(p.i("prec"), all)
-                 : object == "torus" ? torus(0.5f, 0.2f, p.i("prec"), all)
-                                     : planeGrid(2.0f, 2, all);
-    if (mode == "generated") return generateTangents(m);
-    if (mode == "derivative") m.tangents.assign(m.positions.size(), glm::vec4(0, 0, 0, -1));
-    if (object != "sphere") return m;
-    for (size_t k = 0; k < m.positions.size(); ++k) {
-      const glm::vec3 exact = glm::cross(glm::vec3(0, 1, 0), m.positions[k]);  // zero at the poles
-      const bool pole = glm::length(exact) < 1e-6f;
-      if (mode == "linear") m.tangents[k] = glm::vec4(exact, -1);
-      // the naive fix normalizes per vertex: NaN at the poles, guarded with the lecture's (0,0,-1)
-      if (mode == "vertex_normalized")
-        m.tangents[k] = glm::vec4(pole ? glm::vec3(0, 0, -1) : glm::normalize(exact), -1);
-    }
-    return m;
+    const unsigned all = Position | Normal | UV | Tangent;
+    if (object == "sphere") return sphereWithTangents(p.i("prec"), mode);
+    return withTangents(object == "torus" ? torus(0.5f, 0.2f, p.i("prec"), all) : planeGrid(2.0f, 2, all), mode);
   }
 };
 
