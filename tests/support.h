@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <glm/glm.hpp>
+#include <gtest/gtest.h>
 
 #include "common/app/headless.h"
 
@@ -47,6 +48,36 @@ inline bool allFinite(const std::vector<float>& v) {
   for (float x : v)
     if (!std::isfinite(x)) return false;
   return true;
+}
+
+// One --set list per parameter end and per enum choice of `step` (image and mesh inputs keep their default).
+inline std::vector<std::vector<std::string>> rangeEnds(const std::string& step) {
+  std::vector<std::vector<std::string>> cases;
+  const ParamSet params(makeStep(step)->params());
+  for (const auto& d : params.decls()) {
+    if (d.type == ParamType::Enum)
+      for (const auto& c : d.choices) cases.push_back({d.name + "=" + c});
+    else if (!d.isText())
+      for (double v : {d.min, d.max}) cases.push_back({d.name + "=" + d.format({v, v, v})});
+  }
+  return cases;
+}
+
+// Renders every case small and asserts no NaN or inf in the colour or any AOV, and a unit `normal`.
+inline void expectFiniteEverywhere(const std::string& step, const std::vector<std::vector<std::string>>& cases) {
+  for (const auto& c : cases) {
+    std::string label;
+    for (const auto& s : c) label += s + " ";
+    SCOPED_TRACE(label);
+    const Render r = renderStep(step, c, 64, 48);
+    EXPECT_TRUE(allFinite(r.color));
+    for (const auto& [name, data] : r.aovs) EXPECT_TRUE(allFinite(data)) << name;
+    for (size_t k = 0; k < r.pixels(); ++k) {
+      if (r.covered(k) && r.aovs.count("normal")) {
+        ASSERT_NEAR(glm::length(r.at("normal", k)), 1.0, 1e-4);
+      }
+    }
+  }
 }
 
 }  // namespace cglab::test

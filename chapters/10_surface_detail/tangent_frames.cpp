@@ -16,7 +16,7 @@ std::vector<ParamDecl> tangentFrameParams() {
 
 MeshData withTangents(MeshData m, const std::string& mode) {
   if (mode == "generated" || (m.tangents.empty() && mode != "derivative")) return generateTangents(m);
-  if (mode == "derivative") m.tangents.assign(m.positions.size(), glm::vec4(0, 0, 0, -1));
+  if (mode == "derivative") m.tangents.clear(), m.attrs &= ~unsigned(Tangent);  // built per fragment instead
   return m;
 }
 

@@ -14,10 +14,10 @@ std::vector<ParamDecl> tangentFrameParams();
 
 // The lecture's sphere with the tangents `mode` stores: lecture (pole (0,0,-1)), linear (cross(Y,P), zero at
 // the poles), vertex_normalized (normalized per vertex, the poles guarded), generated (MikkTSpace-style),
-// derivative (none: a zero attribute, the shader builds T from screen derivatives).
+// derivative (no tangent attribute: the shader builds T from screen derivatives).
 MeshData sphereWithTangents(int prec, const std::string& mode);
 // Any mesh with positions, normals and uvs: its own analytic tangents unless generated is asked for (or it
-// has none); derivative zeroes them.
+// has none); derivative drops them.
 MeshData withTangents(MeshData m, const std::string& mode);
 
 }  // namespace cglab

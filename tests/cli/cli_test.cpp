@@ -176,3 +176,30 @@ TEST(Cli, MetadataRoundTripIsBitExact) {
   EXPECT_EQ(a.pixels, c.pixels);
   EXPECT_EQ(c.meta.at("cglab.param.variant"), "surface_gradient");
 }
+
+TEST(Cli, NormalmapAndTangentsToolsWorkAndRefuseBadInput) {
+  const std::string dir = testDir().string();
+  const Result bad = runCglab("normalmap --from-height " + dir + "/none.png -o " + dir + "/n.png");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_EQ(lines(bad.err), 1u) << bad.err;
+  EXPECT_FALSE(fs::exists(dir + "/n.png"));
+  // a 16-bit ramp in, a normal map out, its metadata naming the method
+  Image ramp;
+  std::vector<std::uint16_t> px;
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 16; ++x) px.push_back(std::uint16_t(x * 65535 / 15));
+  writePng16(dir + "/ramp.png", 16, 8, 1, px);
+  const Result ok = runCglab("normalmap --from-height " + dir + "/ramp.png --method sobel -o " + dir + "/n.png");
+  ASSERT_EQ(ok.status, 0) << ok.err;
+  EXPECT_EQ(readMetadata(dir + "/n.png").at("cglab.normalmap.method"), "sobel");
+
+  std::ofstream(dir + "/tri.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nf 1/1 2/2 3/3\n";
+  const Result t = runCglab("tangents " + dir + "/tri.obj --json");
+  ASSERT_EQ(t.status, 0) << t.err;
+  const auto j = nlohmann::json::parse(t.out);
+  ASSERT_EQ(j.size(), 3u);
+  EXPECT_EQ(j[0]["tangent"], (nlohmann::json{1.0, 0.0, 0.0, -1.0}));
+  const Result missing = runCglab("tangents " + dir + "/none.obj");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_EQ(lines(missing.err), 1u) << missing.err;
+}

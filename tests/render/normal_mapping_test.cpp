@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "common/gl/context.h"
 #include "common/image/normalmap.h"
@@ -168,4 +169,37 @@ TEST(NormalMapping, LectureHandednessFlipsTheBitangent) {
     if (w.covered(k)) {
       ASSERT_NEAR(glm::dot(w.at("bitangent", k), l.at("bitangent", k)), -1.0, 1e-5);
     }
+}
+
+TEST(NormalMapping, ExtremesOfEveryRangeStayFinite) {
+  std::vector<std::vector<std::string>> cases = rangeEnds("10.2");
+  for (const char* mode : {"tangents=lecture", "tangents=linear", "tangents=vertex_normalized", "tangents=generated",
+                           "tangents=derivative"}) {
+    cases.push_back({mode, "cam_pitch=89", "prec=3"});     // the pole head-on on the coarsest sphere
+    cases.push_back({mode, "cam_pitch=-89"});               // the south pole
+    cases.push_back({mode, "light_pos=0,1,0"});             // the light on the north pole
+    cases.push_back({mode, "object=torus", "tile_u=64", "tile_v=64"});
+  }
+  expectFiniteEverywhere("10.2", cases);
+}
+
+// Any OBJ mesh with uvs: its tangents are generated, and the TBN frame stays orthonormal and finite.
+TEST(NormalMapping, AnObjMeshIsMappedWithGeneratedTangents) {
+  const std::string obj = std::string(CGLAB_TEST_TMP) + "/quad_" + std::to_string(getpid()) + ".obj";
+  std::ofstream(obj) << "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\n"
+                        "f 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\n";
+  for (const char* mode : {"tangents=generated", "tangents=derivative", "tangents=lecture"}) {
+    const Render r = renderStep("10.2", {"mesh=" + obj, "cam_pitch=0", mode}, 96, 72);
+    size_t covered = 0;
+    for (size_t k = 0; k < r.pixels(); ++k) {
+      if (!r.covered(k)) continue;
+      ++covered;
+      const glm::dvec3 t = r.at("tangent", k), b = r.at("bitangent", k), n = glm::normalize(r.at("geonormal", k));
+      ASSERT_NEAR(glm::dot(t, n), 0.0, 1e-4) << mode;
+      ASSERT_NEAR(glm::dot(b, n), 0.0, 1e-4) << mode;
+      ASSERT_NEAR(glm::dot(t, glm::dvec3(1, 0, 0)), 1.0, 1e-3) << mode;  // the quad's u runs along +x
+      ASSERT_NEAR(glm::dot(b, glm::dvec3(0, 1, 0)), 1.0, 1e-3) << mode;  // and v along +y (green = +V)
+    }
+    EXPECT_GT(covered, r.pixels() / 10) << mode;
+  }
 }

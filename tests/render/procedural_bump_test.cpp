@@ -111,17 +111,7 @@ TEST_F(BumpTest, TheDebugViewsShowTheNormals) {
 // No NaN or inf in any pixel or AOV at either end of every parameter's range, every enum choice, and the
 // degenerate set-ups: the light on the surface, the camera inside the object, b·P beyond float32 phase.
 TEST_F(BumpTest, ExtremesOfEveryRangeStayFinite) {
-  std::vector<std::vector<std::string>> cases;
-  const ParamSet defaults(makeStep("10.1")->params());
-  for (const auto& d : defaults.decls()) {
-    if (d.type == ParamType::Enum) {
-      for (const auto& c : d.choices) cases.push_back({d.name + "=" + c});
-    } else if (d.type == ParamType::Vec3) {
-      for (double v : {d.min, d.max}) cases.push_back({d.name + "=" + d.format({v, v, v})});
-    } else {
-      for (double v : {d.min, d.max}) cases.push_back({d.name + "=" + d.format({v, 0, 0})});
-    }
-  }
+  std::vector<std::vector<std::string>> cases = rangeEnds("10.1");
   for (const char* variant : {"variant=lecture", "variant=surface_gradient"}) {
     cases.push_back({variant, "a=2", "b=1000000", "prec=1024"});
     cases.push_back({variant, "a=-2", "b=0"});
@@ -130,16 +120,5 @@ TEST_F(BumpTest, ExtremesOfEveryRangeStayFinite) {
     cases.push_back({variant, "cam_distance=0.2", "object=sphere"});  // inside the sphere
     cases.push_back({variant, "a=1", "b=1.5707963267948966", "object=sphere"});  // N + a·sin can cancel n
   }
-  for (const auto& c : cases) {
-    std::string label;
-    for (const auto& s : c) label += s + " ";
-    SCOPED_TRACE(label);
-    const Render r = renderStep("10.1", c, 64, 48);
-    EXPECT_TRUE(allFinite(r.color));
-    for (const auto& [name, data] : r.aovs) EXPECT_TRUE(allFinite(data)) << name;
-    for (size_t k = 0; k < r.pixels(); ++k)
-      if (r.covered(k)) {
-      ASSERT_NEAR(glm::length(r.at("normal", k)), 1.0, 1e-4);
-    }
-  }
+  expectFiniteEverywhere("10.1", cases);
 }
