@@ -8,8 +8,10 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include "common/app/figure.h"
 #include "common/app/headless.h"
 #include "common/app/normalmap_cmd.h"
+#include "common/app/slides.h"
 #include "common/app/tangents_cmd.h"
 
 namespace cglab {
@@ -25,6 +27,7 @@ const char* kUsage =
     "  render STEP [--set k=v]... [--size WxH] [--aov LIST] [--frames N [--dt S]] -o PATH\n"
     "  render --from FIG.png -o PATH   re-render a figure from its metadata\n"
     "  export MANIFEST [-o DIR]        every figure the manifest names (default DIR: figures)\n"
+    "  slides [-o DIR]                 figures + the HTML deck (and PDF with Chromium) into DIR (slides-out)\n"
     "  bench [STEP...]                 speed / accuracy tables\n"
     "  normalmap --from-height H.png -o N.png [--scale S] [--method central|sobel|forward] [--bits 8|16]\n"
     "            [--convention gl|dx] [--wrap]   height map to tangent-space normal map\n"
@@ -114,7 +117,13 @@ int renderCmd(const Args& a) {
   RenderJob job;
   if (!a.from.empty()) {
     if (!a.positional.empty()) throw InputError("render --from takes no step: the figure's metadata names it");
-    job = jobFromMetadata(readMetadata(a.from));
+    if (a.out.empty()) throw InputError("render: no output given; add -o PATH (writes PATH.png)");
+    const Metadata m = readMetadata(a.from);
+    if (m.count("cglab.figure") && a.sets.empty() && a.size.empty()) {  // an exported figure, as it was made
+      renderFigure(FigureSpec::fromJson(nlohmann::json::parse(m.at("cglab.figure"))), a.out);
+      return std::printf("wrote %s.png\n", a.out.c_str()), 0;
+    }
+    job = jobFromMetadata(m);
     job.sets.insert(job.sets.end(), a.sets.begin(), a.sets.end());  // explicit --set wins
   } else {
     job.step = oneStep(a, "render");
@@ -179,12 +188,13 @@ int runCli(const std::vector<std::string>& argv) {
       return runWindow(oneStep(a, "run"), a.sets, a.frames, a.screenshot);
     }
     if (cmd == "bench") return runBench(a.positional);
+    if (cmd == "slides") return runSlides(a.out.empty() ? "slides-out" : a.out);
     if (cmd == "export") {
       if (a.positional.size() != 1) throw InputError("export takes one manifest, e.g. cglab export slides/figures.toml -o figures");
       return runExport(a.positional[0], a.out.empty() ? "figures" : a.out);
     }
     if (cmd == "test") return testCmd();
-    throw InputError("unknown command '" + cmd + "'; commands: list, params, run, render, export, bench, normalmap, tangents, test");
+    throw InputError("unknown command '" + cmd + "'; commands: list, params, run, render, export, slides, bench, normalmap, tangents, test");
   } catch (const InputError& e) {
     std::fprintf(stderr, "cglab: %s\n", e.what());
     return 2;

@@ -55,7 +55,7 @@ FrameStats Headless::draw(Step& step, const ParamSet& p, gl::Framebuffer& fb) {
   return s;
 }
 
-void render(const RenderJob& job) {
+void render(const RenderJob& job, const Metadata& extra) {
   // everything that can be wrong with the input is checked before anything is drawn or written
   PreparedStep s = prepare(job.step, job.sets);
   checkAovs(*s.step, job.aovs);
@@ -85,7 +85,9 @@ void render(const RenderJob& job) {
     std::vector<std::pair<std::string, std::vector<float>>> aovs;
     for (const auto& a : job.aovs) aovs.emplace_back(a, h.renderer().renderAov(*s.step, s.params, fb, a));
     for (const auto& [name, data] : aovs) writeExr(out + "." + name + ".exr", job.width, job.height, data);
-    writePng(out + ".png", job.width, job.height, 3, rgb, renderMetadata(*s.step, s.params, job.width, job.height));
+    Metadata meta = renderMetadata(*s.step, s.params, job.width, job.height);
+    meta.insert(extra.begin(), extra.end());
+    writePng(out + ".png", job.width, job.height, 3, rgb, meta);
   }
 }
 

@@ -48,6 +48,7 @@ class Headless {
 };
 
 // Validates everything, renders, then writes OUT.png and one OUT.<aov>.exr per AOV (per frame with --frames).
-void render(const RenderJob& job);
+// `extra` is added to each PNG's metadata.
+void render(const RenderJob& job, const Metadata& extra = {});
 
 }  // namespace cglab

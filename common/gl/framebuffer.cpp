@@ -79,10 +79,11 @@ std::vector<float> Framebuffer::readColorFloat() const {
   return readFlipped<float>(fbo_, GL_COLOR_ATTACHMENT0, w_, h_, 4, GL_RGBA, GL_FLOAT);
 }
 
-std::vector<unsigned char> Framebuffer::readColor() const {
-  const std::vector<float> f = readColorFloat();
-  std::vector<unsigned char> rgb(size_t(w_) * h_ * 3);
-  for (size_t i = 0, n = size_t(w_) * h_; i < n; ++i)
+std::vector<unsigned char> Framebuffer::readColor() const { return quantizeRgb8(readColorFloat()); }
+
+std::vector<unsigned char> quantizeRgb8(const std::vector<float>& f) {
+  std::vector<unsigned char> rgb(f.size() / 4 * 3);
+  for (size_t i = 0, n = f.size() / 4; i < n; ++i)
     for (size_t c = 0; c < 3; ++c) {
       const float v = f[4 * i + c];
       rgb[3 * i + c] = v > 0 ? (unsigned char)(std::lround(std::min(v, 1.0f) * 255.0f)) : 0;  // NaN fails v > 0

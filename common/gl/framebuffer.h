@@ -37,6 +37,9 @@ class Framebuffer {
   mutable bool aovBound_ = false;
 };
 
+// RGBA floats to RGB8 as the PNGs hold them: round(clamp(c, 0, 1) · 255), NaN as 0.
+std::vector<unsigned char> quantizeRgb8(const std::vector<float>& rgba);
+
 // GPU time of the commands between begin() and end(), from GL_TIME_ELAPSED queries (two in flight, so
 // reading the previous frame's result never stalls the pipeline).
 class GpuTimer {

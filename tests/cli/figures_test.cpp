@@ -1,0 +1,152 @@
+// The figure manifest and the deck: every entry exports, re-renders bit for bit from its own metadata,
+// bad entries name their line, and the deck finds every figure and shader file it references.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "common/app/figure.h"
+#include "common/app/slides.h"
+#include "common/image/image_io.h"
+#include "common/params/params.h"
+
+using namespace cglab;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path testDir() {
+  const fs::path d = fs::path(CGLAB_TEST_TMP) / "figures" / ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  fs::create_directories(d);
+  return d;
+}
+
+int run(const std::string& args, const fs::path& log) {
+  const int rc = std::system((CGLAB_BINARY " " + args + " > " + log.string() + " 2>&1").c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+std::string errorOf(const std::string& manifestText, const fs::path& dir) {
+  std::ofstream(dir / "m.toml") << manifestText;
+  try {
+    readManifest((dir / "m.toml").string());
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const std::string kManifest = CGLAB_SOURCE_DIR "/slides/figures.toml";
+
+}  // namespace
+
+TEST(Figures, EveryEntryOfTheManifestIsExported) {
+  const fs::path dir = testDir();
+  ASSERT_EQ(run("export " + kManifest + " -o " + dir.string(), dir / "log"), 0) << slurp(dir / "log");
+  for (const auto& f : readManifest(kManifest)) {
+    const std::string png = (dir / f.id).string() + (f.frames > 0 ? ".0000.png" : ".png");
+    EXPECT_TRUE(fs::exists(png)) << png;
+    for (const auto& aov : f.aovs) EXPECT_TRUE(fs::exists((dir / f.id).string() + "." + aov + ".exr"));
+  }
+  EXPECT_NE(slurp(dir / "log").find("figures written to"), std::string::npos);
+}
+
+// A single supersampled render and a composite with captions, each re-rendered from its own PNG.
+TEST(Figures, ReRenderingFromMetadataIsBitExact) {
+  const fs::path dir = testDir();
+  std::ofstream(dir / "m.toml") << R"(
+[[figure]]
+id = "single"
+step = "10.1"
+size = "96x72"
+supersample = 2
+set = { a = 0.4, object = "sphere" }
+
+[[figure]]
+id = "panels"
+step = "10.2"
+size = "64x64"
+[[figure.panel]]
+caption = "T"
+set = { view = "tangent" }
+[[figure.panel]]
+caption = "N"
+set = { view = "normal" }
+
+[[figure]]
+id = "split"
+step = "10.1"
+size = "80x60"
+layout = "split"
+[[figure.panel]]
+set = { variant = "lecture", a = 1.0 }
+[[figure.panel]]
+set = { variant = "surface_gradient", a = 1.0 }
+)";
+  ASSERT_EQ(run("export " + (dir / "m.toml").string() + " -o " + dir.string(), dir / "log"), 0) << slurp(dir / "log");
+  for (const char* id : {"single", "panels", "split"}) {
+    const std::string first = (dir / id).string() + ".png", again = (dir / id).string() + ".again";
+    ASSERT_EQ(run("render --from " + first + " -o " + again, dir / "log2"), 0) << slurp(dir / "log2");
+    const Image a = readImage(first), b = readImage(again + ".png");
+    EXPECT_EQ(a.width, b.width) << id;
+    EXPECT_EQ(a.pixels, b.pixels) << id;
+  }
+  EXPECT_EQ(readImage((dir / "panels.png").string()).width, 128);
+}
+
+TEST(Figures, ManifestErrorsNameTheLine) {
+  const fs::path dir = testDir();
+  const std::string m = (dir / "m.toml").string();
+  EXPECT_NE(errorOf("[[figure]]\nid = \"x\"\nstep = \"10.9\"\n", dir).find(m + ":3: unknown step '10.9'"), std::string::npos);
+  EXPECT_NE(errorOf("[[figure]]\nid = \"x\"\nstep = \"10.1\"\n[figure.set]\na = 0.1\nheight = 2\n", dir)
+                .find(m + ":6: unknown parameter 'height'"), std::string::npos);
+  EXPECT_NE(errorOf("[[figure]]\nid = \"x\"\nstep = \"10.1\"\nset = { a = 7 }\n", dir).find(m + ":4: parameter 'a': out of range"),
+            std::string::npos);
+  EXPECT_NE(errorOf("[[figure]]\nid = \"x\"\nstep = \"10.1\"\nsize = \"0x5\"\n", dir).find(m + ":4: --size '0x5'"),
+            std::string::npos);
+  EXPECT_NE(errorOf("[[figure]]\nstep = \"10.1\"\n", dir).find(m + ":1: figure has no id"), std::string::npos);
+  EXPECT_NE(errorOf("[[figure]\n", dir).find(m + ":1:"), std::string::npos);
+  EXPECT_NE(errorOf("[[figure]]\nid = \"x\"\nstep = \"10.1\"\n[[figure.panel]]\ncaption = \"法线\"\n", dir).find("non-ASCII"),
+            std::string::npos);
+}
+
+TEST(Figures, AFailingFigureDoesNotStopTheOthers) {
+  const fs::path dir = testDir();
+  std::ofstream(dir / "m.toml") << "[[figure]]\nid = \"bad\"\nstep = \"10.1\"\nset = { a = 9 }\n"
+                                   "[[figure]]\nid = \"good\"\nstep = \"10.1\"\nsize = \"32x24\"\n";
+  EXPECT_EQ(run("export " + (dir / "m.toml").string() + " -o " + dir.string(), dir / "log"), 2);
+  EXPECT_TRUE(fs::exists(dir / "good.png"));
+  EXPECT_FALSE(fs::exists(dir / "bad.png"));
+  EXPECT_NE(slurp(dir / "log").find("1 of 2 figures written"), std::string::npos) << slurp(dir / "log");
+}
+
+// The real deck: every `figure:` id is in the manifest, every code include names an existing file whose
+// anchors are found. And a broken reference names the deck's line.
+TEST(Deck, FindsEveryFigureAndShaderItReferences) {
+  std::vector<std::string> ids;
+  for (const auto& f : readManifest(kManifest)) ids.push_back(f.id);
+  const std::string deck = resolveDeck(CGLAB_SOURCE_DIR "/slides/chapter10.md", "unused", ids, false);
+  EXPECT_EQ(deck.find("figure:"), std::string::npos);
+  EXPECT_EQ(deck.find("<!-- code:"), std::string::npos);
+  EXPECT_NE(deck.find("N.x = varyingNormal.x + a*sin(b*x);"), std::string::npos);  // the lecture's line, included
+
+  const fs::path dir = testDir();
+  auto errorFor = [&](const std::string& text) {
+    std::ofstream(dir / "d.md") << text;
+    try {
+      resolveDeck((dir / "d.md").string(), dir.string(), ids, false);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(errorFor("x\n![a](figure:nope)\n").find("d.md:2: figure 'nope' is not in slides/figures.toml"), std::string::npos);
+  EXPECT_NE(errorFor("<!-- code: shaders/none.frag -->\n").find("d.md:1: code file shaders/none.frag does not exist"),
+            std::string::npos);
+  EXPECT_NE(errorFor("<!-- code: shaders/common/ads.glsl \"no such\" \"line\" -->\n").find("fix the anchors"), std::string::npos);
+}
