@@ -28,7 +28,7 @@ const char* kUsage =
     "  render --from FIG.png -o PATH   re-render a figure from its metadata\n"
     "  export MANIFEST [-o DIR]        every figure the manifest names (default DIR: figures)\n"
     "  slides [-o DIR]                 figures + the HTML deck (and PDF with Chromium) into DIR (slides-out)\n"
-    "  bench [STEP...]                 speed / accuracy tables\n"
+    "  bench [STEP...] [--json FILE]   speed / accuracy tables; the measured series as JSON for the plots\n"
     "  normalmap --from-height H.png -o N.png [--scale S] [--method central|sobel|forward] [--bits 8|16]\n"
     "            [--convention gl|dx] [--wrap]   height map to tangent-space normal map\n"
     "  tangents FILE.obj [--json]      generated tangents of every face corner\n"
@@ -37,11 +37,13 @@ const char* kUsage =
 // The arguments after the subcommand: options with values, and positionals.
 struct Args {
   std::vector<std::string> positional, sets, aovs;
-  std::string out, size, screenshot, from;
+  std::string out, size, screenshot, from, jsonFile;
   int frames = 0;
   double dt = 1.0 / 30;
   bool json = false;
 };
+
+const std::string& argvCmd(const std::vector<std::string>& a) { return a.front(); }
 
 std::string need(const std::vector<std::string>& a, size_t& i) {
   if (i + 1 >= a.size()) throw InputError(a[i] + " needs a value; see cglab --help");
@@ -57,6 +59,7 @@ Args parseArgs(const std::vector<std::string>& a, size_t start) {
     else if (o == "--size") r.size = need(a, i);
     else if (o == "--screenshot") r.screenshot = need(a, i);
     else if (o == "--from") r.from = need(a, i);
+    else if (o == "--json" && argvCmd(a) == "bench") r.jsonFile = need(a, i);
     else if (o == "--json") r.json = true;
     else if (o == "--dt") {
       const std::string v = need(a, i);
@@ -187,7 +190,7 @@ int runCli(const std::vector<std::string>& argv) {
         throw InputError("--screenshot '" + a.screenshot + "': give a file name ending in .png");
       return runWindow(oneStep(a, "run"), a.sets, a.frames, a.screenshot);
     }
-    if (cmd == "bench") return runBench(a.positional);
+    if (cmd == "bench") return runBench(a.positional, a.jsonFile);
     if (cmd == "slides") return runSlides(a.out.empty() ? "slides-out" : a.out);
     if (cmd == "export") {
       if (a.positional.size() != 1) throw InputError("export takes one manifest, e.g. cglab export slides/figures.toml -o figures");

@@ -11,7 +11,7 @@ int runCli(const std::vector<std::string>& args);
 // Subcommands implemented elsewhere in common/.
 int runWindow(const std::string& step, const std::vector<std::string>& sets, int frames,
               const std::string& screenshot);  // app/window.cpp; step "" = the launcher
-int runBench(const std::vector<std::string>& steps);  // measure/bench.cpp
+int runBench(const std::vector<std::string>& steps, const std::string& jsonPath = "");  // measure/bench.cpp
 int runExport(const std::string& manifest, const std::string& dir);  // app/export.cpp
 
 // Parses "WxH"; throws InputError naming the option.

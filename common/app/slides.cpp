@@ -8,6 +8,7 @@
 
 #include "common/app/cli.h"
 #include "common/app/figure.h"
+#include "common/measure/bench.h"
 #include "common/params/params.h"
 
 namespace cglab {
@@ -62,10 +63,11 @@ std::string codeBlock(const fs::path& file, const std::string& first, const std:
 
 }  // namespace
 
-std::string resolveDeck(const std::string& deckPath, const std::string& figureDir,
+std::string resolveDeck(const std::string& deckPath, const std::string& figureDir, const std::string& plotDir,
                         const std::vector<std::string>& figureIds, bool inlineFigures) {
   static const std::regex code(R"re(^<!--\s*code:\s*(\S+)(?:\s+"([^"]*)"\s+"([^"]*)")?\s*-->\s*$)re");
-  static const std::regex figure(R"(!\[([^\]]*)\]\(figure:([^)\s]+)\))");
+  static const std::regex figure(R"(!\[([^\]]*)\]\((figure|plot):([^)\s]+)\))");
+  const std::string plotScript = readText(CGLAB_SOURCE_DIR "/slides/plots.py");
   if (!fs::exists(deckPath)) throw InputError("deck '" + deckPath + "' does not exist");
   std::istringstream in(readText(deckPath));
   std::string line, out;
@@ -82,12 +84,15 @@ std::string resolveDeck(const std::string& deckPath, const std::string& figureDi
     std::string resolved;
     auto begin = line.cbegin();
     for (std::sregex_iterator it(line.begin(), line.end(), figure), end; it != end; ++it) {
-      const std::string id = (*it)[2];
-      if (std::find(figureIds.begin(), figureIds.end(), id) == figureIds.end())
+      const bool isPlot = (*it)[2] == "plot";
+      const std::string id = (*it)[3];
+      if (!isPlot && std::find(figureIds.begin(), figureIds.end(), id) == figureIds.end())
         throw InputError(at + ": figure '" + id + "' is not in slides/figures.toml; add it there or fix the id");
-      const fs::path png = fs::path(figureDir) / (id + ".png");
+      if (isPlot && plotScript.find("\"" + id + "\"") == std::string::npos)
+        throw InputError(at + ": plot '" + id + "' is not one slides/plots.py draws; add it to PLOTS or fix the key");
+      const fs::path png = fs::path(isPlot ? plotDir : figureDir) / (id + ".png");
       if (inlineFigures && !fs::exists(png))
-        throw InputError(at + ": figure '" + id + "' was not exported to " + figureDir + "; run cglab export first");
+        throw InputError(at + ": " + (isPlot ? "plot '" : "figure '") + id + "' was not made in " + png.parent_path().string());
       const std::string src = inlineFigures ? "data:image/png;base64," + base64(readText(png)) : png.string();
       resolved += std::string(begin, (*it)[0].first) + "![" + (*it)[1].str() + "](" + src + ")";
       begin = (*it)[0].second;
@@ -101,15 +106,23 @@ int runSlides(const std::string& outDir) {
   const std::string manifest = CGLAB_SOURCE_DIR "/slides/figures.toml", deck = CGLAB_SOURCE_DIR "/slides/chapter10.md";
   std::vector<std::string> ids;
   for (const auto& f : readManifest(manifest)) ids.push_back(f.id);
-  resolveDeck(deck, outDir + "/figures", ids, false);  // a bad reference fails before anything is rendered
-  if (runExport(manifest, outDir + "/figures") != 0) return 2;
+  const std::string figures = outDir + "/figures", plots = outDir + "/plots", json = outDir + "/bench.json";
+  resolveDeck(deck, figures, plots, ids, false);  // a bad reference fails before anything is rendered
+  if (runExport(manifest, figures) != 0) return 2;
+  // the measured figures: the benchmarks' series, drawn by Debian's matplotlib
+  std::vector<std::string> measured;
+  for (const char* b : {"10.1", "10.2", "10.4"})  // the benchmarks that record the plotted series
+    if (bench::hasBench(b)) measured.push_back(b);
+  if (runBench(measured, json) != 0) return 1;
+  if (std::system(("/usr/bin/python3 '" CGLAB_SOURCE_DIR "/slides/plots.py' '" + json + "' '" + plots + "'").c_str()) != 0)
+    throw InputError("slides/plots.py failed; it needs Debian's python3-matplotlib (apt-get install python3-matplotlib)");
   const fs::path md = fs::path(outDir) / "chapter10.md";
-  std::ofstream(md) << resolveDeck(deck, outDir + "/figures", ids, true);
+  std::ofstream(md) << resolveDeck(deck, figures, plots, ids, true);
   // Marp CLI: pinned, installed once into the build tree (npm registry), never committed
   const std::string tools = CGLAB_BUILD_DIR "/slides-tools", marp = tools + "/node_modules/.bin/marp";
   if (!fs::exists(marp) &&
       std::system(("npm install --silent --no-audit --no-fund --prefix '" + tools + "' @marp-team/marp-cli@4.5.1 >&2").c_str()) != 0)
-    throw InputError("Marp CLI could not be installed with npm (@marp-team/marp-cli@4.5.1); check npm's registry access");
+    throw InputError("Marp CLI could not be installed with npm (@marp-team/marp-cli@4.5.1); install npm (apt-get install npm) and check access to its registry");
   const std::string html = (fs::path(outDir) / "chapter10.html").string();
   if (std::system(("'" + marp + "' --html --no-stdin '" + md.string() + "' -o '" + html + ".tmp.html' >&2 && mv '" +
                    html + ".tmp.html' '" + html + "'").c_str()) != 0)

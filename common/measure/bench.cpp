@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <thread>
 
@@ -76,6 +77,15 @@ std::map<std::string, std::function<void(double)>>& registry() {
   return r;
 }
 
+nlohmann::json& records() {
+  static nlohmann::json r = nlohmann::json::object();
+  return r;
+}
+
+void record(const std::string& key, nlohmann::json value) { records()[key] = std::move(value); }
+
+bool hasBench(const std::string& name) { return registry().count(name) != 0; }
+
 bool registerBench(const std::string& name, std::function<void(double)> fn) {
   registry()[name] = std::move(fn);
   return true;
@@ -85,8 +95,11 @@ bool registerBench(const std::string& name, std::function<void(double)> fn) {
 
 using namespace bench;
 
-int runBench(const std::vector<std::string>& names) {
+int runBench(const std::vector<std::string>& names, const std::string& jsonPath) {
   std::vector<std::string> ids;  // every name is checked before any GL work
+  if (!jsonPath.empty() && std::filesystem::path(jsonPath).has_parent_path() &&
+      !std::filesystem::is_directory(std::filesystem::path(jsonPath).parent_path()))
+    throw InputError("--json " + jsonPath + ": its folder does not exist; create it");
   if (names.empty())
     for (const auto& [id, fn] : registry()) ids.push_back(id);
   for (const auto& name : names) {
@@ -106,7 +119,16 @@ int runBench(const std::vector<std::string>& names) {
   double load = 0;  // other processes on these cores inflate every time below
   if (getloadavg(&load, 1) == 1)
     std::printf("CPU load: %.2f (1-minute average) on %u cores\n", load, std::thread::hardware_concurrency());
-  for (const auto& id : ids) registry().at(id)(id == ids.front() ? contextMs : -1);
+  for (const auto& id : ids) {
+    registry().at(id)(id == ids.front() ? contextMs : -1);
+    std::fflush(stdout);
+  }
+  if (!jsonPath.empty()) {  // atomically, like every output
+    const std::string tmp = jsonPath + ".tmp" + std::to_string(getpid());
+    std::ofstream(tmp) << records().dump(1) << "\n";
+    std::filesystem::rename(tmp, jsonPath);
+    std::printf("\nwrote %s\n", jsonPath.c_str());
+  }
   return 0;
 }
 

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 namespace cglab::bench {
 
 using Clock = std::chrono::steady_clock;
@@ -41,6 +43,10 @@ double timeFreshRender(const std::string& step, bool shaderCache);
 // Registers the benchmark `name` (a step id such as "10.1", or a name such as "export"). `fn` receives the
 // milliseconds the process's GL context took to create when it is the first benchmark run, else -1.
 bool registerBench(const std::string& name, std::function<void(double contextMs)> fn);
+bool hasBench(const std::string& name);
+
+// A measured series for `cglab bench --json FILE` (the plots of slides/plots.py read it): key -> value.
+void record(const std::string& key, nlohmann::json value);
 
 }  // namespace cglab::bench
 

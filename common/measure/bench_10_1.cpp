@@ -183,8 +183,43 @@ void benchProceduralBump(double contextMs) {
   }
 }
 
+// The share of covered pixels whose perturbed normal faces away from the geometric one, against a: zero
+// below a = 1/√3 for the lecture's formula (|a·sin| ≤ a per component), and always for surface_gradient.
+void flipShareSweep() {
+  constexpr int kW = 320, kH = 240;
+  std::printf("\n== 10.1 normals facing away (share of covered pixels, %dx%d, b = 100) against a ==\n", kW, kH);
+  std::printf("%6s %16s %16s %20s\n", "a", "lecture torus", "lecture sphere", "surface_gradient");
+  nlohmann::json series = nlohmann::json::array();
+  Headless& h = Headless::get();
+  gl::Framebuffer fb(kW, kH);
+  auto share = [&](const std::vector<std::string>& sets) {
+    PreparedStep s = prepare("10.1", sets);
+    const auto n = h.renderer().renderAov(*s.step, s.params, fb, "normal");
+    const auto g = h.renderer().renderAov(*s.step, s.params, fb, "geonormal");
+    size_t covered = 0, flipped = 0;
+    for (size_t k = 0; k < size_t(kW) * kH; ++k)
+      if (n[4 * k + 3] > 0.5f)
+        ++covered, flipped += n[4 * k] * g[4 * k] + n[4 * k + 1] * g[4 * k + 1] + n[4 * k + 2] * g[4 * k + 2] < 0;
+    return double(flipped) / double(std::max<size_t>(covered, 1));
+  };
+  for (int k = 0; k <= 20; ++k) {
+    const std::string a = "a=" + std::to_string(k * 0.1);
+    const double torus = share({a, "object=torus"}), sphere = share({a, "object=sphere"});
+    const double gradient = std::max(share({a, "object=torus", "variant=surface_gradient"}),
+                                     share({a, "object=sphere", "variant=surface_gradient"}));
+    std::printf("%6.2f %15.2f%% %15.2f%% %19.2f%%\n", k * 0.1, 100 * torus, 100 * sphere, 100 * gradient);
+    series.push_back({{"a", k * 0.1}, {"lecture_torus", torus}, {"lecture_sphere", sphere}, {"surface_gradient", gradient}});
+  }
+  record("10.1_flip_share_vs_a", series);
+}
+
+void benchBumpAndFlips(double contextMs) {
+  benchProceduralBump(contextMs);
+  flipShareSweep();
+}
+
 }  // namespace
 
-CGLAB_BENCH("10.1", benchProceduralBump);
+CGLAB_BENCH("10.1", benchBumpAndFlips);
 
 }  // namespace cglab

@@ -61,6 +61,7 @@ void tangentRows() {
               "wall ms", "vtx+idx B");
   Headless& hl = Headless::get();
   gl::Framebuffer fb(kWidth, kHeight);
+  nlohmann::json series = nlohmann::json::array();
   for (const char* mode : {"lecture", "linear", "vertex_normalized", "generated", "derivative"}) {
     const ModeError e = modeError(mode, kErrorSize, kErrorSize);
     PreparedStep s = prepare("10.2", {std::string("tangents=") + mode});
@@ -69,7 +70,10 @@ void tangentRows() {
     timeFinished(kFrames, t, [&] { stats = hl.draw(*s.step, s.params, fb); }, [] { return 0.0; });
     std::printf("%-18s %10.4f %10.3f %12.3f %12.3f %10.2f %10zu\n", mode, e.mean, e.max, e.capMean, e.capMax, t.wall(),
                 stats.bufferBytes);
+    series.push_back({{"tangents", mode}, {"mean_deg", e.mean}, {"max_deg", e.max}, {"cap_mean_deg", e.capMean},
+                      {"cap_max_deg", e.capMax}, {"ms", t.wall()}});
   }
+  record("10.2_tangent_error", series);
   std::printf("cap: the triangles touching a pole (|y| > cos(π/prec)); derivative stores no tangent attribute\n");
 }
 

@@ -130,7 +130,7 @@ TEST(Figures, AFailingFigureDoesNotStopTheOthers) {
 TEST(Deck, FindsEveryFigureAndShaderItReferences) {
   std::vector<std::string> ids;
   for (const auto& f : readManifest(kManifest)) ids.push_back(f.id);
-  const std::string deck = resolveDeck(CGLAB_SOURCE_DIR "/slides/chapter10.md", "unused", ids, false);
+  const std::string deck = resolveDeck(CGLAB_SOURCE_DIR "/slides/chapter10.md", "unused", "unused", ids, false);
   EXPECT_EQ(deck.find("figure:"), std::string::npos);
   EXPECT_EQ(deck.find("<!-- code:"), std::string::npos);
   EXPECT_NE(deck.find("N.x = varyingNormal.x + a*sin(b*x);"), std::string::npos);  // the lecture's line, included
@@ -139,13 +139,15 @@ TEST(Deck, FindsEveryFigureAndShaderItReferences) {
   auto errorFor = [&](const std::string& text) {
     std::ofstream(dir / "d.md") << text;
     try {
-      resolveDeck((dir / "d.md").string(), dir.string(), ids, false);
+      resolveDeck((dir / "d.md").string(), dir.string(), dir.string(), ids, false);
     } catch (const InputError& e) {
       return std::string(e.what());
     }
     return std::string();
   };
   EXPECT_NE(errorFor("x\n![a](figure:nope)\n").find("d.md:2: figure 'nope' is not in slides/figures.toml"), std::string::npos);
+  EXPECT_NE(errorFor("![p](plot:no_such_series)\n").find("d.md:1: plot 'no_such_series' is not one slides/plots.py draws"),
+            std::string::npos);
   EXPECT_NE(errorFor("<!-- code: shaders/none.frag -->\n").find("d.md:1: code file shaders/none.frag does not exist"),
             std::string::npos);
   EXPECT_NE(errorFor("<!-- code: shaders/common/ads.glsl \"no such\" \"line\" -->\n").find("fix the anchors"), std::string::npos);
