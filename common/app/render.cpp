@@ -30,7 +30,12 @@ FrameStats Renderer::drawFrame(Step& step, const ParamSet& p, gl::Framebuffer& f
   const auto t0 = std::chrono::steady_clock::now();
   res_.reloadChanged();
   timer_.begin();
-  pass(step, p, fb, 0);
+  try {
+    pass(step, p, fb, 0);
+  } catch (...) {  // a step that throws (a broken asset, say) must not leave the timer query running
+    timer_.end();
+    throw;
+  }
   timer_.end();
   FrameStats s;
   glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);  // shader atomics become visible to the read-back

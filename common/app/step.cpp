@@ -5,7 +5,7 @@
 
 #include <glm/gtc/matrix_inverse.hpp>
 
-#include "common/assets/assets.h"
+#include "common/assets/dem.h"
 
 namespace cglab {
 
@@ -49,10 +49,11 @@ const gl::Texture& Resources::texture(const ParamSet& p, const std::string& para
   const Asset* asset = findAsset(value);
   opt.flipGreen = opt.flipGreen || (asset && asset->convention == "dx");
   const std::string key = value + "|" + std::to_string(int(opt.min)) + "|" + std::to_string(opt.anisotropy) +
-                          "|" + std::to_string(opt.flipGreen) + std::to_string(opt.repeatU) + std::to_string(opt.repeatV);
+                          "|" + std::to_string(opt.flipGreen) + std::to_string(opt.repeatU) + std::to_string(opt.repeatV) +
+                          std::to_string(opt.unitNormals);
   auto it = textures_.find(key);
   if (it == textures_.end()) {
-    const Image img = readImage(resolveInput(param, value));
+    const Image img = readImage(resolveImage(param, value));  // a DEM asset reads as its 16-bit PNG
     try {
       it = textures_.emplace(key, CachedTexture{std::make_unique<gl::Texture>(img, opt)}).first;
     } catch (const std::invalid_argument& e) {
@@ -65,7 +66,7 @@ const gl::Texture& Resources::texture(const ParamSet& p, const std::string& para
 
 size_t Resources::textureBytes() const {
   size_t n = 0;
-  for (const auto& [k, c] : textures_) n += c.texture->bytes;
+  for (const auto& [k, c] : textures_) n += c.used ? c.texture->bytes : 0;  // this frame's, not the last one's
   return n;
 }
 

@@ -42,7 +42,8 @@ class Resources {
   // A program cached by its stages; its preamble #defines NAME_CHOICE for every enum parameter.
   gl::Program& program(const std::vector<std::string>& stages, const ParamSet& params);
   // The texture of an image parameter (asset name or file), loaded once per value and options. A normal
-  // map asset the manifest declares DirectX-style is turned to OpenGL's convention here.
+  // map asset the manifest declares DirectX-style is turned to OpenGL's convention here, a DEM asset reads as
+  // its converted 16-bit height map (common/assets/dem.h).
   const gl::Texture& texture(const ParamSet& p, const std::string& param, gl::TextureOptions opt);
   void beginFrame();
   void reloadChanged();                     // hot reload of every program
@@ -61,7 +62,7 @@ class Resources {
   };
   size_t sum(size_t gl::Mesh::*field) const {
     size_t n = 0;
-    for (const auto& [k, c] : meshes_) n += (*c.mesh).*field;
+    for (const auto& [k, c] : meshes_) n += c.used ? (*c.mesh).*field : 0;  // this frame's, not the last one's
     return n;
   }
   struct CachedTexture {

@@ -125,6 +125,12 @@ int runWindow(const std::string& stepName, const std::vector<std::string>& sets,
         orbitDrag(p, x - lastX, y - lastY);
       if (!io.WantCaptureMouse && s.scroll != 0) orbitZoom(p, s.scroll);
       s.scroll = 0, lastX = x, lastY = y;
+      if (panel.playing() && p.has("time")) {  // real time, wrapped to the parameter's range
+        const ParamDecl& t = p.decl("time");
+        double& time = p.edit("time")[0];
+        time += io.DeltaTime;
+        if (time > t.max) time = t.min;
+      }
 
       FrameStats stats;
       try {

@@ -7,6 +7,7 @@
 #include <map>
 #include <sstream>
 
+#include "common/image/image_io.h"
 #include "common/params/params.h"
 
 namespace cglab {
@@ -45,6 +46,58 @@ const Asset* findAsset(const std::string& name) {
   return nullptr;
 }
 
+std::string GeneratedAsset::file() const { return assetCache() + "/" + name + extension; }
+
+namespace {
+
+std::vector<GeneratedAsset>& generatedAssets() {
+  static std::vector<GeneratedAsset> list;
+  return list;
+}
+
+bool carriesRecipe(const std::string& file, const std::map<std::string, std::string>& recipe) {
+  if (!fs::exists(file)) return false;
+  Metadata meta;
+  try {
+    meta = readMetadata(file);
+  } catch (const InputError&) {
+    return false;  // unreadable: made again
+  }
+  for (const auto& [key, value] : recipe)
+    if (auto it = meta.find(key); it == meta.end() || it->second != value) return false;
+  return true;
+}
+
+// The cache file of a generated asset, made when missing or stale; checked once per process.
+std::string generatedFile(const std::string& param, const GeneratedAsset& g) {
+  static std::map<std::string, bool> current;
+  const std::string file = g.file();
+  if (current[file]) return file;
+  if (!carriesRecipe(file, g.recipe)) {
+    try {
+      fs::create_directories(assetCache());
+      g.make(file);
+    } catch (const InputError& e) {
+      throw InputError(param + "=" + g.name + ": " + e.what());
+    }
+  }
+  current[file] = true;
+  return file;
+}
+
+}  // namespace
+
+bool registerGeneratedAsset(GeneratedAsset asset) {
+  generatedAssets().push_back(std::move(asset));
+  return true;
+}
+
+const GeneratedAsset* findGeneratedAsset(const std::string& name) {
+  for (const auto& g : generatedAssets())
+    if (g.name == name) return &g;
+  return nullptr;
+}
+
 std::string sha256File(const std::string& path) {
   const std::string cmd = "sha256sum '" + path + "' 2>/dev/null";
   FILE* p = popen(cmd.c_str(), "r");
@@ -67,9 +120,11 @@ std::string resolveInput(const std::string& param, const std::string& value) {
     verified[file] = true;
     return file;
   }
+  if (const GeneratedAsset* g = findGeneratedAsset(value)) return generatedFile(param, *g);
   if (!fs::is_regular_file(value)) {
     std::string names;
     for (const auto& a : assetManifest()) names += (names.empty() ? "" : ", ") + a.name;
+    for (const auto& g : generatedAssets()) names += ", " + g.name;
     throw InputError(param + "=" + value + ": no such file or asset; give a file path or one of: " + names);
   }
   return value;

@@ -37,4 +37,10 @@ void Mesh::draw() const {
   glDrawElements(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr);
 }
 
+void Mesh::drawPatches() const {
+  glBindVertexArray(vao_);
+  glPatchParameteri(GL_PATCH_VERTICES, 3);
+  glDrawElements(GL_PATCHES, indexCount_, GL_UNSIGNED_INT, nullptr);
+}
+
 }  // namespace cglab::gl

@@ -13,6 +13,7 @@ class Mesh {
   Mesh(const Mesh&) = delete;
   Mesh& operator=(const Mesh&) = delete;
   void draw() const;
+  void drawPatches() const;  // the same triangles as 3-vertex patches, for tessellation shaders
   size_t vertices = 0, triangles = 0, bytes = 0;  // bytes: vertex + index buffers
 
  private:

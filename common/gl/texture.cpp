@@ -6,6 +6,15 @@
 
 namespace cglab::gl {
 
+namespace {
+// The texel c = (N+1)/2 with N scaled to unit length; a zero N (c = 0.5) becomes the flat (0,0,1).
+void unitNormal(float* c) {
+  const double x = 2.0 * c[0] - 1, y = 2.0 * c[1] - 1, z = 2.0 * c[2] - 1, len = std::sqrt(x * x + y * y + z * z);
+  const double n[3] = {len > 1e-6 ? x / len : 0, len > 1e-6 ? y / len : 0, len > 1e-6 ? z / len : 1};
+  for (int k = 0; k < 3; ++k) c[k] = float(0.5 * (n[k] + 1));
+}
+}  // namespace
+
 Texture::Texture(const Image& img, const TextureOptions& opt) : width(img.width), height(img.height) {
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
@@ -22,12 +31,14 @@ Texture::Texture(const Image& img, const TextureOptions& opt) : width(img.width)
       for (size_t k = 0; k < 3; ++k) dst[k] = src[std::min(k, c >= 3 ? k : 0)];
       dst[3] = c == 4 ? src[3] : 1.0f;
       if (opt.flipGreen) dst[1] = 1.0f - dst[1];
+      if (opt.unitNormals) unitNormal(dst);
     }
   const bool mips = opt.min != MinFilter::Linear;
   levels = mips ? 1 + int(std::floor(std::log2(std::max(img.width, img.height)))) : 1;
-  // keep the file's precision: 8-bit stays 8-bit, 16-bit 16-bit, float float
-  const GLenum format = img.bits <= 8 ? GL_RGBA8 : img.bits <= 16 ? GL_RGBA16 : GL_RGBA32F;
-  const size_t texel = img.bits <= 8 ? 4 : img.bits <= 16 ? 8 : 16;
+  // keep the file's precision: 8-bit stays 8-bit, 16-bit 16-bit, float float; unit normals need 16 bits
+  const int bits = opt.unitNormals ? std::max(img.bits, 16) : img.bits;
+  const GLenum format = bits <= 8 ? GL_RGBA8 : bits <= 16 ? GL_RGBA16 : GL_RGBA32F;
+  const size_t texel = bits <= 8 ? 4 : bits <= 16 ? 8 : 16;
   glCreateTextures(GL_TEXTURE_2D, 1, &id_);
   glTextureStorage2D(id_, levels, format, img.width, img.height);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);

@@ -16,6 +16,10 @@ struct TextureOptions {
   bool flipGreen = false;   // a DirectX-convention normal map, turned to OpenGL's green = +V on load
   bool repeatU = true;      // wrap in u (equirectangular maps, tiling textures); else clamp
   bool repeatV = true;      // wrap in v (tiling textures); an equirectangular map clamps at the poles
+  // A normal map whose texels are made unit normals (2c-1 scaled to length 1) and kept at 16 bits a channel,
+  // so that the length of a mip level's average measures the spread of the normals it averages and not the
+  // file's rounding (Toksvig, step 10.4): at 8 bits a unit normal's length is off by up to 0.7 %.
+  bool unitNormals = false;
 };
 
 class Texture {

@@ -61,6 +61,10 @@ void writePng16(const std::string& path, int w, int h, int channels, const std::
   });
 }
 
+void writeAtomically(const std::string& path, const std::function<void(const std::string& tmp)>& write) {
+  atomicWrite(path, write);
+}
+
 void writeExr(const std::string& path, int w, int h, const std::vector<float>& rgba) {
   atomicWrite(path, [&](const std::string& tmp) {
     ImageSpec spec(w, h, 4, TypeDesc::FLOAT);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -17,6 +18,9 @@ void writePng(const std::string& path, int w, int h, int channels, const std::ve
 void writePng16(const std::string& path, int w, int h, int channels, const std::vector<std::uint16_t>& pixels,
                 const Metadata& meta = {});
 void writeExr(const std::string& path, int w, int h, const std::vector<float>& rgba);  // float32 RGBA
+// Any other file written atomically: `write` makes the file at the temporary path it is given (in the target's
+// folder, same extension), which is then renamed over `path`, or removed when `write` throws.
+void writeAtomically(const std::string& path, const std::function<void(const std::string& tmp)>& write);
 
 struct Image {
   int width = 0, height = 0, channels = 0;

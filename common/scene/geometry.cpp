@@ -81,18 +81,20 @@ MeshData torus(float inner, float outer, int prec, unsigned attrs) {
   return m;
 }
 
-MeshData planeGrid(float size, int n, unsigned attrs) {
-  if (n < 2) throw std::invalid_argument("plane grid: at least 2 vertices per side");
+MeshData planeGrid(float size, int n, unsigned attrs) { return planeGrid(size, n, n, attrs); }
+
+MeshData planeGrid(float size, int nu, int nv, unsigned attrs) {
+  if (nu < 2 || nv < 2) throw std::invalid_argument("plane grid: at least 2 vertices per side");
   MeshData m;
-  for (int i = 0; i < n; ++i)      // rows from v = 1 (far, -z) to v = 0 (near, +z)
-    for (int j = 0; j < n; ++j) {
-      const float u = float(j) / (n - 1), v = 1.0f - float(i) / (n - 1);
+  for (int i = 0; i < nv; ++i)      // rows from v = 1 (far, -z) to v = 0 (near, +z)
+    for (int j = 0; j < nu; ++j) {
+      const float u = float(j) / (nu - 1), v = 1.0f - float(i) / (nv - 1);
       m.positions.emplace_back((u - 0.5f) * size, 0.0f, (0.5f - v) * size);
       m.normals.emplace_back(0, 1, 0);
       m.uvs.emplace_back(u, v);
       m.tangents.emplace_back(1, 0, 0, -1);
     }
-  latticeIndices(m, n - 1, n - 1, false);
+  latticeIndices(m, nv - 1, nu - 1, false);
   keep(m, attrs);
   return m;
 }

@@ -33,5 +33,8 @@ MeshData sphere(int prec, unsigned attrs);
 MeshData torus(float inner, float outer, int prec, unsigned attrs);
 // A square grid in the xz plane (y = 0, normal +y), side `size`, n vertices per side, uv in [0,1]^2.
 MeshData planeGrid(float size, int n, unsigned attrs);
+// The same square with nu vertices along u (x) and nv along v (z), so that the cells can match the texels of
+// a map that is not square; planeGrid(size, n, attrs) is planeGrid(size, n, n, attrs).
+MeshData planeGrid(float size, int nu, int nv, unsigned attrs);
 
 }  // namespace cglab

@@ -25,14 +25,18 @@ std::vector<ParamDecl> adsParams() {
 }
 
 void uploadAds(gl::Program& prog, const ParamSet& p, const glm::mat4& view) {
-  const Material& m = kMaterials[p.i("material")];
   const auto lp = p.v3("light_pos");
+  uploadAds(prog, p, glm::vec3(view * glm::vec4(lp[0], lp[1], lp[2], 1)));
+}
+
+void uploadAds(gl::Program& prog, const ParamSet& p, const glm::vec3& lightEyePos) {
+  const Material& m = kMaterials[p.i("material")];
   const float g = float(p.f("global_ambient"));
   prog.set("globalAmbient", glm::vec4(g, g, g, 1));
   prog.set("light.ambient", glm::vec4(0, 0, 0, 1));
   prog.set("light.diffuse", glm::vec4(1));
   prog.set("light.specular", glm::vec4(1));
-  prog.set("light.position", glm::vec3(view * glm::vec4(lp[0], lp[1], lp[2], 1)));
+  prog.set("light.position", lightEyePos);
   prog.set("material.ambient", m.ambient);
   prog.set("material.diffuse", m.diffuse);
   prog.set("material.specular", m.specular);

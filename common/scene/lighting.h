@@ -15,5 +15,7 @@ std::vector<ParamDecl> adsParams();  // material, light_pos, global_ambient
 // Sets globalAmbient, light.{ambient,diffuse,specular,position} (camera space) and
 // material.{ambient,diffuse,specular,shininess}, the struct uniforms of shaders/common/ads.glsl.
 void uploadAds(gl::Program& prog, const ParamSet& p, const glm::mat4& view);
+// The same with the light placed by the step, in camera space: reads material and global_ambient only.
+void uploadAds(gl::Program& prog, const ParamSet& p, const glm::vec3& lightEyePos);
 
 }  // namespace cglab

@@ -86,6 +86,10 @@ bool Panel::draw(const std::vector<StepInfo>& stepList, int& current, ParamSet& 
   section("parameters");
   for (const auto& d : p.decls()) changed |= widget(d, p);
   if (ImGui::Button("reset to defaults")) p.reset(), changed = true;
+  if (p.has("time")) {
+    ImGui::SameLine();
+    ImGui::Checkbox("play (advance time)", &playing_);
+  }
 
   section("cost of this frame");
   ImGui::Text("vertices %zu   triangles %zu", s.vertices, s.triangles);

@@ -24,11 +24,14 @@ class Panel {
     ImVec2 min, max;
   };
   const std::map<std::string, Rect>& widgetRects() const { return rects_; }
+  // For a step with a `time` parameter: whether the window should advance it every frame.
+  bool playing() const { return playing_; }
   static constexpr float kWidth = 380;  // panel width in pixels
 
  private:
   bool widget(const ParamDecl& d, ParamSet& p);
   std::map<std::string, Rect> rects_;
+  bool playing_ = false;
 };
 
 }  // namespace cglab

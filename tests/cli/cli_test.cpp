@@ -178,6 +178,8 @@ TEST(Cli, MetadataRoundTripIsBitExact) {
 }
 
 TEST(Cli, NormalmapAndTangentsToolsWorkAndRefuseBadInput) {
+  fs::remove_all(testDir());  // a file left by an earlier run would hide a missing one
+  fs::create_directories(testDir());
   const std::string dir = testDir().string();
   const Result bad = runCglab("normalmap --from-height " + dir + "/none.png -o " + dir + "/n.png");
   EXPECT_EQ(bad.status, 2);

@@ -1,0 +1,163 @@
+#include "height_field.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace cglab {
+
+namespace {
+
+// GL_LINEAR on one level: texel centres at (i + 0.5)/width, clamped to the edge or repeating in u.
+double bilinear(const HeightField::Level& l, glm::dvec2 st, bool wrapU) {
+  const double x = st.x * l.width - 0.5, y = st.y * l.height - 0.5;
+  const int x0 = int(std::floor(x)), y0 = int(std::floor(y));
+  const double fx = x - x0, fy = y - y0;
+  auto at = [&](int xi, int yi) {
+    xi = wrapU ? ((xi % l.width) + l.width) % l.width : std::clamp(xi, 0, l.width - 1);
+    yi = std::clamp(yi, 0, l.height - 1);
+    return double(l.h[size_t(yi) * l.width + xi]);
+  };
+  return (1 - fy) * ((1 - fx) * at(x0, y0) + fx * at(x0 + 1, y0)) + fy * ((1 - fx) * at(x0, y0 + 1) + fx * at(x0 + 1, y0 + 1));
+}
+
+float bitsToFloat(unsigned bits) {
+  float x;
+  std::memcpy(&x, &bits, sizeof x);
+  return x;
+}
+
+// Counters k and k+1 hold one 64-bit sum of values in units of 2^-32.
+double fixed64(const Counters& c, int k) { return c[size_t(k + 1)] + c[size_t(k)] * std::ldexp(1.0, -32); }
+
+}  // namespace
+
+double HeightField::sample(glm::dvec2 st, double lod) const {
+  lod = std::clamp(lod, 0.0, double(levels.size() - 1));
+  const size_t l0 = size_t(lod);
+  const double t = lod - double(l0);
+  const double a = bilinear(levels[l0], st, wrapU);
+  return t > 0 ? (1 - t) * a + t * bilinear(levels[l0 + 1], st, wrapU) : a;
+}
+
+glm::dvec2 HeightField::postCoord(glm::dvec2 uv) const {
+  const glm::dvec2 size(width(), height());
+  return (0.5 + uv * (size - 1.0)) / size;
+}
+
+HeightField readHeightField(const gl::Texture& texture, bool wrapU) {
+  HeightField f;
+  f.wrapU = wrapU;
+  std::vector<std::vector<float>> rgb(size_t(texture.levels));
+  for (int l = 0; l < texture.levels; ++l) {
+    HeightField::Level level;
+    glGetTextureLevelParameteriv(texture.id(), l, GL_TEXTURE_WIDTH, &level.width);
+    glGetTextureLevelParameteriv(texture.id(), l, GL_TEXTURE_HEIGHT, &level.height);
+    rgb[size_t(l)].resize(size_t(level.width) * level.height * 3);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glGetTextureImage(texture.id(), l, GL_RGB, GL_FLOAT, GLsizei(rgb[size_t(l)].size() * sizeof(float)), rgb[size_t(l)].data());
+    f.levels.push_back(level);
+  }
+  const std::vector<float>& base = rgb[0];
+  for (size_t k = 0; k < base.size() && !f.colour; k += 3) f.colour = base[k] != base[k + 1] || base[k + 1] != base[k + 2];
+  for (size_t l = 0; l < rgb.size(); ++l) {
+    auto& h = f.levels[l].h;
+    h.resize(rgb[l].size() / 3);
+    for (size_t k = 0; k < h.size(); ++k) {
+      const float* c = &rgb[l][3 * k];  // the shader's dot(texel.rgb, REC709) for a colour map
+      h[k] = f.colour ? 0.2126f * c[0] + 0.7152f * c[1] + 0.0722f * c[2] : c[0];
+    }
+  }
+  const auto [lo, hi] = std::minmax_element(f.levels[0].h.begin(), f.levels[0].h.end());
+  f.minH = *lo, f.maxH = *hi;
+  return f;
+}
+
+GridSize gridSize(const HeightField& f, int grid) {
+  const int longer = std::max(f.width(), f.height());
+  auto along = [&](int texels) { return std::max(2, int(std::lround(1 + double(grid - 1) * (texels - 1) / (longer - 1)))); };
+  return {along(f.width()), along(f.height())};
+}
+
+double gridLod(const HeightField& f, GridSize n) {
+  const double spacing = std::max(double(f.width() - 1) / (n.nu - 1), double(f.height() - 1) / (n.nv - 1));
+  return std::max(0.0, std::log2(spacing));
+}
+
+GridError gridError(const HeightField& f, GridSize n, int stride) {
+  // the vertex heights, rows from v = 1 down as planeGrid lays them
+  const double lod = gridLod(f, n);
+  std::vector<double> vertex(size_t(n.nu) * n.nv);
+  for (int i = 0; i < n.nv; ++i)
+    for (int j = 0; j < n.nu; ++j)
+      vertex[size_t(i) * n.nu + j] = f.sample(f.postCoord({double(j) / (n.nu - 1), 1.0 - double(i) / (n.nv - 1)}), lod);
+  GridError e;
+  size_t count = 0;
+  for (int y = 0; y < f.height(); y += stride)
+    for (int x = 0; x < f.width(); x += stride) {
+      // the post's place in its cell: column j, row i (from the top), fractions fx, fy
+      const double gx = double(x) / (f.width() - 1) * (n.nu - 1), gy = (1 - double(y) / (f.height() - 1)) * (n.nv - 1);
+      const int j = std::min(int(gx), n.nu - 2), i = std::min(int(gy), n.nv - 2);
+      const double fx = gx - j, fy = gy - i;
+      const double* a = &vertex[size_t(i) * n.nu + j];  // a, a[1] in this row; a[nu], a[nu+1] in the next
+      // planeGrid's cell: triangles (a, c, b) and (b, c, d) split along the diagonal b–c, fx + fy = 1
+      const double mesh = fx + fy <= 1 ? a[0] + fx * (a[1] - a[0]) + fy * (a[n.nu] - a[0])
+                                       : a[n.nu + 1] + (1 - fx) * (a[n.nu] - a[n.nu + 1]) + (1 - fy) * (a[1] - a[n.nu + 1]);
+      const double d = std::abs(mesh - f.post(x, y));
+      e.max = std::max(e.max, d);
+      e.rms += d * d;
+      ++count;
+    }
+  e.rms = std::sqrt(e.rms / double(count));
+  return e;
+}
+
+ErrorTable errorTable(const HeightField& f) {
+  const int full = std::max(f.width(), f.height());
+  const int stride = std::max(1, int(std::ceil(std::sqrt(double(f.width()) * f.height() / (512.0 * 512.0)))));
+  ErrorTable t;
+  for (int k = 0, last = 0;; ++k) {
+    const int grid = std::max(2, int(std::lround(1 + (full - 1) * std::exp2(-k / 4.0))));
+    if (grid == last) continue;
+    const GridSize n = gridSize(f, grid);
+    t.grid.push_back(grid);
+    t.spacing.push_back(std::max(double(f.width() - 1) / (n.nu - 1), double(f.height() - 1) / (n.nv - 1)));
+    t.maxError.push_back(gridError(f, n, stride).max);
+    if (grid == 2) break;
+    last = grid;
+  }
+  return t;
+}
+
+int coarsestGridWithin(const ErrorTable& t, double allowed) {
+  for (size_t k = t.grid.size(); k-- > 0;)
+    if (t.maxError[k] <= allowed) return t.grid[k];
+  return t.grid.front();
+}
+
+int patchGrid(const HeightField& f, int maxLevel) {
+  for (int g = 2;; ++g) {
+    const GridSize n = gridSize(f, g);
+    if (std::hypot(double(f.width() - 1) / (n.nu - 1), double(f.height() - 1) / (n.nv - 1)) <= maxLevel) return g;
+  }
+}
+
+double nearestDistance(glm::dvec3 eye, const HeightField& f, double s, bool moon) {
+  const double lo = std::min({0.0, s * f.minH, s * f.maxH}), hi = std::max({0.0, s * f.minH, s * f.maxH});
+  const double d = moon ? glm::length(eye) - (1 + hi)
+                        : glm::length(eye - glm::clamp(eye, glm::dvec3(-1, lo, -1), glm::dvec3(1, hi, 1)));
+  return std::max(d, 1e-6);
+}
+
+MeasuredError measuredError(const Counters& c) {
+  MeasuredError m;
+  m.fragments = c[kFragments], m.tesRuns = c[kTesRuns];
+  m.maxHeight = bitsToFloat(c[kMaxHeightError]);
+  m.maxNormalDeg = bitsToFloat(c[kMaxNormalError]);
+  if (m.fragments == 0) return m;
+  m.rmsHeight = std::sqrt(fixed64(c, kHeightError2) / m.fragments);
+  m.rmsNormalDeg = glm::degrees(std::sqrt(fixed64(c, kNormalError2) / m.fragments));
+  return m;
+}
+
+}  // namespace cglab

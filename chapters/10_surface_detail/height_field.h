@@ -1,0 +1,89 @@
+// What step 10.5 knows of its height map on the CPU, and how it reads what its shaders measured.
+//
+// A terrain map's texels are posts, point samples of the ground: the shaders map uv 0 to the first texel
+// centre and uv 1 to the last, so that a grid of one vertex per texel puts every vertex on a post. A grid
+// coarser than the map samples the mip level whose texels lie as far apart as its vertices (design.md §5),
+// as textureLod does on the GPU: the levels here are the texture's own, read back, so that the CPU's
+// error estimates see the heights the GPU draws.
+#pragma once
+
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "common/app/step.h"
+#include "common/gl/texture.h"
+
+namespace cglab {
+
+struct HeightField {
+  struct Level {
+    int width = 0, height = 0;
+    std::vector<float> h;  // rows from v = 0 up, the texture's order
+  };
+  std::vector<Level> levels;
+  bool colour = false;          // its channels differ: the height is the Rec.709 luminance
+  bool wrapU = false;           // u repeats (an equirectangular planet map); else clamped like a terrain
+  double minH = 0, maxH = 0;    // over level 0, in map units [0, 1]
+  int width() const { return levels[0].width; }
+  int height() const { return levels[0].height; }
+  double post(int x, int y) const { return levels[0].h[size_t(y) * width() + x]; }
+  // textureLod(h, st, lod) with GL_LINEAR_MIPMAP_LINEAR: bilinear in the two levels around lod, blended.
+  double sample(glm::dvec2 st, double lod) const;
+  // st of a terrain's uv: uv 0 at the first texel centre, 1 at the last.
+  glm::dvec2 postCoord(glm::dvec2 uv) const;
+};
+
+// Reads every mip level of a height texture back (GL). Grey where R = G = B everywhere, else luminance.
+HeightField readHeightField(const gl::Texture& texture, bool wrapU);
+
+// A terrain grid of `grid` vertices along the map's longer side and the other side in proportion, so that
+// grid = max(width, height) is one vertex per texel.
+struct GridSize {
+  int nu = 2, nv = 2;
+};
+GridSize gridSize(const HeightField& f, int grid);
+// The mip level of a grid: log2 of the texels between neighbouring vertices, 0 at one vertex per texel.
+double gridLod(const HeightField& f, GridSize n);
+
+// A grid's height error against the full-resolution surface at the posts (one in `stride` each way), in
+// map units: the grid's triangles, as planeGrid splits its cells, through its vertices' sampled heights.
+struct GridError {
+  double max = 0, rms = 0;
+};
+GridError gridError(const HeightField& f, GridSize n, int stride = 1);
+
+// The tessellation's patch grid: the coarsest whose cell diagonals span at most maxLevel texels.
+int patchGrid(const HeightField& f, int maxLevel);
+
+// Grids from one vertex per texel down to 2, four steps per octave: the vertex spacing in texels and the
+// height error each makes (map units, posts subsampled to at most 512² per grid). Spacing ascends.
+struct ErrorTable {
+  std::vector<int> grid;
+  std::vector<double> spacing, maxError;
+};
+ErrorTable errorTable(const HeightField& f);
+// The coarsest grid of the table whose error stays within `allowed` (map units); the finest if none does.
+int coarsestGridWithin(const ErrorTable& t, double allowed);
+
+// From `eye` to the nearest point that the surface displaced by s·h can reach: the terrain's box (x, z in
+// [−1, 1]) or the moon's sphere, at least 1e-6.
+double nearestDistance(glm::dvec3 eye, const HeightField& f, double s, bool moon);
+
+// The counters of shaders/10_surface_detail/height_mapping.frag and .tese, decoded.
+enum HeightCounter : int {
+  kFragments = 0,       // fragments that passed the depth test (early fragment tests)
+  kMaxHeightError = 1,  // float bits of the largest |height − s·h_full| / relief
+  kHeightError2 = 2,    // Σ (that)², 64-bit fixed point (2^-32) in counters 2 and 3
+  kNormalError2 = 4,    // Σ (angle to the full-resolution normal in radians)², 64-bit in 4 and 5
+  kTesRuns = 6,         // tessellation evaluation shader runs: the vertices tessellation made
+  kMaxNormalError = 7,  // float bits of the largest normal angle, degrees
+};
+struct MeasuredError {
+  unsigned fragments = 0, tesRuns = 0;
+  double rmsHeight = 0, maxHeight = 0;  // fractions of the relief |s|·(max h − min h)
+  double rmsNormalDeg = 0, maxNormalDeg = 0;
+};
+MeasuredError measuredError(const Counters& c);
+
+}  // namespace cglab

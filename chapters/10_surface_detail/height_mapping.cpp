@@ -1,0 +1,214 @@
+// Step 10.5: height mapping (高度贴图, also displacement mapping).
+// A height map read in the vertex shader moves each vertex along its normal, p = vertPos + vertNormal·h·s:
+// a terrain from a real USGS DEM, the lecture's moon, and the lecture's limit: a mesh with too few vertices
+// cannot carry the map's detail. The tessellation variant (GL 4 tessellation shaders) removes that limit.
+// Tweak: `height_scale` (small and large relief; negative pushes the surface in, white lowest), `grid` and
+// `prec` (too few vertices and the relief melts), `normals` (the lecture's: lighting ignores the relief),
+// `variant`, `view` (the error against the full-resolution surface), `heightmap` (any grey image).
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
+
+#include "common/assets/dem.h"
+#include "common/scene/lighting.h"
+#include "height_field.h"
+
+namespace cglab {
+
+class HeightMapping : public Step {
+ public:
+  StepInfo info() const override { return {"10.5", "height_mapping", "Height mapping (高度贴图)"}; }
+
+  std::vector<ParamDecl> params() const override {
+    std::vector<ParamDecl> p = {
+        ParamDecl::choice("object", "terrain", {"terrain", "moon"}, "the displaced surface: a terrain or the lecture's moon"),
+        ParamDecl::file("heightmap", ParamType::Image, "terrain_dem",
+                        "terrain heights, grey 8 or 16 bit (colour: its luminance); default: USGS DEM, 236-1076 m as 0-1"),
+        ParamDecl::file("color_map", ParamType::Image, "", "terrain colour texture; empty: tinted by height"),
+        ParamDecl::file("moon_heightmap", ParamType::Image, "lunar_height", "the moon's heights, equirectangular"),
+        ParamDecl::file("moon_color", ParamType::Image, "moon_color", "the moon's colour texture"),
+        ParamDecl::real("height_scale", 0.2, -1000, 1000, "units",
+                        "displacement of white along the normal (the lecture's /5.0); negative pushes in, white lowest")
+            .log(),
+        ParamDecl::choice("normals", "from_height", {"lecture", "from_height"},
+                          "lecture: the undisplaced normal (lighting ignores the relief); from_height: the map's slope"),
+        ParamDecl::choice("variant", "vertex", {"vertex", "tessellation"},
+                          "displace the mesh's vertices (the lecture) or tessellated ones (GL 4 tessellation shaders)")
+            .cpuOnly(),
+        ParamDecl::integer("grid", 0, 0, 2048, "vertices", "terrain vertices along the map's longer side; 0: from map and view")
+            .cpuOnly(),
+        ParamDecl::integer("prec", 48, 3, 1024, "", "moon sphere resolution (textbook 48)").cpuOnly(),
+        ParamDecl::real("pixel_error", 1, 0.1, 64, "px", "screen height error the derived grid and tessellation allow").log(),
+        // measured on llvmpipe (Mesa 22.3), `cglab render` of the terrain at 640x360 with every level fixed: 162
+        // patches take 1.5 s at level 16, 14 s at 32, 390 s at 64; 3042 patches 0.6 s at level 8, 722 patches at 16
+        // lose whole rows of patches
+        ParamDecl::integer("max_tess_level", 8, 1, 64, "",
+                           "most segments per patch edge (llvmpipe: slow above 8, drops patches from 16)"),
+        ParamDecl::choice("view", "shaded", {"shaded", "height_error", "normal_error"},
+                          "lit, or the error against the full-resolution surface: red 1 % of the relief / 1°, yellow 10"),
+        ParamDecl::flag("measure_error", true, "measure height and normal error per fragment for the panel (costs time)"),
+    };
+    for (auto d : adsParams()) {
+      if (d.name == "material") d.def[0] = 1;  // silver: the texture gives the colour
+      p.push_back(d);
+    }
+    for (auto& d : cameraParams(20, 35, 3.2)) p.push_back(d);
+    return p;
+  }
+
+  std::vector<std::string> aovs() const override { return {"normal", "geonormal", "position", "eyepos", "uv", "height"}; }
+
+  void draw(const ParamSet& p, Frame& f) override {
+    const bool moon = p.choice("object") == "moon", tess = p.choice("variant") == "tessellation";
+    const std::string map = moon ? "moon_heightmap" : "heightmap", colour = moon ? "moon_color" : "color_map";
+    // vertex-shader lookups: a mip chain for coarse meshes, no anisotropy (design.md §5); only the moon wraps in u
+    const gl::TextureOptions opt{gl::MinFilter::Trilinear, 1, false, moon, false};
+    const gl::Texture& heights = f.gpu.texture(p, map, opt);
+    const HeightField& hf = field(heights, map, p.str(map), moon);
+    const double s = p.f("height_scale"), focal = f.camera.proj[1][1] * f.height / 2;  // px per unit at distance 1
+    shown_ = {hf.colour, tess, focal / nearestDistance(f.camera.eye, hf, s, moon), std::abs(s), std::abs(s) * (hf.maxH - hf.minH)};
+
+    const MeshPlan m = moon ? moonMesh(p, hf) : terrainMesh(p, hf, tess);
+    const gl::Mesh& mesh = f.gpu.mesh(m.key + (tess ? " patches" : ""), [&] {
+      const unsigned attrs = tess ? UV : Position | Normal | UV;  // patches carry only uv
+      return moon ? sphere(m.nu, attrs) : planeGrid(2.0f, m.nu, m.nv, attrs);
+    });
+    gl::Program& prog = f.gpu.program(tess ? kPatchStages : kVertexStages, p);
+    if (!prog.ok()) return;
+    f.use(prog, p, glm::mat4(1));
+    uploadAds(prog, p, f.camera.view);
+    prog.set("postFirst", moon ? glm::vec2(0) : glm::vec2(hf.postCoord({0, 0})));  // uv 0 and 1: the first and
+    prog.set("postLast", moon ? glm::vec2(1) : glm::vec2(hf.postCoord({1, 1})));    // last texel centres
+    prog.set("wrapU", int(moon));
+    prog.set("colourHeight", int(hf.colour));
+    prog.set("lod", float(m.lod));
+    prog.set("heightRange", glm::vec2(hf.minH, hf.maxH));
+    prog.set("invRelief", shown_.relief > 0 ? float(1 / shown_.relief) : 0.0f);
+    const bool textured = !p.str(colour).empty();
+    prog.set("useColorMap", int(textured));
+    if (textured) f.gpu.texture(p, colour, opt).bind(0);
+    heights.bind(1);
+    if (!tess) return mesh.draw();
+    const ErrorTable& t = table();
+    const size_t entries = std::min<size_t>(t.spacing.size(), 48);  // TABLE_SIZE in tess_error.glsl
+    for (size_t k = 0; k < entries; ++k) {
+      prog.set("tableSpacing[" + std::to_string(k) + "]", float(t.spacing[k]));
+      prog.set("tableError[" + std::to_string(k) + "]", float(t.maxError[k]));
+    }
+    prog.set("tableEntries", int(entries));
+    prog.set("focalPx", float(focal));
+    prog.set("viewport", glm::vec2(f.width, f.height));
+    prog.set("mapTexels", moon ? glm::vec2(hf.width(), hf.height()) : glm::vec2(hf.width() - 1, hf.height() - 1));
+    mesh.drawPatches();
+  }
+
+  std::vector<Note> notes(const ParamSet& p, const Counters& c) const override {
+    char mesh[160], height[160], normal[96];
+    if (shown_.tess)
+      std::snprintf(mesh, sizeof mesh, "%s patches, up to level %d, mip level by distance", mesh_.label.c_str(),
+                    p.i("max_tess_level"));
+    else
+      std::snprintf(mesh, sizeof mesh, "%s vertices, mip level %.2f", mesh_.label.c_str(), mesh_.lod);
+    std::vector<Note> n = {{"mesh", mesh}, {"height map", mapLabel_}};
+    const MeasuredError m = measuredError(c);
+    if (shown_.tess) n.push_back({"tessellated vertices", std::to_string(m.tesRuns) + " evaluation-shader runs"});
+    if (mesh_.predictedError >= 0) {
+      const double px = mesh_.predictedError * shown_.scale * shown_.pxPerUnit;
+      std::snprintf(height, sizeof height, "%.2f px at the nearest point", px);
+      n.push_back({"grid height error (CPU, at the posts)", height, px > p.f("pixel_error")});
+    }
+    if (p.b("measure_error")) {
+      const double px = m.maxHeight * shown_.relief * shown_.pxPerUnit;  // as if at the nearest point: a bound
+      std::snprintf(height, sizeof height, "RMS %.3g %%, max %.3g %% of the relief (≤ %.2g px)", 100 * m.rmsHeight,
+                    100 * m.maxHeight, px);
+      std::snprintf(normal, sizeof normal, "RMS %.2f°, max %.1f°", m.rmsNormalDeg, m.maxNormalDeg);
+      n.push_back({"height error vs full resolution", height, px > p.f("pixel_error")});
+      n.push_back({"normal error vs full resolution", normal, p.choice("normals") == "lecture"});
+    }
+    if (shown_.colour)
+      n.push_back({"colour height map", "height = Rec.709 luminance 0.2126 R + 0.7152 G + 0.0722 B", true});
+    return n;
+  }
+
+ private:
+  struct MeshPlan {  // the mesh a frame draws: sphere prec nu, or an nu × nv terrain grid
+    std::string key, label;
+    int nu = 2, nv = 2;
+    double lod = 0;
+    double predictedError = -1;  // the grid's largest error at the posts, map units; -1: not estimated
+  };
+  struct Shown {  // what the last frame drew, for the panel
+    bool colour = false, tess = false;
+    double pxPerUnit = 0, scale = 0, relief = 0;  // px per unit at the nearest point; |s|; |s|·(max h − min h)
+  };
+  struct Cached {  // the map in use: its levels read back, and what was measured on them
+    std::string key;
+    HeightField f;
+    std::unique_ptr<ErrorTable> table;
+    std::map<std::pair<int, int>, double> gridErrors;
+  };
+  static inline const std::vector<std::string> kVertexStages = {"10_surface_detail/height_mapping.vert",
+                                                                 "10_surface_detail/height_mapping.frag"};
+  static inline const std::vector<std::string> kPatchStages = {
+      "10_surface_detail/height_mapping_patch.vert", "10_surface_detail/height_mapping.tesc",
+      "10_surface_detail/height_mapping.tese", "10_surface_detail/height_mapping.frag"};
+
+  // The lecture's sphere: prec segments around and pole to pole, sampled at the level of their texel spacing.
+  MeshPlan moonMesh(const ParamSet& p, const HeightField& hf) {
+    const int prec = p.i("prec");
+    const double lod = std::max(0.0, std::log2(double(std::max(hf.width(), hf.height())) / prec));
+    return mesh_ = {"moon " + std::to_string(prec), "sphere prec " + std::to_string(prec), prec, prec, lod};
+  }
+
+  // The terrain grid: `grid`, or derived: for the vertex variant the coarsest grid whose largest height error
+  // stays within pixel_error pixels seen from the nearest point; for tessellation the coarsest patch grid
+  // whose patches need at most max_tess_level segments a side.
+  MeshPlan terrainMesh(const ParamSet& p, const HeightField& hf, bool tess) {
+    int grid = p.i("grid");
+    if (grid == 1) throw InputError("grid=1: a grid needs 2 vertices a side at least; give 2 or more, or 0 to derive it");
+    const bool derived = grid == 0;
+    if (derived && tess) grid = patchGrid(hf, p.i("max_tess_level"));
+    if (derived && !tess)  // in map units: pixel_error at the nearest point
+      grid = coarsestGridWithin(table(), shown_.scale > 0 ? p.f("pixel_error") / (shown_.scale * shown_.pxPerUnit) : 1e300);
+    const GridSize n = gridSize(hf, grid);
+    const std::string size = std::to_string(n.nu) + " × " + std::to_string(n.nv);
+    mesh_ = {"terrain " + size, size + (derived ? " derived" : ""), n.nu, n.nv, gridLod(hf, n)};
+    if (!tess) {
+      auto [it, fresh] = cached_.gridErrors.try_emplace({n.nu, n.nv}, 0.0);
+      if (fresh) it->second = gridError(hf, n).max;
+      mesh_.predictedError = it->second;
+    }
+    return mesh_;
+  }
+
+  // The height field of the map in use, read back from its texture once per map.
+  const HeightField& field(const gl::Texture& t, const std::string& param, const std::string& value, bool moon) {
+    const std::string key = value + (moon ? " (moon)" : "");
+    if (cached_.key == key) return cached_.f;
+    HeightField f = readHeightField(t, moon);
+    if (f.width() < 2 || f.height() < 2)
+      throw InputError(param + "=" + value + ": a " + std::to_string(f.width()) + "x" + std::to_string(f.height()) +
+                       " map has no relief between texels; give an image of at least 2x2 texels");
+    cached_ = Cached{key, std::move(f), nullptr, {}};
+    const Metadata meta = readMetadata(resolveImage(param, value));
+    mapLabel_ = std::to_string(t.width) + "×" + std::to_string(t.height) + " texels";
+    if (meta.count("cglab.height.min"))  // a converted DEM
+      mapLabel_ += ", " + meta.at("cglab.height.min") + "–" + meta.at("cglab.height.max") + " " +
+                   meta.at("cglab.height.unit") + " as 0–1";
+    return cached_.f;
+  }
+  const ErrorTable& table() {
+    if (!cached_.table) cached_.table = std::make_unique<ErrorTable>(errorTable(cached_.f));
+    return *cached_.table;
+  }
+
+  Cached cached_;
+  Shown shown_;
+  MeshPlan mesh_;
+  std::string mapLabel_;
+};
+
+CGLAB_STEP(HeightMapping);
+
+}  // namespace cglab

@@ -1,0 +1,196 @@
+// Step 10.4: mipmapping normal maps (法线贴图的多级渐远纹理).
+// The lecture: a normal map, like any texture, aliases when minified, and "although hard to see in a still
+// image", the sphere without mipmapping shimmers. Here a normal-mapped plane recedes to the horizon under a
+// far moon while the camera glides forward (`time`, `speed`), so the minification is strong and moving.
+// Tweak: `mip` (none, nearest, trilinear, anisotropic with `aniso`, toksvig), `shininess` (the mip chain's
+// bias grows with it), `split` and `mip_right` (two modes side by side; drag the divider), `view` (the mip
+// level read, |N| before normalizing, Toksvig's factor), `measure` (flicker, PSNR and bias of every mode
+// against an 8×8 supersampled reference, in the panel).
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "common/app/step.h"
+#include "common/gl/framebuffer.h"
+#include "common/measure/shimmer.h"
+#include "common/scene/lighting.h"
+#include "tangent_frames.h"
+
+namespace cglab {
+
+namespace {
+const std::vector<std::string> kModes = {"none", "nearest", "trilinear", "anisotropic", "toksvig"};
+constexpr float kPlaneSize = 400;         // reaches 200 units ahead, 0.2° below the horizon
+const glm::vec3 kMoonCentre(0, 7, -150);  // far: its visible half of the map, 512 texels, spans ~100 px at 720p
+constexpr float kMoonRadius = 8;
+const SequenceSpec kPanelSpec{160, 90, 8, 1.0 / 30, 8};  // the panel's measurement: 1.2-1.8 s on llvmpipe
+// The shader's counters (COUNT_* in mipmapping.frag); the sums are in 1/256.
+enum Count { kFragments, kFallback, kLevelSum, kLengthSum, kToksvigFragments, kFactorSum };
+}  // namespace
+
+class Mipmapping : public Step {
+ public:
+  StepInfo info() const override { return {"10.4", "mipmapping", "Mipmapping normal maps (法线贴图的多级渐远纹理)"}; }
+
+  std::vector<ParamDecl> params() const override {
+    std::vector<ParamDecl> p = {
+        ParamDecl::choice("mip", "none", kModes,
+                          "minification: none (GL_LINEAR, no mip chain), nearest mip, trilinear, anisotropic, "
+                          "trilinear with Toksvig's shininess"),
+        ParamDecl::integer("aniso", 16, 1, 16, "", "anisotropic filtering degree (mip = anisotropic)").cpuOnly(),
+        ParamDecl::real("shininess", 64, 1, 1000, "", "the lecture's material shininess (exponent 3×)").log(),
+        ParamDecl::real("split", 0.5, 0, 1, "", "the divider: `mip` left of it, `mip_right` right of it").cpuOnly(),
+        ParamDecl::choice("mip_right", "trilinear", kModes, "minification right of the divider").cpuOnly(),
+        ParamDecl::choice("view", "shaded", {"shaded", "mip_level", "normal_length", "toksvig_factor"},
+                          "shaded; the mip level read (a colour a level); |N| of the filtered map before "
+                          "normalizing (grey); Toksvig's factor (grey)"),
+        ParamDecl::real("time", 0, 0, 3600, "s", "time of the camera's glide (render --frames advances it)").cpuOnly(),
+        ParamDecl::real("speed", 0.05, 0, 5, "units/s", "the camera's speed forward over the plane").cpuOnly(),
+        ParamDecl::real("tile", 0.25, 0.1, 10, "units", "the plane's size of one repeat of the map").log().cpuOnly(),
+        ParamDecl::file("normal_map", ParamType::Image, "stone_normal", "the plane's normal map, RGB = (N+1)/2"),
+        ParamDecl::file("moon_map", ParamType::Image, "moon_normals", "the moon's normal map, equirectangular"),
+        ParamDecl::flag("measure", false, "measure every mode against the 8×8 supersampled reference (~2 s)")
+            .cpuOnly(),
+    };
+    for (auto& d : tangentFrameParams()) p.push_back(d);
+    for (auto d : adsParams()) {
+      if (d.name == "light_pos") d.def = {0, 20, -40};  // ahead, 27° up: its highlight lies on the distant plane
+      if (d.name == "material") d.def = {1, 0, 0};      // silver: a white highlight
+      p.push_back(d);
+    }
+    for (auto& d : cameraParams(0, 12, 3)) p.push_back(d);
+    return p;
+  }
+
+  std::vector<std::string> aovs() const override {
+    return {"normal", "geonormal", "tangent", "bitangent", "position", "eyepos", "uv"};
+  }
+
+  // The scene once, or twice side by side: the same view, `mip` left of the divider, `mip_right` right of it.
+  void draw(const ParamSet& p, Frame& f) override {
+    if (p.b("measure") && f.aov == 0) measureModes(p, f);
+    const int divider = int(std::lround(p.f("split") * f.width));
+    if (divider >= f.width) return drawScene(p, f);
+    ParamSet right = p;
+    right.set("mip", p.choice("mip_right"));
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, 0, divider, f.height);
+    drawScene(p, f);
+    glScissor(divider, 0, f.width - divider, f.height);
+    drawScene(right, f);
+    const float white[] = {1, 1, 1, 1};
+    glScissor(divider - 1, 0, 2, f.height);  // the divider line, in the colour pass only
+    if (divider > 0 && f.aov == 0) glClearBufferfv(GL_COLOR, 0, white);
+    glDisable(GL_SCISSOR_TEST);
+  }
+
+  // Means over the frame (both sides of the divider), then with `measure` a line per mode.
+  std::vector<Note> notes(const ParamSet& p, const Counters& c) const override {
+    auto mean = [&](Count sum, Count n) { return c[n] ? c[sum] / 256.0 / c[n] : 0.0; };
+    char level[64], length[64], factor[64], fallback[64];
+    std::snprintf(level, sizeof level, "%.2f (mean over %u fragments)", mean(kLevelSum, kFragments), c[kFragments]);
+    std::snprintf(length, sizeof length, "%.3f (mean; 1 = no spread)", mean(kLengthSum, kFragments));
+    std::snprintf(factor, sizeof factor, "%.3f (mean over %u fragments)", mean(kFactorSum, kToksvigFragments),
+                  c[kToksvigFragments]);
+    std::snprintf(fallback, sizeof fallback, "%u fragments", c[kFallback]);
+    std::vector<Note> n = {{"mip level read", level}, {"|N| before normalizing", length}};
+    if (c[kToksvigFragments]) n.push_back({"Toksvig factor ft", factor});
+    n.push_back({"zero-length tangent fallback", fallback, c[kFallback] > 0});
+    if (!p.b("measure")) return n;
+    for (const auto& r : measured_) {
+      char flicker[32], line[160];
+      std::snprintf(flicker, sizeof flicker, r.error.referenceFlicker > 0 ? "%.2f× ref" : "- (no motion)",
+                    r.error.flickerRatio());
+      std::snprintf(line, sizeof line, "flicker %s, PSNR %.1f dB, bias %+.1f %%, %.2f ms, %zu KiB", flicker,
+                    r.error.psnrMean, r.error.biasPercent, r.msPerFrame, bytes_.at(r.value) / 1024);
+      n.push_back({r.value, line});
+    }
+    return n;
+  }
+
+ private:
+  // The sampler of `mip`; the moon's equirectangular map clamps at the poles.
+  static gl::TextureOptions textureOptions(const ParamSet& p, bool moon) {
+    const std::string& m = p.choice("mip");
+    gl::TextureOptions o;
+    o.repeatV = !moon;
+    o.min = m == "none" ? gl::MinFilter::Linear : m == "nearest" ? gl::MinFilter::NearestMip : gl::MinFilter::Trilinear;
+    o.anisotropy = m == "anisotropic" ? float(p.i("aniso")) : 1.0f;
+    o.unitNormals = true;  // Toksvig reads |N| and every mode samples the same texels
+    return o;
+  }
+
+  void drawScene(const ParamSet& p, Frame& f) {
+    const std::string mode = p.choice("tangents");
+    const gl::Mesh& plane = f.gpu.mesh("mip-plane" + mode, [&] {
+      return withTangents(planeGrid(kPlaneSize, 2, Position | Normal | UV | Tangent), mode);
+    });
+    const gl::Mesh& moon = f.gpu.mesh("mip-moon" + mode, [&] { return sphereWithTangents(96, mode); });
+    gl::Program& prog =
+        f.gpu.program({"10_surface_detail/normal_mapping.vert", "10_surface_detail/mipmapping.frag"}, p);
+    if (!prog.ok()) return;
+    // the camera glides forward: the plane slides toward it by speed·time, wrapped to one repeat of the map
+    // (the map tiles, so the wrap is invisible); the moon and the light, far away, stay where they are
+    const double tile = p.f("tile"), shift = std::fmod(p.f("speed") * p.f("time"), tile);
+    f.use(prog, p, glm::translate(glm::mat4(1), glm::vec3(0, 0, float(shift))));
+    uploadAds(prog, p, f.camera.view);
+    prog.set("tiling", glm::vec2(float(kPlaneSize / tile)));
+    f.gpu.texture(p, "normal_map", textureOptions(p, false)).bind(0);
+    plane.draw();
+    f.use(prog, p, glm::scale(glm::translate(glm::mat4(1), kMoonCentre), glm::vec3(kMoonRadius)));
+    prog.set("tiling", glm::vec2(1));
+    f.gpu.texture(p, "moon_map", textureOptions(p, true)).bind(0);
+    moon.draw();
+  }
+
+  // The panel's measurement runs inside the frame being drawn: nested passes into its own framebuffers, the
+  // frame's framebuffer, viewport and counter buffer put back afterwards. Redone when a parameter that
+  // changes the picture changes.
+  void measureModes(const ParamSet& p, Frame& f) {
+    std::string key;
+    for (const auto& [k, v] : p.texts())
+      if (k != "split" && k != "mip" && k != "mip_right" && k != "view") key += k + "=" + v + ";";
+    if (key == measuredKey_) return;
+    for (const auto& m : kModes) {  // first, as they throw for a bad map: nothing below needs undoing then
+      ParamSet q = p;
+      q.set("mip", m);
+      bytes_[m] = f.gpu.texture(q, "normal_map", textureOptions(q, false)).bytes +
+                  f.gpu.texture(q, "moon_map", textureOptions(q, true)).bytes;
+    }
+    GLint fbo = 0, counters = 0, viewport[4];
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &fbo);
+    glGetIntegerv(GL_VIEWPORT, viewport);
+    glGetIntegeri_v(GL_SHADER_STORAGE_BUFFER_BINDING, 0, &counters);
+    GLuint scratch = 0;  // the nested passes count into this, not into the frame's counters
+    glCreateBuffers(1, &scratch);
+    glNamedBufferStorage(scratch, sizeof(Counters), nullptr, 0);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, scratch);
+    std::map<std::pair<int, int>, std::unique_ptr<gl::Framebuffer>> fbs;
+    auto render = [&](const ParamSet& q, int w, int h) {
+      auto& fb = fbs[{w, h}];
+      if (!fb) fb = std::make_unique<gl::Framebuffer>(w, h);
+      fb->bind();
+      fb->clear();
+      Frame nested{orbitCamera(q, float(w) / float(h)), w, h, 0, f.gpu};
+      draw(q, nested);
+      return fb->readColorFloat();
+    };
+    measured_ = shimmerSweep(render, p, {"split=1", "measure=0", "view=shaded"}, "mip", kModes, {"mip=none"},
+                             kPanelSpec);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, GLuint(counters));
+    glDeleteBuffers(1, &scratch);
+    glBindFramebuffer(GL_FRAMEBUFFER, GLuint(fbo));
+    glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+    measuredKey_ = key;
+  }
+
+  std::string measuredKey_;
+  std::vector<SweepRow> measured_;
+  std::map<std::string, size_t> bytes_;
+};
+
+CGLAB_STEP(Mipmapping);
+
+}  // namespace cglab

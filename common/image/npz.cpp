@@ -1,0 +1,154 @@
+#include "common/image/npz.h"
+
+#include <zlib.h>
+
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "common/params/params.h"
+
+namespace cglab {
+
+namespace {
+
+// Little-endian fields of the zip and npy headers.
+uint32_t le(const std::string& b, size_t at, int bytes) {
+  uint32_t v = 0;
+  for (int k = bytes - 1; k >= 0; --k) v = (v << 8) | uint8_t(b[at + size_t(k)]);
+  return v;
+}
+
+double element(const char* p, char kind, size_t size) {
+  auto load = [p](auto v) {
+    std::memcpy(&v, p, sizeof v);
+    return double(v);
+  };
+  if (kind == 'f') return size == 4 ? load(float()) : load(double());
+  if (kind == 'u') return size == 1 ? load(uint8_t()) : size == 2 ? load(uint16_t()) : size == 4 ? load(uint32_t()) : load(uint64_t());
+  return size == 1 ? load(int8_t()) : size == 2 ? load(int16_t()) : size == 4 ? load(int32_t()) : load(int64_t());
+}
+
+// The text after `'key':` in the header dict, up to the next comma outside parentheses.
+std::string field(const std::string& header, const std::string& key, const std::string& what) {
+  const size_t k = header.find("'" + key + "'");
+  if (k == std::string::npos) throw InputError(what + ": .npy header has no '" + key + "'; re-save it with numpy.save");
+  size_t a = header.find(':', k) + 1, b = a;
+  for (int depth = 0; b < header.size() && !(depth == 0 && (header[b] == ',' || header[b] == '}')); ++b)
+    depth += header[b] == '(' ? 1 : header[b] == ')' ? -1 : 0;
+  std::string v = header.substr(a, b - a);
+  v.erase(0, v.find_first_not_of(" '"));
+  v.erase(v.find_last_not_of(" '") + 1);
+  return v;
+}
+
+// One entry's bytes: stored as they are (method 0) or raw deflate (method 8), checked against its CRC-32.
+std::string entryData(const std::string& zip, size_t local, uint32_t method, uint32_t packed, uint32_t size,
+                      uint32_t crc, const std::string& what) {
+  if (local + 30 > zip.size() || le(zip, local, 4) != 0x04034b50) throw InputError(what + ": bad local header; the zip is corrupt");
+  const size_t data = local + 30 + le(zip, local + 26, 2) + le(zip, local + 28, 2);
+  if (data + packed > zip.size()) throw InputError(what + ": entry runs past the end of the file; the zip is truncated");
+  std::string out(size, '\0');
+  if (method == 0) {
+    if (packed != size) throw InputError(what + ": stored entry with two sizes; the zip is corrupt");
+    out = zip.substr(data, size);
+  } else if (method == 8) {
+    z_stream z{};
+    inflateInit2(&z, -MAX_WBITS);  // raw deflate, no zlib header: what zip stores
+    z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(zip.data() + data));
+    z.avail_in = packed;
+    z.next_out = reinterpret_cast<Bytef*>(out.data());
+    z.avail_out = size;
+    const int rc = inflate(&z, Z_FINISH);
+    inflateEnd(&z);
+    if (rc != Z_STREAM_END || z.total_out != size) throw InputError(what + ": deflate data is corrupt");
+  } else {
+    throw InputError(what + ": compression method " + std::to_string(method) + "; only stored and deflated entries are read");
+  }
+  if (crc32(0, reinterpret_cast<const Bytef*>(out.data()), uInt(out.size())) != crc)
+    throw InputError(what + ": CRC-32 mismatch; the file is corrupt, fetch it again");
+  return out;
+}
+
+}  // namespace
+
+NpyArray parseNpy(const std::string& b, const std::string& what) {
+  if (b.size() < 10 || b.compare(0, 6, "\x93NUMPY") != 0) throw InputError(what + ": not an .npy array (no \\x93NUMPY magic)");
+  const bool v1 = b[6] == 1;
+  const size_t start = v1 ? 10 : 12;
+  if (b.size() < start) throw InputError(what + ": truncated .npy header");
+  const size_t headerLen = le(b, 8, v1 ? 2 : 4);
+  if (start + headerLen > b.size()) throw InputError(what + ": truncated .npy header");
+  const std::string header = b.substr(start, headerLen);
+
+  NpyArray a;
+  a.dtype = field(header, "descr", what);
+  const char order = a.dtype.empty() ? '?' : a.dtype[0], kind = a.dtype.size() > 1 ? a.dtype[1] : '?';
+  const size_t size = a.dtype.size() > 2 ? size_t(std::atoi(a.dtype.c_str() + 2)) : 0;
+  const bool known = (kind == 'f' && (size == 4 || size == 8)) ||
+                     ((kind == 'i' || kind == 'u') && (size == 1 || size == 2 || size == 4 || size == 8));
+  if (!known || order == '>' || (order != '<' && order != '|'))
+    throw InputError(what + ": dtype '" + a.dtype + "'; give little-endian integers or floats (e.g. <i2, <f4, <f8)");
+  std::istringstream dims(field(header, "shape", what));
+  char c;
+  dims >> c;  // '('
+  for (size_t n; dims >> n; dims >> c) a.shape.push_back(n);
+  size_t count = 1;
+  for (size_t n : a.shape) count *= n;
+  if (start + headerLen + count * size > b.size())
+    throw InputError(what + ": " + std::to_string(count) + " elements of " + a.dtype + " do not fit in the file; it is truncated");
+
+  // Fortran order stores the first index fastest; the values come out in C order either way.
+  const bool fortran = field(header, "fortran_order", what) == "True";
+  const char* data = b.data() + start + headerLen;
+  a.values.resize(count);
+  for (size_t k = 0; k < count; ++k) {
+    size_t offset = k;
+    if (fortran) {  // C index k -> coordinates (i0 .. in-1) -> Fortran offset i0 + n0·(i1 + n1·(...))
+      std::vector<size_t> idx(a.shape.size());
+      size_t rest = k;
+      for (size_t d = a.shape.size(); d-- > 0;) idx[d] = rest % a.shape[d], rest /= a.shape[d];
+      offset = 0;
+      for (size_t d = a.shape.size(); d-- > 0;) offset = offset * a.shape[d] + idx[d];
+    }
+    a.values[k] = element(data + offset * size, kind, size);
+  }
+  return a;
+}
+
+std::map<std::string, NpyArray> readNpz(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("'" + path + "' cannot be opened; check the path");
+  const std::string zip((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // The end-of-central-directory record: the last 22 bytes, or further back past a comment of up to 64 KiB.
+  size_t end = std::string::npos;
+  if (zip.size() >= 22)
+    for (size_t k = zip.size() - 22, stop = zip.size() > 22 + 65535 ? zip.size() - 22 - 65535 : 0;; --k) {
+      if (le(zip, k, 4) == 0x06054b50) {
+        end = k;
+        break;
+      }
+      if (k == stop) break;
+    }
+  if (end == std::string::npos) throw InputError("'" + path + "' is not a zip archive (.npz); give a numpy.savez file");
+  const uint32_t entries = le(zip, end + 10, 2);
+  size_t at = le(zip, end + 16, 4);
+  std::map<std::string, NpyArray> arrays;
+  for (uint32_t e = 0; e < entries; ++e) {
+    if (at + 46 > zip.size() || le(zip, at, 4) != 0x02014b50) throw InputError("'" + path + "': bad central directory; the zip is corrupt");
+    const uint32_t flags = le(zip, at + 8, 2), method = le(zip, at + 10, 2), crc = le(zip, at + 16, 4);
+    const uint32_t packed = le(zip, at + 20, 4), size = le(zip, at + 24, 4), nameLen = le(zip, at + 28, 2);
+    std::string name = zip.substr(at + 46, nameLen);
+    const std::string what = "'" + path + "' entry " + name;
+    if (flags & 1) throw InputError(what + " is encrypted; give an unencrypted archive");
+    if (packed == 0xffffffffu || size == 0xffffffffu) throw InputError(what + " is ZIP64; only archives under 4 GiB are read");
+    const std::string bytes = entryData(zip, le(zip, at + 42, 4), method, packed, size, crc, what);
+    if (name.size() > 4 && name.compare(name.size() - 4, 4, ".npy") == 0) name.resize(name.size() - 4);
+    arrays[name] = parseNpy(bytes, what);
+    at += 46 + nameLen + le(zip, at + 30, 2) + le(zip, at + 32, 2);
+  }
+  return arrays;
+}
+
+}  // namespace cglab

@@ -1,0 +1,89 @@
+#version 430
+// Step 10.5, height mapping: the displaced surface lit with the lecture's ADS model, its colour texture in
+// place of the material's colour (the lecture's moon), and, for the panel, its height and normal error
+// against the full-resolution surface: the map sampled at this fragment's uv at level 0.
+layout (early_fragment_tests) in;   // the error counts see only the fragments that pass the depth test
+in vec3 varyingNormal;
+in vec3 varyingBaseNormal;
+in vec3 varyingLightDir;
+in vec3 varyingVertPos;
+in vec3 originalVertex;
+in vec3 objectNormal;
+in float varyingHeight;
+in vec2 tc;
+out vec4 fragColor;
+
+#include "common/ads.glsl"
+#include "common/safe.glsl"
+#include "common/counters.glsl"
+#include "common/aov.glsl"
+#include "10_surface_detail/height_surface.glsl"
+
+layout (binding=0) uniform sampler2D t;   // for texture
+uniform bool useColorMap;    // else tinted by height
+uniform vec2 heightRange;    // the map's lowest and highest value
+uniform float invRelief;     // 1 / (|height_scale| · relief of the map); 0 when flat
+uniform bool measure_error;
+uniform int view;            // VIEW_SHADED | VIEW_HEIGHT_ERROR | VIEW_NORMAL_ERROR
+
+const int COUNT_FRAGMENTS = 0, COUNT_MAX_HEIGHT_ERROR = 1, COUNT_HEIGHT_ERROR2 = 2, COUNT_NORMAL_ERROR2 = 4,
+          COUNT_MAX_NORMAL_ERROR = 7;
+
+// frameCounters[k] + 2^32·frameCounters[k+1] += x·2^32 for x >= 0: a 64-bit sum from 32-bit atomics.
+void addFixed64(int k, float x)
+{
+    uint high = uint(floor(x));
+    uint low = uint(min(fract(x) * 4294967296.0, 4294967040.0));
+    uint before = atomicAdd(frameCounters[k], low);
+    if (before + low < before) high += 1u;   // the low word wrapped: carry
+    if (high != 0u) atomicAdd(frameCounters[k + 1], high);
+}
+
+// Hypsometric tint: green lowland, brown slopes, snow on the highest tenth.
+vec3 tint(float height)
+{
+    float x = clamp((height - heightRange.x) / max(heightRange.y - heightRange.x, 1e-6), 0.0, 1.0);
+    vec3 low = vec3(0.35, 0.60, 0.30), mid = vec3(0.70, 0.60, 0.45), high = vec3(1.0);
+    return x < 0.9 ? mix(low, mid, x / 0.9) : mix(mid, high, (x - 0.9) / 0.1);
+}
+
+// Black at 0, red at 1, yellow at 10, white at 100 (units of the view).
+vec4 errorColour(float e)
+{
+    return vec4(clamp(e, 0.0, 1.0), clamp(log(max(e, 1.0)) / log(10.0), 0.0, 1.0),
+                clamp(log(max(e / 10.0, 1.0)) / log(10.0), 0.0, 1.0), 1.0);
+}
+
+void main(void)
+{   vec3 N = safeNormalize(varyingNormal, safeNormalize(varyingBaseNormal, vec3(0.0, 0.0, 1.0)));
+    vec3 L = safeNormalize(varyingLightDir, N);
+    vec3 V = safeNormalize(-varyingVertPos, N);
+    vec3 H = safeNormalize(L + V, N);
+    vec4 texel = useColorMap ? texture(t, tc) : vec4(tint(varyingHeight), 1.0);   // standard texture
+    fragColor = texel * adsColor(dot(L, N), dot(H, N));
+
+    if (measure_error || view != VIEW_SHADED) {
+        // the full-resolution surface at this uv: height s·h and normal from level 0
+        float heightError = abs(heightAbove(originalVertex) - height_scale * heightAt(tc, 0.0)) * invRelief;
+        vec3 exact = displacedNormal(surfaceAt(tc), tc, 0.0);
+        vec3 used = safeNormalize(objectNormal, exact);
+        float normalError = atan(length(cross(used, exact)), dot(used, exact));   // radians, exact when small
+        if (measure_error) {
+            countEvent(COUNT_FRAGMENTS);
+            // positive floats order like their bit patterns: atomicMax keeps the largest
+            atomicMax(frameCounters[COUNT_MAX_HEIGHT_ERROR], floatBitsToUint(heightError));
+            atomicMax(frameCounters[COUNT_MAX_NORMAL_ERROR], floatBitsToUint(degrees(normalError)));
+            addFixed64(COUNT_HEIGHT_ERROR2, min(heightError, 10.0) * min(heightError, 10.0));
+            addFixed64(COUNT_NORMAL_ERROR2, normalError * normalError);
+        }
+        if (view == VIEW_HEIGHT_ERROR) fragColor = errorColour(100.0 * heightError);   // red 1 %, yellow 10 %
+        if (view == VIEW_NORMAL_ERROR) fragColor = errorColour(degrees(normalError));  // red 1°, yellow 10°
+    }
+
+    aovWrite(AOV_NORMAL, N);
+    aovWrite(AOV_GEONORMAL, varyingBaseNormal);
+    aovWrite(AOV_POSITION, originalVertex);
+    aovWrite(AOV_EYEPOS, varyingVertPos);
+    aovWrite(AOV_UV, vec3(tc, 0.0));
+    aovWrite(AOV_HEIGHT, vec3(varyingHeight));
+}

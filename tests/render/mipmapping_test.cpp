@@ -1,0 +1,156 @@
+// Step 10.4: the shimmer of each mip mode on a short sequence against the 8×8 supersampled reference, Toksvig's
+// factor read back from the shader against its closed form, the split screen as two renders of one path, the
+// panel's in-frame measurement, the mip chain's bytes, and no NaN for any mode, degree or shininess.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "common/measure/shimmer.h"
+#include "tests/support.h"
+
+using namespace cglab;
+using namespace cglab::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path testDir() {
+  const fs::path d = fs::path(CGLAB_TEST_TMP) / "mipmapping" / ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  fs::create_directories(d);
+  return d;
+}
+
+ParamSet params(const std::vector<std::string>& sets) { return prepare("10.4", sets).params; }
+
+// A flat 16-bit normal map, every texel (32768, 32768, 65535): 2c − 1 = (1.5e-5, 1.5e-5, 1), whose length is 1 in
+// float32 at every mip level (all texels alike), as TextureOptions::unitNormals keeps it.
+std::string flatMap(const fs::path& dir) {
+  const std::string path = (dir / "flat16.png").string();
+  std::vector<std::uint16_t> texels;
+  for (int k = 0; k < 16; ++k) texels.insert(texels.end(), {32768, 32768, 65535});
+  writePng16(path, 4, 4, 3, texels);
+  return path;
+}
+
+}  // namespace
+
+// The lecture's claim and its sequel, measured on 8 frames at 160×90 (the order assertions). Measured
+// at the defaults on llvmpipe: flicker none 3.7× the reference's, trilinear 0.1×; bias trilinear +5.4 %,
+// toksvig +1.7 %; PSNR trilinear 23.9 dB, toksvig 28.3 dB. The bounds keep a factor of ~2 of margin.
+TEST(Mipmapping, NoneShimmersTrilinearIsTooBrightToksvigFixesMostOfIt) {
+  const SequenceSpec spec{160, 90, 8, 1.0 / 30, 8};
+  const auto rows = shimmerSweep(headlessColor("10.4"), params({"shininess=64"}), {"split=1"}, "mip",
+                                 {"none", "trilinear", "toksvig"}, {"mip=none"}, spec);
+  const SequenceError none = rows[0].error, tri = rows[1].error, toks = rows[2].error;
+  for (const auto& r : rows)
+    std::printf("%-10s flicker %.2fx  PSNR %.2f dB  bias %+.2f %%\n", r.value.c_str(), r.error.flickerRatio(),
+                r.error.psnrMean, r.error.biasPercent);
+  EXPECT_GT(none.flickerRatio(), 2.0) << "without mips the sequence flickers well above the reference";
+  EXPECT_GT(none.flicker, 5 * tri.flicker);
+  EXPECT_LT(tri.flickerRatio(), 1.0) << "trilinear does not flicker more than the reference";
+  EXPECT_GT(tri.biasPercent, 2.0) << "mipmapped normals: the distant highlight too bright";
+  EXPECT_LT(std::abs(toks.biasPercent), 0.5 * tri.biasPercent) << "Toksvig removes most of the bias";
+  EXPECT_GE(toks.psnrMean, tri.psnrMean + 3.0);
+}
+
+// ft = |Na| / (|Na| + s (1 − |Na|)) with s = 3·shininess, evaluated in double from the |Na| the shader read
+// (view=normal_length) against the factor it computed (view=toksvig_factor) at every covered pixel. What bounds
+// 1e-5: the same float |Na| enters both, so only the shader's float32 division differs, ~1e-7 relative.
+TEST(Mipmapping, ToksvigFactorIsItsClosedFormAndOneForUnitLength) {
+  const std::string flat = flatMap(testDir());
+  for (const char* shininess : {"1", "64", "1000"}) {
+    SCOPED_TRACE(shininess);
+    const std::vector<std::string> base = {"split=1", "mip=toksvig", std::string("shininess=") + shininess};
+    auto with = [&](std::vector<std::string> sets, const std::string& view) {
+      sets.insert(sets.end(), base.begin(), base.end());
+      sets.push_back("view=" + view);
+      return renderStep("10.4", sets, 128, 72);
+    };
+    const double s = 3 * std::stod(shininess);
+    const Render length = with({}, "normal_length"), factor = with({}, "toksvig_factor");
+    size_t covered = 0, spread = 0;
+    double worst = 0;
+    for (size_t k = 0; k < length.pixels(); ++k) {
+      if (!length.covered(k)) continue;
+      const double na = std::min(double(length.color[4 * k]), 1.0), ft = factor.color[4 * k];
+      worst = std::max(worst, std::abs(ft - na / (na + s * (1 - na))));
+      ++covered, spread += na < 0.95;
+    }
+    EXPECT_LT(worst, 1e-5);
+    EXPECT_GT(spread, covered / 10) << "the distant plane averages differing normals";
+
+    const Render flatLength = with({"normal_map=" + flat, "moon_map=" + flat}, "normal_length"),
+                 flatFactor = with({"normal_map=" + flat, "moon_map=" + flat}, "toksvig_factor");
+    for (size_t k = 0; k < flatLength.pixels(); ++k)
+      if (flatLength.covered(k)) {
+        ASSERT_EQ(flatLength.color[4 * k], 1.0f) << "pixel " << k;
+        ASSERT_EQ(flatFactor.color[4 * k], 1.0f) << "pixel " << k;
+      }
+  }
+}
+
+// The split screen is two draws of the one scene through scissors: left of the divider the `mip` render,
+// right of it the `mip_right` render, pixel for pixel; the divider is 2 px wide.
+TEST(Mipmapping, SplitScreenIsTheTwoModesSideBySide) {
+  const int w = 120, h = 68, divider = 48;  // split 0.4
+  const Render split = renderStep("10.4", {"mip=none", "mip_right=toksvig", "split=0.4"}, w, h);
+  const Render left = renderStep("10.4", {"mip=none", "split=1"}, w, h);
+  const Render right = renderStep("10.4", {"mip=toksvig", "split=1"}, w, h);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const size_t k = size_t(y) * w + x;
+      const Render& want = x < divider ? left : right;
+      if (x == divider - 1 || x == divider) {
+        ASSERT_EQ(split.color[4 * k], 1.0f) << "divider at x " << x;
+        continue;
+      }
+      for (int c = 0; c < 3; ++c) ASSERT_EQ(split.color[4 * k + c], want.color[4 * k + c]) << x << "," << y;
+    }
+}
+
+// measure=1 renders every mode and the reference inside the frame; the frame itself must come out as without
+// it, and the notes carry a line per mode.
+TEST(Mipmapping, PanelMeasurementLeavesTheFrameAlone) {
+  PreparedStep s = prepare("10.4", {"measure=1"});
+  Headless& headless = Headless::get();
+  gl::Framebuffer fb(96, 54);
+  const FrameStats stats = headless.draw(*s.step, s.params, fb);
+  const auto measured = fb.readColorFloat();
+  const Render plain = renderStep("10.4", {"measure=0"}, 96, 54);
+  EXPECT_EQ(measured, plain.color);
+  EXPECT_EQ(stats.counters[0], plain.stats.counters[0]) << "the nested passes count into their own buffer";
+  const auto notes = s.step->notes(s.params, stats.counters);
+  for (const auto& n : notes) std::printf("%-30s %s\n", n.label.c_str(), n.text.c_str());
+  for (const char* mode : {"none", "nearest", "trilinear", "anisotropic", "toksvig"})
+    EXPECT_TRUE(std::any_of(notes.begin(), notes.end(), [&](const Note& n) { return n.label == mode; })) << mode;
+}
+
+// The mip chain costs a third more: 1 + 1/4 + 1/16 + ... of each map's texels. Each mode is rendered twice:
+// a frame's texture bytes also count what the frame before it used (the cache frees it a frame later).
+TEST(Mipmapping, MipChainAddsAThird) {
+  auto rendered = [](const char* mip) {
+    renderStep("10.4", {mip, "split=1"}, 32, 18);
+    return renderStep("10.4", {mip, "split=1"}, 32, 18);
+  };
+  const Render none = rendered("mip=none"), tri = rendered("mip=trilinear");
+  const double ratio = double(tri.stats.textureBytes) / double(none.stats.textureBytes);
+  EXPECT_NEAR(ratio, 4.0 / 3.0, 1e-3);
+}
+
+// Every mode, the anisotropy's ends, shininess over its range, every view, the divider at both ends.
+TEST(Mipmapping, NoNaNForAnyModeDegreeOrShininess) {
+  for (const char* mip : {"none", "nearest", "trilinear", "anisotropic", "toksvig"})
+    for (const char* aniso : {"1", "16"})
+      for (const char* shininess : {"1", "64", "1000"}) {
+        const Render r = renderStep("10.4", {std::string("mip=") + mip, std::string("aniso=") + aniso,
+                                             std::string("shininess=") + shininess, "split=1"}, 64, 36);
+        EXPECT_TRUE(allFinite(r.color)) << mip << " aniso " << aniso << " shininess " << shininess;
+        for (const auto& [name, data] : r.aovs) EXPECT_TRUE(allFinite(data)) << mip << " " << name;
+      }
+  for (const char* view : {"mip_level", "normal_length", "toksvig_factor"})
+    for (const char* split : {"0", "1"}) {
+      const Render r = renderStep("10.4", {std::string("view=") + view, std::string("split=") + split}, 64, 36);
+      EXPECT_TRUE(allFinite(r.color)) << view;
+    }
+}
