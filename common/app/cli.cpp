@@ -11,8 +11,10 @@
 #include "common/app/figure.h"
 #include "common/app/headless.h"
 #include "common/app/normalmap_cmd.h"
+#include "common/app/sequence.h"
 #include "common/app/slides.h"
 #include "common/app/tangents_cmd.h"
+#include "common/grade/grade.h"
 
 namespace cglab {
 
@@ -24,7 +26,7 @@ const char* kUsage =
     "  list                            the steps: id, slug, title\n"
     "  params STEP [--json]            a step's parameters\n"
     "  run STEP [--set k=v]... [--frames N --screenshot F.png]\n"
-    "  render STEP [--set k=v]... [--size WxH] [--aov LIST] [--frames N [--dt S]] -o PATH\n"
+    "  render STEP [--set k=v]... [--size WxH] [--aov LIST] [--frames N [--dt S] [--filmstrip] [--mp4]] -o PATH\n"
     "  render --from FIG.png -o PATH   re-render a figure from its metadata\n"
     "  export MANIFEST [-o DIR]        every figure the manifest names (default DIR: figures)\n"
     "  slides [-o DIR]                 figures + the HTML deck (and PDF with Chromium) into DIR (slides-out)\n"
@@ -32,6 +34,8 @@ const char* kUsage =
     "  normalmap --from-height H.png -o N.png [--scale S] [--method central|sobel|forward] [--bits 8|16]\n"
     "            [--convention gl|dx] [--wrap]   height map to tangent-space normal map\n"
     "  tangents FILE.obj [--json]      generated tangents of every face corner\n"
+    "  grade ASSIGNMENT SUBMISSION_DIR -o results.json [--time-limit S]   a student's shaders scored\n"
+    "  assignment list | make ID -o DIR | solution ID -o DIR | check ID   assignments, for staff\n"
     "  test                            the whole test suite\n";
 
 // The arguments after the subcommand: options with values, and positionals.
@@ -40,7 +44,7 @@ struct Args {
   std::string out, size, screenshot, from, jsonFile;
   int frames = 0;
   double dt = 1.0 / 30;
-  bool json = false;
+  bool json = false, filmstrip = false, mp4 = false;
 };
 
 const std::string& argvCmd(const std::vector<std::string>& a) { return a.front(); }
@@ -60,6 +64,8 @@ Args parseArgs(const std::vector<std::string>& a, size_t start) {
     else if (o == "--screenshot") r.screenshot = need(a, i);
     else if (o == "--from") r.from = need(a, i);
     else if (o == "--json" && argvCmd(a) == "bench") r.jsonFile = need(a, i);
+    else if (o == "--filmstrip") r.filmstrip = true;
+    else if (o == "--mp4") r.mp4 = true;
     else if (o == "--json") r.json = true;
     else if (o == "--dt") {
       const std::string v = need(a, i);
@@ -137,8 +143,22 @@ int renderCmd(const Args& a) {
   job.out = a.out;
   job.frames = a.frames;
   job.dt = a.dt;
+  if ((a.filmstrip || a.mp4) && job.frames < 2)
+    throw InputError("--filmstrip and --mp4 need a sequence: add --frames N (N >= 2)");
+  if (a.mp4 && !haveFfmpeg()) throw InputError("--mp4 needs ffmpeg: apt-get install ffmpeg (or drop --mp4)");
   render(job);
-  if (job.frames > 0) return std::printf("wrote %s.0000.png ... %s.%04d.png\n", job.out.c_str(), job.out.c_str(), job.frames - 1), 0;
+  if (job.frames > 0) {
+    std::printf("wrote %s.0000.png ... %s.%04d.png\n", job.out.c_str(), job.out.c_str(), job.frames - 1);
+    if (a.filmstrip) {
+      writeFilmstrip(job.out, job.frames, FilmstripSpec{}, job.out + ".filmstrip.png");
+      std::printf("wrote %s.filmstrip.png\n", job.out.c_str());
+    }
+    if (a.mp4) {
+      writeMp4(job.out, job.frames, 1 / job.dt, job.out + ".mp4");
+      std::printf("wrote %s.mp4\n", job.out.c_str());
+    }
+    return 0;
+  }
   std::printf("wrote %s.png", job.out.c_str());
   for (const auto& v : job.aovs) std::printf(" %s.%s.exr", job.out.c_str(), v.c_str());
   std::printf("\n");
@@ -181,6 +201,8 @@ int runCli(const std::vector<std::string>& argv) {
     if (cmd == "-h" || cmd == "--help" || cmd == "help") return std::printf("%s", kUsage), 0;
     if (cmd == "normalmap") return runNormalmapCmd({argv.begin() + 1, argv.end()});  // has its own options
     if (cmd == "tangents") return runTangentsCmd({argv.begin() + 1, argv.end()});
+    if (cmd == "grade") return grade::runGradeCmd({argv.begin() + 1, argv.end()});
+    if (cmd == "assignment") return grade::runAssignmentCmd({argv.begin() + 1, argv.end()});
     const Args a = parseArgs(argv, 1);
     if (cmd == "list") return list();
     if (cmd == "params") return params(a);
@@ -197,7 +219,7 @@ int runCli(const std::vector<std::string>& argv) {
       return runExport(a.positional[0], a.out.empty() ? "figures" : a.out);
     }
     if (cmd == "test") return testCmd();
-    throw InputError("unknown command '" + cmd + "'; commands: list, params, run, render, export, slides, bench, normalmap, tangents, test");
+    throw InputError("unknown command '" + cmd + "'; commands: list, params, run, render, export, slides, bench, normalmap, tangents, grade, assignment, test");
   } catch (const InputError& e) {
     std::fprintf(stderr, "cglab: %s\n", e.what());
     return 2;

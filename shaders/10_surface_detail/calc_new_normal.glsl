@@ -25,17 +25,21 @@ vec3 calcNewNormal()
     vec4 source = tangents == TANGENTS_DERIVATIVE ? derivativeTangent(normal) : vec4(varyingTangent, varyingTangentSign);
     // the lecture's normalize(), guarded: a `linear` tangent is exactly zero at a pole
     if (!normalizable(source.xyz)) countEvent(COUNT_FALLBACK);
+    // TODO(tbn) begin
     vec3 tangent = safeNormalize(source.xyz, anyPerpendicular(normal));
     tangent = safeNormalize(tangent - dot(tangent, normal) * normal, anyPerpendicular(normal));
     vec3 bitangent = cross(tangent, normal);
+    // TODO(tbn) end
     // The lecture's B = cross(T, N) is -dP/dv for an unmirrored uv layout: an OpenGL-convention map
     // (green = +V) then lights its relief upside down. w = -1 there (and +1 on mirrored uvs) fixes it.
     if (handedness == HANDEDNESS_W) bitangent *= source.w;
+    // TODO(normal) begin
     mat3 tbn = mat3(tangent, bitangent, normal);    // build TBN matrix
     vec3 retrievedNormal = texture(normMap, tc).xyz;
     retrievedNormal = retrievedNormal * 2.0 - 1.0;    // convert from RGB space
     vec3 newNormal = tbn * retrievedNormal;
     newNormal = safeNormalize(newNormal, normal);
+    // TODO(normal) end
     usedTangent = tangent;
     usedBitangent = bitangent;
     return newNormal;

@@ -23,12 +23,14 @@ void main(void)
 {   vec3 geoN = safeNormalize(varyingNormal, vec3(0.0, 0.0, 1.0));
     vec3 N;
     if (variant == VARIANT_LECTURE) {
+        // TODO(bump) begin
         float x = originalVertex.x;
         float y = originalVertex.y;
         float z = originalVertex.z;
         N.x = varyingNormal.x + a*sin(b*x);    // perturb normal using sine
         N.y = varyingNormal.y + a*sin(b*y);
         N.z = varyingNormal.z + a*sin(b*z);
+        // TODO(bump) end
     } else {
         // Surface gradient (Mikkelsen 2010): keep only the part of the perturbation d that lies in the
         // tangent plane. Then N = n + d_t with d_t ⟂ n, |N| >= 1 and dot(N, n) > 0: no normal can face

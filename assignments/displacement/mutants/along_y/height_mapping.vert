@@ -1,0 +1,26 @@
+#version 430
+// Step 10.5, height mapping (高度贴图): the lecture's vertex shader. "p" is the vertex position moved along
+// its normal by the height map, p = vertPos + vertNormal·h·height_scale; the slide's /5.0 is
+// height_scale = 0.2. (The slide adds two vec4 with w = 1, so its p has w = 2 and the perspective divide
+// halves the object about the origin; here w stays 1.)
+layout (location=0) in vec3 vertPos;
+layout (location=1) in vec3 vertNormal;
+layout (location=2) in vec2 texCoord;
+
+#include "common/ads.glsl"
+#include "common/safe.glsl"
+#include "10_surface_detail/height_surface.glsl"
+#include "10_surface_detail/displaced_vertex.glsl"
+
+uniform int normals;   // NORMALS_LECTURE | NORMALS_FROM_HEIGHT
+uniform float lod;     // the mesh's matching mip level: log2 of the texels between two vertices
+
+void main(void)
+{   float height = heightAt(texCoord, lod);
+    // TODO(displace) begin
+    // mutant: displaced straight up, which is the normal only on the flat terrain
+    vec3 p = vertPos + vec3(0.0, height * height_scale, 0.0);
+    // TODO(displace) end
+    vec3 n = normals == NORMALS_LECTURE ? vertNormal : displacedNormal(surfaceAt(texCoord), texCoord, lod);
+    emitDisplaced(p, n, vertNormal, texCoord, height);
+}

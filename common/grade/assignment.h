@@ -1,0 +1,82 @@
+// Assignments: a step turned into a task (assignments/<id>/assignment.toml, docs/grading.md). A student
+// writes the TODO regions cut from our reference shaders; the grader renders reference and submission and
+// compares them test by test. Reference shaders mark a region with two comment lines:
+//     // TODO(name) begin
+//     ... the lines the student writes ...
+//     // TODO(name) end
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace cglab::grade {
+
+// When a comparison passes, and the ramp from full to no credit (docs/grading.md, "Credit").
+struct Thresholds {
+  int levels = 2;              // colour: a pixel fails when a channel differs by more than (levels + 0.5)/255
+  double maxAngleDeg = 1;      // normal: fails when it is more than this far from the reference's
+  double lengthTol = 1e-3;     // normal: fails when |N| differs from the reference's |N| by more
+  double fullShare = 0.01;     // share of failing pixels at or below which a set earns full credit
+  double zeroShare = 0.10;     // ... at or above which it earns none; linear in between
+  double fullPsnr = 40;        // colour PSNR (dB) at or above which a set earns full credit
+  double zeroPsnr = 25;        // ... at or below which it earns none; linear in between
+};
+
+// One region a student writes: its marker name, the shader file holding it, and what the kit puts there.
+struct Todo {
+  std::string name, file;          // file: relative to shaders/
+  std::string hint, placeholder;   // comment lines and code lines the starter kit shows instead
+};
+
+struct GradeTest {
+  std::string id, name, hint;              // id: file names (diff images); hint: shown when it loses credit
+  double points = 0;
+  bool color = false, normal = false;      // what is compared: the shaded colour, the `normal` AOV
+  std::vector<std::string> setTexts;       // each parameter set as written: "a=0.25 b=100"
+  std::vector<std::vector<std::string>> sets;  // ... split into --set assignments
+  Thresholds limits;
+};
+
+struct Assignment {
+  std::filesystem::path dir;               // the folder of assignment.toml
+  std::string id, step, title;
+  int width = 128, height = 96;            // every render's size
+  double timeLimitS = 10;                  // per render (a submission's: or 5x its reference's time, if longer)
+  std::vector<std::string> shaders;        // the step's stages, relative to shaders/ (the kit holds these)
+  std::vector<std::string> files;          // the files a student edits and submits, relative to shaders/
+  std::vector<Todo> todos;
+  std::vector<GradeTest> tests;
+  double maxScore() const;
+};
+
+// An assignment id (a folder under assignments/), an assignment folder, or its assignment.toml. Throws
+// InputError naming the file and line of anything wrong, including TODO markers missing from the shaders.
+Assignment loadAssignment(const std::string& idOrPath);
+std::vector<std::string> assignmentIds();  // the folders under the source tree's assignments/
+
+// A shader split at its TODO markers: the lines outside every region (markers included, in order) and each
+// region's lines by name. Throws InputError (file:line) on an unpaired or repeated marker.
+struct TodoSplit {
+  std::vector<std::string> outside;
+  std::map<std::string, std::vector<std::string>> regions;
+};
+TodoSplit splitTodos(const std::string& source, const std::string& file);
+// The starter version of a reference shader: each region's lines replaced by its hint and placeholder.
+std::string starterSource(const Assignment& a, const std::string& file);
+
+// The shader files a kit needs: the stages and everything they include, relative to shaders/.
+std::vector<std::string> kitShaders(const Assignment& a);
+// `cglab assignment make`: README.md (the task and its grading), shaders/ (the step's files, the student's
+// with the TODO regions cut), `run` (the step in a window with these shaders) and `grade` (cglab grade here).
+void writeKit(const Assignment& a, const std::filesystem::path& dir);
+// `cglab assignment solution`: the reference versions of the student's files, laid out as in the kit.
+void writeSolution(const Assignment& a, const std::filesystem::path& dir);
+
+// The submitted file for each student file: DIR/shaders/<path> if present, else the one file of that name
+// anywhere under DIR. `problems` gets a line per file missing or submitted twice.
+std::map<std::string, std::filesystem::path> findSubmittedFiles(const Assignment& a, const std::filesystem::path& dir,
+                                                                std::vector<std::string>& problems);
+
+}  // namespace cglab::grade

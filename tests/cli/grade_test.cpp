@@ -1,0 +1,290 @@
+// Automated grading (docs/grading.md): every assignment calibrated against its solution, rewrites and mutants;
+// a compile error, an endless loop and bad submissions each end in a valid results.json; a class folder is
+// graded one submission per process. Renders are 128x96, a child process of the cglab binary each.
+//
+// `grade` and `assignment` are called through runGradeCmd / runAssignmentCmd until cli.cpp dispatches them;
+// then `CGLAB_BINARY grade ...` (and `xargs -P 2` for the class folder) says the same.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <regex>
+#include <sstream>
+
+#include "common/gl/program.h"
+#include "common/grade/grade.h"
+#include "common/image/image_io.h"
+#include "common/params/params.h"
+
+using namespace cglab;
+using namespace cglab::grade;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path testDir() {
+  const fs::path d = fs::path(CGLAB_TEST_TMP) / "grade" / ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// `cglab grade ARGS`: the exit status runCli gives (InputError: 2).
+int gradeCmd(const std::vector<std::string>& args) {
+  try {
+    return runGradeCmd(args);
+  } catch (const InputError&) {
+    return 2;
+  }
+}
+
+// A submission: the reference procedural_bump.frag with `from` replaced by `to` (which must occur).
+fs::path bumpSubmission(const fs::path& dir, const std::string& from, const std::string& to) {
+  std::string src = slurp(fs::path(CGLAB_SOURCE_DIR) / "shaders/10_surface_detail/procedural_bump.frag");
+  const size_t at = src.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) src.replace(at, from.size(), to);
+  fs::create_directories(dir);
+  std::ofstream(dir / "procedural_bump.frag") << src;
+  return dir;
+}
+
+// Gradescope's results format, and what this grader adds: every test with its fields, scores that add up.
+nlohmann::json readResults(const fs::path& path) {
+  const auto j = nlohmann::json::parse(slurp(path));
+  for (const char* k : {"score", "execution_time", "output", "tests"}) EXPECT_TRUE(j.contains(k)) << k;
+  double sum = 0;
+  for (const auto& t : j["tests"]) {
+    for (const char* k : {"name", "score", "max_score", "status", "output", "visibility"}) EXPECT_TRUE(t.contains(k)) << k;
+    EXPECT_TRUE(t["status"] == "passed" || t["status"] == "failed");
+    EXPECT_EQ(t["status"] == "passed", t["score"].get<double>() >= t["max_score"].get<double>());
+    sum += t["score"].get<double>();
+  }
+  EXPECT_NEAR(j["score"].get<double>(), sum, 1e-6);
+  return j;
+}
+
+std::string lineOf(const std::string& text, const std::string& needle) {
+  std::istringstream in(text);
+  int n = 0;
+  for (std::string l; std::getline(in, l);) {
+    ++n;
+    if (l.find(needle) != std::string::npos) return std::to_string(n);
+  }
+  return "?";
+}
+
+}  // namespace
+
+// The TODO markers of a step's shaders are written by the step's owner; an assignment whose markers are not
+// there yet cannot load, and its tests skip with the loader's message (which names the file and the markers).
+std::optional<Assignment> loadUnlessAwaitingMarkers(const std::string& id, std::string& why) {
+  try {
+    return loadAssignment(id);
+  } catch (const InputError& e) {
+    why = e.what();
+    if (why.find("markers are missing") == std::string::npos) throw;
+    return std::nullopt;
+  }
+}
+
+TEST(Grade, EveryAssignmentIsFound) {
+  const auto ids = assignmentIds();  // the issue's four: steps 10.1, 10.2, 10.3, 10.5
+  for (const char* id : {"bump", "normal_map", "moon", "displacement"})
+    EXPECT_NE(std::find(ids.begin(), ids.end(), id), ids.end()) << id;
+  EXPECT_THROW(loadAssignment("no_such_assignment"), InputError);
+}
+
+// Without renders: the assignment loads, its kit differs from our shaders only inside the TODO regions, and
+// so does every mutant and rewrite (a change to the shaders outside the regions must be carried over to them).
+class AssignmentFiles : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(AssignmentFiles, KitMutantsAndRewritesChangeOnlyTheTodoRegions) {
+  const fs::path dir = testDir();
+  std::string why;
+  const auto a = loadUnlessAwaitingMarkers(GetParam(), why);
+  if (!a) GTEST_SKIP() << why;
+  EXPECT_EQ(a->maxScore(), 100);
+  writeKit(*a, dir / "kit");
+  for (const char* script : {"run", "grade"})
+    EXPECT_NE(fs::status(dir / "kit" / script).permissions() & fs::perms::owner_exec, fs::perms::none) << script;
+  EXPECT_NE(slurp(dir / "kit/README.md").find("## How it is graded"), std::string::npos);
+  std::vector<fs::path> folders = {dir / "kit/shaders"};  // the kit's student files keep their paths
+  for (const char* kind : {"mutants", "equivalents"})
+    for (const auto& e : fs::directory_iterator(a->dir / kind)) folders.push_back(e.path());
+  for (const auto& folder : folders) {
+    SCOPED_TRACE(folder.string());
+    bool changed = false;
+    for (const auto& f : a->files) {
+      const fs::path ref = gl::shaderRoot() / f;
+      const fs::path copy = folder == dir / "kit/shaders" ? folder / f : folder / fs::path(f).filename();
+      ASSERT_TRUE(fs::exists(copy));
+      const TodoSplit reference = splitTodos(slurp(ref), ref.string()), s = splitTodos(slurp(copy), copy.string());
+      EXPECT_EQ(s.outside, reference.outside) << copy;
+      changed = changed || s.regions != reference.regions;
+    }
+    EXPECT_TRUE(changed) << "the same as the reference";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Assignments, AssignmentFiles, ::testing::ValuesIn(assignmentIds()),
+                         [](const auto& info) { return info.param; });
+
+// The calibration of the issue: the reference and an algebraically equivalent rewrite score full marks,
+// every mutant below half on at least one test, and the starter kit compiles without passing.
+class Calibration : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Calibration, SolutionAndRewritesFullMutantsBelowHalf) {
+  std::string why;
+  auto a = loadUnlessAwaitingMarkers(GetParam(), why);
+  if (!a) GTEST_SKIP() << why;
+  Grader grader(*a);
+  const auto rows = checkAssignment(grader);
+  size_t mutants = 0, equivalents = 0;
+  for (const auto& row : rows) {
+    std::string scores;
+    for (const auto& t : row.result.tests) scores += t.id + "=" + std::to_string(t.score) + " ";
+    EXPECT_TRUE(row.ok) << row.kind << " " << row.name << ": " << row.verdict << "; " << scores << "\n" << row.result.output;
+    mutants += row.kind == "mutant", equivalents += row.kind == "equivalent";
+  }
+  EXPECT_GE(mutants, 3u);
+  EXPECT_GE(equivalents, 1u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Assignments, Calibration, ::testing::ValuesIn(assignmentIds()),
+                         [](const auto& info) { return info.param; });
+
+TEST(Grade, CompileErrorScoresZeroQuotingTheStudentsFileAndLine) {
+  const fs::path dir = testDir();
+  const fs::path sub = bumpSubmission(dir / "sub", "N = safeNormalize(N, geoN);", "N = safeNormalize(N, geoN)");
+  ASSERT_EQ(gradeCmd({"bump", sub.string(), "-o", (dir / "out/results.json").string()}), 0);
+  const auto j = readResults(dir / "out/results.json");
+  EXPECT_EQ(j["score"], 0.0);
+  // Mesa notices the missing ; at the next statement, the line after the comment that follows
+  const std::string src = slurp(sub / "procedural_bump.frag");
+  const std::string at = "procedural_bump.frag:" + lineOf(src, "vec3 L = safeNormalize");
+  const std::string summary = j["output"];
+  EXPECT_NE(summary.find("does not compile"), std::string::npos) << summary;
+  EXPECT_NE(summary.find(at + ": error: syntax error"), std::string::npos) << summary;
+  EXPECT_EQ(summary.find("cglab-grade-"), std::string::npos) << "the grader's work folder is no business of the student's";
+  for (const auto& t : j["tests"]) {
+    EXPECT_EQ(t["score"], 0.0);
+    EXPECT_NE(t["output"].get<std::string>().find(at), std::string::npos) << t["output"];
+  }
+}
+
+// The loop runs only where a < 0, which one set of one test has: that set scores 0, the rest are graded.
+TEST(Grade, EndlessLoopCostsItsTestNotTheGrader) {
+  const fs::path dir = testDir();
+  const fs::path sub = bumpSubmission(dir / "sub", "N = safeNormalize(N, geoN);",
+                                      "// t stops growing at 2^24, where t + 1 == t, and stays >= 0\n"
+                                      "    for (float t = 0.0; a < 0.0 && t >= 0.0; t += 1.0) N += 1e-30 * sin(t * originalVertex);\n"
+                                      "    N = safeNormalize(N, geoN);");
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(gradeCmd({"bump", sub.string(), "-o", (dir / "results.json").string(), "--time-limit", "3"}), 0);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 60);
+  const auto j = readResults(dir / "results.json");
+  for (const auto& t : j["tests"]) {
+    const std::string out = t["output"];
+    if (t["extra_data"]["id"] == "sphere") {  // its second set has a = -0.45
+      EXPECT_NEAR(t["score"].get<double>(), t["max_score"].get<double>() / 2, 1e-9);
+      EXPECT_NE(out.find("did not finish within"), std::string::npos) << out;
+      EXPECT_NE(out.find("(an endless loop?)"), std::string::npos) << out;
+    } else {
+      EXPECT_EQ(t["status"], "passed") << out;
+    }
+  }
+}
+
+TEST(Grade, MutantGetsAReportWithDiffImagesAndActionableLines) {
+  const fs::path dir = testDir();
+  const fs::path mutant = fs::path(CGLAB_SOURCE_DIR) / "assignments/normal_map/mutants/normalize_forgotten";
+  ASSERT_EQ(gradeCmd({"normal_map", mutant.string(), "-o", (dir / "alice.json").string()}), 0);
+  const auto j = readResults(dir / "alice.json");
+  EXPECT_LT(j["score"].get<double>(), 50);
+  const std::string report = slurp(dir / "alice.report.txt");
+  EXPECT_NE(report.find("normalize N"), std::string::npos) << report;
+  for (const auto& t : j["tests"]) {
+    if (t["status"] == "passed") continue;
+    const std::string image = t["extra_data"]["diff_image"];
+    EXPECT_EQ(image, (dir / ("alice." + t["extra_data"]["id"].get<std::string>() + ".diff.png")).string());
+    EXPECT_NE(report.find(fs::path(image).filename().string()), std::string::npos);
+    const Image diff = readImage(image);
+    EXPECT_EQ(diff.width, 3 * 2 * 128);  // reference | submission | difference, twice the render's size
+  }
+}
+
+TEST(Grade, BadSubmissionsStillWriteResults) {
+  const fs::path dir = testDir();
+  fs::create_directories(dir / "empty");
+  ASSERT_EQ(gradeCmd({"bump", (dir / "empty").string(), "-o", (dir / "empty.json").string()}), 0);
+  auto j = readResults(dir / "empty.json");
+  EXPECT_EQ(j["score"], 0.0);
+  EXPECT_NE(j["output"].get<std::string>().find("procedural_bump.frag is missing"), std::string::npos) << j["output"];
+
+  const fs::path sneaky = bumpSubmission(dir / "sneaky", "#include \"common/ads.glsl\"", "#include \"../../../etc/passwd\"");
+  ASSERT_EQ(gradeCmd({"bump", sneaky.string(), "-o", (dir / "sneaky.json").string()}), 0);
+  j = readResults(dir / "sneaky.json");
+  EXPECT_EQ(j["score"], 0.0);
+  EXPECT_NE(j["output"].get<std::string>().find("leaves the shader folder"), std::string::npos) << j["output"];
+
+  EXPECT_EQ(gradeCmd({"no_such_assignment", (dir / "empty").string(), "-o", (dir / "unknown.json").string()}), 2);
+  j = readResults(dir / "unknown.json");
+  EXPECT_NE(j["output"].get<std::string>().find("unknown assignment 'no_such_assignment'"), std::string::npos);
+  EXPECT_EQ(gradeCmd({"bump", (dir / "nowhere").string(), "-o", (dir / "nowhere.json").string()}), 2);
+  EXPECT_NE(readResults(dir / "nowhere.json")["output"].get<std::string>().find("does not exist"), std::string::npos);
+  EXPECT_EQ(gradeCmd({"bump", (dir / "empty").string()}), 2);  // no -o: nowhere to write
+}
+
+// One process per submission, all at once, each with its own results: nothing shared but the binary.
+TEST(Grade, ClassFolderOneSubmissionPerProcess) {
+  const fs::path dir = testDir();
+  const fs::path assignments = fs::path(CGLAB_SOURCE_DIR) / "assignments/bump";
+  fs::create_directories(dir / "class");
+  fs::copy(assignments / "equivalents/vector_cosine", dir / "class/alice");
+  fs::copy(assignments / "mutants/cosine", dir / "class/bob");
+  bumpSubmission(dir / "class/carol", "vec3 N;", "vec3 N");
+  std::vector<pid_t> children;
+  for (const char* student : {"alice", "bob", "carol"}) {
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0)
+      _exit(gradeCmd({"bump", (dir / "class" / student).string(), "-o", (dir / "results" / student / "results.json").string()}));
+    children.push_back(pid);
+  }
+  for (pid_t pid : children) {
+    int status = -1;
+    waitpid(pid, &status, 0);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  }
+  EXPECT_EQ(readResults(dir / "results/alice/results.json")["score"], 100.0);
+  EXPECT_LT(readResults(dir / "results/bob/results.json")["score"].get<double>(), 50);
+  EXPECT_EQ(readResults(dir / "results/carol/results.json")["score"], 0.0);
+}
+
+TEST(Grade, AssignmentCommandWritesKitAndSolution) {
+  const fs::path dir = testDir();
+  EXPECT_EQ(runAssignmentCmd({"make", "normal_map", "-o", (dir / "kit").string()}), 0);
+  EXPECT_TRUE(fs::exists(dir / "kit/shaders/10_surface_detail/calc_new_normal.glsl"));
+  EXPECT_TRUE(fs::exists(dir / "kit/shaders/common/safe.glsl"));                // what the step includes
+  EXPECT_FALSE(fs::exists(dir / "kit/shaders/10_surface_detail/procedural_bump.frag"));  // and nothing else
+  const std::string starter = slurp(dir / "kit/shaders/10_surface_detail/calc_new_normal.glsl");
+  EXPECT_EQ(starter.find("retrievedNormal * 2.0 - 1.0"), std::string::npos) << "the kit gives the answer away";
+  EXPECT_NE(starter.find("// TODO(normal) begin"), std::string::npos);
+  EXPECT_EQ(runAssignmentCmd({"solution", "normal_map", "-o", (dir / "solution").string()}), 0);
+  EXPECT_EQ(slurp(dir / "solution/shaders/10_surface_detail/calc_new_normal.glsl"),
+            slurp(gl::shaderRoot() / "10_surface_detail/calc_new_normal.glsl"));
+  EXPECT_THROW(runAssignmentCmd({"make", "normal_map", "-o", (dir / "kit").string()}), InputError);  // never overwrites
+}
