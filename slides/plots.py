@@ -37,15 +37,18 @@ def tangent_error(series, ax):
 
 def mip_bias(series, ax):
     modes = [r["mip"] for r in series]
-    ax.bar(modes, [r["bias_percent"] for r in series])
+    x = range(len(modes))
+    ax.bar([i - 0.2 for i in x], [r["bias_percent"] for r in series], width=0.4, label="brightness bias (%)")
+    ax.bar([i + 0.2 for i in x], [r["flicker_ratio"] for r in series], width=0.4, label="flicker / reference's")
     ax.axhline(0, color="black", linewidth=0.8)
-    ax.set_ylabel("mean luminance bias vs reference (%)")
+    ax.set_xticks(list(x), modes)
+    ax.set_ylabel("against the 8x8 supersampled reference")
 
 
 PLOTS = {
     "10.1_flip_share_vs_a": (flip_share, "10.1: flipped normals against a"),
     "10.2_tangent_error": (tangent_error, "10.2: sphere tangent modes against cross(Y, P)"),
-    "10.4_mip_bias": (mip_bias, "10.4: brightness bias of each mip mode"),
+    "10.4_mip_bias": (mip_bias, "10.4: shimmer and brightness of each mip mode"),
 }
 
 
