@@ -53,6 +53,12 @@ target_link_libraries(cglab_chapters PUBLIC cglab_common)
 add_executable(cglab common/app/main.cpp)
 target_link_libraries(cglab PRIVATE cglab_chapters cglab_common)
 
+# The speed baseline of `cglab bench speed`: no CG Lab code, only glad, GLFW, EGL and GLM.
+add_executable(cglab-bare-loop tools/bare_loop.cpp)
+target_link_libraries(cglab-bare-loop PRIVATE glad PkgConfig::DEPS glm::glm)
+target_compile_definitions(cglab-bare-loop PRIVATE GLFW_INCLUDE_NONE)
+add_dependencies(cglab cglab-bare-loop)
+
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)

@@ -29,13 +29,13 @@ double quantile(std::vector<double> v, double q) {
 }
 
 
-void timeFinished(int frames, Timing& t, const std::function<void()>& submit, const std::function<double()>& gpuMs) {
+void timeFinished(int frames, Timing& t, const std::function<void()>& submit) {
   for (int k = -kWarmup; k < frames; ++k) {
     const auto t0 = Clock::now();
     submit();
     glFinish();
     const double wall = msSince(t0);
-    if (k >= 0) t.wallMs.push_back(wall), t.gpuMs.push_back(gpuMs());
+    if (k >= 0) t.wallMs.push_back(wall);
   }
 }
 void timePipelined(int frames, Timing& t, const std::function<void()>& submit) {
@@ -45,28 +45,38 @@ void timePipelined(int frames, Timing& t, const std::function<void()>& submit) {
   t.pipelinedMs.push_back(msSince(t0) / frames);
 }
 
-double timeFreshRender(const std::string& step, bool shaderCache) {
-  const std::string out = (std::filesystem::temp_directory_path() / ("cglab-bench-" + std::to_string(getpid()))).string();
-  const std::string size = std::to_string(kWidth) + "x" + std::to_string(kHeight);
-  std::vector<std::string> args = {"cglab", "render", step, "--size", size, "-o", out}, env;
+int runChild(const std::vector<std::string>& args, const std::vector<std::string>& extraEnv,
+             const std::string& stdoutFile) {
+  std::vector<std::string> argvText = args, env;
   for (char** e = environ; *e; ++e) env.emplace_back(*e);
-  if (!shaderCache) env.emplace_back("MESA_SHADER_CACHE_DISABLE=true");
+  env.insert(env.end(), extraEnv.begin(), extraEnv.end());
   auto pointers = [](std::vector<std::string>& v) {
     std::vector<char*> p;
     for (auto& s : v) p.push_back(s.data());
     p.push_back(nullptr);
     return p;
   };
-  auto argv = pointers(args), envp = pointers(env);
-  posix_spawn_file_actions_t quiet;  // the child's "wrote ..." line would break the table
-  posix_spawn_file_actions_init(&quiet);
-  posix_spawn_file_actions_addopen(&quiet, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  const auto t0 = Clock::now();
+  auto argv = pointers(argvText), envp = pointers(env);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  if (!stdoutFile.empty())
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, stdoutFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   pid_t pid = 0;
   int status = -1;
-  if (posix_spawn(&pid, CGLAB_BUILD_DIR "/cglab", &quiet, nullptr, argv.data(), envp.data()) == 0) waitpid(pid, &status, 0);
+  if (posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), envp.data()) == 0) waitpid(pid, &status, 0);
+  posix_spawn_file_actions_destroy(&actions);
+  return status == -1 ? -1 : WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+double timeFreshRender(const std::string& step, bool shaderCache) {
+  const std::string out = (std::filesystem::temp_directory_path() / ("cglab-bench-" + std::to_string(getpid()))).string();
+  const std::string size = std::to_string(kWidth) + "x" + std::to_string(kHeight);
+  const auto t0 = Clock::now();
+  // the child's "wrote ..." line would break the table
+  const int status = runChild({CGLAB_BUILD_DIR "/cglab", "render", step, "--size", size, "-o", out},
+                              shaderCache ? std::vector<std::string>{} : std::vector<std::string>{"MESA_SHADER_CACHE_DISABLE=true"},
+                              "/dev/null");
   const double ms = msSince(t0);
-  posix_spawn_file_actions_destroy(&quiet);
   std::filesystem::remove(out + ".png");
   if (status != 0) throw std::runtime_error("bench: the child `cglab render " + step + "` failed");
   return ms;

@@ -18,24 +18,29 @@ inline double msSince(Clock::time_point t0) {
 }
 
 constexpr int kWidth = 1280, kHeight = 720;  // the issues' frame size for ms per frame
-constexpr int kWarmup = 3;                   // at least 2, the lag of the Renderer's GPU timer
+constexpr int kWarmup = 3;                   // frames drawn before timing starts
 
 // The q-quantile, interpolated between the two nearest samples.
 double quantile(std::vector<double> v, double q);
 
 struct Timing {
-  std::vector<double> wallMs, gpuMs, pipelinedMs;
+  std::vector<double> wallMs, pipelinedMs;
   double wall(double q = 0.5) const { return quantile(wallMs, q); }
-  double gpu(double q = 0.5) const { return quantile(gpuMs, q); }
   double pipelined() const { return quantile(pipelinedMs, 0.5); }
 };
 
 // Two ways to time `frames` frames, after a warm-up:
-// - finished: each frame is submit() + glFinish, timed alone; gpuMs() gives its GPU time after the finish;
+// - finished: each frame is submit() + glFinish, timed alone (wall time; llvmpipe's GL_TIME_ELAPSED spans
+//   only the last tiles a thread drew, Mesa lp_rast.c, so no GPU time is taken);
 // - pipelined: submit() back to back, one glFinish at the end, ms per frame: the throughput of a loop that
 //   never waits, as a window's swap loop does. Anything that waits for a frame inside submit() shows here.
-void timeFinished(int frames, Timing& t, const std::function<void()>& submit, const std::function<double()>& gpuMs);
+void timeFinished(int frames, Timing& t, const std::function<void()>& submit);
 void timePipelined(int frames, Timing& t, const std::function<void()>& submit);
+
+// Runs `argv` (argv[0] a path) with the process's environment plus `env`, its standard output into
+// `stdoutFile` ("" keeps it); returns its exit status, -1 when it could not start.
+int runChild(const std::vector<std::string>& argv, const std::vector<std::string>& env = {},
+             const std::string& stdoutFile = "");
 
 // Wall time of a fresh `cglab render STEP --size WxH` from spawn to exit (the cglab binary of this build).
 double timeFreshRender(const std::string& step, bool shaderCache);

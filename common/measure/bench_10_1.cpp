@@ -1,6 +1,6 @@
-// `cglab bench 10.1`: the procedural bump's frame time against a bare loop without the framework, its
-// start-up time, and the lecture sphere's prec sweep: what each resolution costs and how far its flat
-// facets are from the true sphere.
+// `cglab bench 10.1`: the procedural bump's start-up time, the lecture sphere's prec sweep (what each
+// resolution costs and how far its flat facets are from the true sphere) and the share of flipped normals
+// against a. Its frame time against a bare loop sharing no code with CG Lab is in `cglab bench speed`.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -13,59 +13,6 @@ namespace cglab {
 namespace {
 
 using namespace bench;
-
-// The same mesh and program in a bare loop, mirroring ProceduralBump::draw: uniforms are set once, GL state
-// once per run of frames, and a frame is only clear + draw. The program comes from a throwaway Resources,
-// so its stages and #define preamble are the framework's.
-class BareLoop {
- public:
-  BareLoop(const ParamSet& p, gl::Framebuffer& fb)
-      : mesh_(p.choice("object") == "torus" ? torus(0.5f, 0.2f, p.i("prec"), Position | Normal)
-                                            : sphere(p.i("prec"), Position | Normal)),
-        prog_(once_.program({"10_surface_detail/procedural_bump.vert", "10_surface_detail/procedural_bump.frag"}, p)),
-        fb_(fb) {
-    const Frame f{orbitCamera(p, float(fb.width()) / float(fb.height())), fb.width(), fb.height(), 0, once_};
-    f.use(prog_, p, glm::mat4(1));
-    uploadAds(prog_, p, f.camera.view);
-    glCreateBuffers(1, &counters_);
-    glNamedBufferStorage(counters_, sizeof(Counters), nullptr, 0);
-    glCreateQueries(GL_TIME_ELAPSED, 1, &query_);
-  }
-  ~BareLoop() {
-    glDeleteQueries(1, &query_);
-    glDeleteBuffers(1, &counters_);
-  }
-  void time(int frames, Timing& t) {
-    prog_.use();
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, counters_);  // the shader counts events; nobody reads them
-    fb_.bind();
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LEQUAL);
-    auto submit = [&] {
-      fb_.clear();
-      mesh_.draw();
-    };
-    auto timedSubmit = [&] {
-      glBeginQuery(GL_TIME_ELAPSED, query_);
-      submit();
-      glEndQuery(GL_TIME_ELAPSED);
-    };
-    auto gpuMs = [&] {
-      GLuint64 ns = 0;
-      glGetQueryObjectui64v(query_, GL_QUERY_RESULT, &ns);
-      return ns * 1e-6;
-    };
-    timeFinished(frames, t, timedSubmit, gpuMs);
-    timePipelined(frames, t, submit);
-  }
-
- private:
-  const gl::Mesh mesh_;
-  Resources once_;
-  gl::Program& prog_;
-  gl::Framebuffer& fb_;
-  GLuint counters_ = 0, query_ = 0;
-};
 
 // The flat facets of the lecture's sphere against the true unit sphere, in double from the float mesh.
 // Per triangle, its face normal n = normalize((p1-p0)×(p2-p0)) against the true normal q/|q| at the three
@@ -100,12 +47,8 @@ void benchProceduralBump(double contextMs) {
   gl::Framebuffer fb(kWidth, kHeight);
   auto step = makeStep("10.1");
   ParamSet p(step->params());
-  // The framework's frame: Renderer::drawFrame, with its cache lookups, shader-file checks, parameter upload
-  // and counter reset and read-back. Its GPU time is the Renderer's own query around the pass, read two
-  // frames late; after the warm-up those are frames of the same kind.
   FrameStats s;
-  auto drawFrame = [&] { s = h.draw(*step, p, fb); };
-  auto frameGpuMs = [&] { return s.gpuMs; };
+  auto drawFrame = [&] { s = h.draw(*step, p, fb); };  // what a frame costs a student: nothing measured
 
   std::printf("\n== 10.1 start to first frame (%dx%d, torus; fresh process: median of 3 runs) ==\n", kWidth, kHeight);
   auto row = [](const std::string& what, double ms) { std::printf("%-86s %8.1f ms\n", what.c_str(), ms); };
@@ -115,7 +58,7 @@ void benchProceduralBump(double contextMs) {
     glFinish();
     const double firstMs = msSince(t0);
     row("this process: EGL context + renderer", contextMs);
-    row("this process: first frame (mesh build, shader compile, draw, counter read-back, glFinish)", firstMs);
+    row("this process: first frame (mesh build, shader compile, draw, glFinish)", firstMs);
     row("this process: context creation to first frame finished", contextMs + firstMs);
   } else {
     std::printf("this process: not measured, a GL context existed before bench started\n");
@@ -127,59 +70,23 @@ void benchProceduralBump(double contextMs) {
             (cache ? "on" : "off"), quantile(runs, 0.5));
   }
 
-  // Framework and bare loop alternate in rounds, so load from other processes falls on both alike.
-  constexpr int kRounds = 10, kFramesPerRound = 10;
-  std::printf("\n== 10.1 frame time at %dx%d, default parameters: %d rounds of %d frames, each after %d warm-up ==\n",
-              kWidth, kHeight, kRounds, kFramesPerRound, kWarmup);
-  std::printf("%-7s %-10s %9s %9s %9s %9s %10s %9s %9s %10s %6s\n", "object", "loop", "wall ms", "wall p90", "GPU ms",
-              "GPU p90", "pipelined", "vertices", "triangles", "vtx+idx B", "tex B");
-  std::vector<std::pair<Timing, Timing>> loops;
-  for (const char* object : {"torus", "sphere"}) {
-    p.set("object", object);
-    BareLoop bareLoop(p, fb);
-    Timing framework, bare;
-    for (int r = 0; r < kRounds; ++r) {
-      timeFinished(kFramesPerRound, framework, drawFrame, frameGpuMs);
-      timePipelined(kFramesPerRound, framework, drawFrame);
-      bareLoop.time(kFramesPerRound, bare);
-    }
-    for (const auto& [name, t] : {std::pair{"framework", &framework}, std::pair{"bare loop", &bare}})
-      std::printf("%-7s %-10s %9.2f %9.2f %9.2f %9.2f %10.2f %9zu %9zu %10zu %6zu\n", object, name, t->wall(),
-                  t->wall(0.9), t->gpu(), t->gpu(0.9), t->pipelined(), s.vertices, s.triangles, s.bufferBytes,
-                  s.textureBytes);
-    loops.emplace_back(framework, bare);
-  }
-  std::printf("wall: submit + glFinish per frame, median and p90; pipelined: ms per frame of %d frames submitted\n"
-              "back to back with one glFinish (median of the rounds)\n", kFramesPerRound);
-  if (gl::rendererString().find("llvmpipe") != std::string::npos)
-    std::printf("GPU: llvmpipe restarts GL_TIME_ELAPSED in every 64x64 tile a thread draws (Mesa lp_rast.c), so it\n"
-                "spans only the last tiles, not the frame: compare wall and pipelined\n");
-  std::printf("\n== 10.1 framework overhead vs the bare loop (medians; goal: wall and pipelined at most +10 %%) ==\n");
-  std::printf("%-7s %9s %10s %9s  %s\n", "object", "wall", "pipelined", "GPU", "goal");
-  for (size_t k = 0; k < loops.size(); ++k) {
-    const auto& [fw, bare] = loops[k];
-    const double wall = 100 * (fw.wall() / bare.wall() - 1), pipelined = 100 * (fw.pipelined() / bare.pipelined() - 1);
-    std::printf("%-7s %+8.1f%% %+9.1f%% %+8.1f%%  %s\n", k == 0 ? "torus" : "sphere", wall, pipelined,
-                100 * (fw.gpu() / bare.gpu() - 1), std::max(wall, pipelined) <= 10 ? "met" : "missed");
-  }
-
   // One unit at the sphere's distance d spans H / (2·d·tan(fov/2)) pixels (45° vertical field of view).
   const double pxPerUnit = kHeight / (2 * p.f("cam_distance") * std::tan(glm::radians(22.5)));
   constexpr int kSweepFrames = 20;
   std::printf("\n== 10.1 sphere prec sweep at %dx%d: cost and facet error against the unit sphere "
               "(%d frames; px at distance %.1f, %.0f px/unit) ==\n", kWidth, kHeight, kSweepFrames,
               p.f("cam_distance"), pxPerUnit);
-  std::printf("%6s %9s %9s %12s %9s %9s %12s %12s %9s\n", "prec", "vertices", "triangles", "vtx+idx B", "wall ms",
-              "GPU ms", "max angle °", "max gap/r", "gap px");
+  std::printf("%6s %9s %9s %12s %9s %12s %12s %9s\n", "prec", "vertices", "triangles", "vtx+idx B", "wall ms",
+              "max angle °", "max gap/r", "gap px");
   p.set("object", "sphere");
   for (int prec : {8, 16, 24, 32, 48, 64, 96, 128, 256, 512}) {
     p.set("prec", std::to_string(prec));
     const MeshData mesh = sphere(prec, Position | Normal);
     const FacetError e = facetError(mesh);
     Timing t;
-    timeFinished(kSweepFrames, t, drawFrame, frameGpuMs);
-    std::printf("%6d %9zu %9zu %12zu %9.2f %9.2f %12.4f %12.3e %9.4f\n", prec, mesh.vertexCount(), mesh.triangleCount(),
-                mesh.vertexBytes() + mesh.indexBytes(), t.wall(), t.gpu(), e.maxAngleDeg, e.maxGap, e.maxGap * pxPerUnit);
+    timeFinished(kSweepFrames, t, drawFrame);
+    std::printf("%6d %9zu %9zu %12zu %9.2f %12.4f %12.3e %9.4f\n", prec, mesh.vertexCount(), mesh.triangleCount(),
+                mesh.vertexBytes() + mesh.indexBytes(), t.wall(), e.maxAngleDeg, e.maxGap, e.maxGap * pxPerUnit);
   }
 }
 

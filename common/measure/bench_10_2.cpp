@@ -67,7 +67,7 @@ void tangentRows() {
     PreparedStep s = prepare("10.2", {std::string("tangents=") + mode});
     FrameStats stats;
     Timing t;
-    timeFinished(kFrames, t, [&] { stats = hl.draw(*s.step, s.params, fb); }, [] { return 0.0; });
+    timeFinished(kFrames, t, [&] { stats = hl.draw(*s.step, s.params, fb); });
     std::printf("%-18s %10.4f %10.3f %12.3f %12.3f %10.2f %10zu\n", mode, e.mean, e.max, e.capMean, e.capMax, t.wall(),
                 stats.bufferBytes);
     series.push_back({{"tangents", mode}, {"mean_deg", e.mean}, {"max_deg", e.max}, {"cap_mean_deg", e.capMean},

@@ -42,7 +42,7 @@ void modeRows() {
   for (int r = 0; r < kRounds; ++r)
     for (Config& c : configs) {
       auto frame = [&] { c.stats = c.renderer->drawFrame(*c.step.step, c.step.params, fb); };
-      timeFinished(kFramesPerRound, c.timing, frame, [&] { return c.stats.gpuMs; });
+      timeFinished(kFramesPerRound, c.timing, frame);
       timePipelined(kFramesPerRound, c.timing, frame);
     }
   nlohmann::json series = nlohmann::json::array();
@@ -74,8 +74,7 @@ void precRows() {
   for (int r = 0; r < kRounds; ++r)
     for (size_t k = 0; k < precs.size(); ++k) {  // one renderer: the textures stay, the warm-up builds the mesh
       PreparedStep s = prepare("10.3", {"prec=" + std::to_string(precs[k])});
-      timeFinished(kFramesPerRound, timings[k], [&] { vertices[k] = hl.draw(*s.step, s.params, fb).vertices; },
-                   [] { return 0.0; });
+      timeFinished(kFramesPerRound, timings[k], [&] { vertices[k] = hl.draw(*s.step, s.params, fb).vertices; });
     }
   nlohmann::json series = nlohmann::json::array();
   for (size_t k = 0; k < precs.size(); ++k) {

@@ -98,7 +98,7 @@ void benchMipmapping(double) {
     FrameStats s;
     Timing t;
     auto draw = [&] { s = hs.h.draw(*hs.step, p, big); };
-    timeFinished(kFrames, t, draw, [&] { return s.gpuMs; });
+    timeFinished(kFrames, t, draw);
     timePipelined(kFrames, t, draw);
     cost[mode] = {t, s.textureBytes};  // after the warm-up: this mode's textures only
   }

@@ -24,8 +24,8 @@ struct Row {
   bool isDefault = false;
 };
 
-// One configuration's error and primitive counts, from one frame with measure_error on; its frames are
-// then timed with measure_error off (the counters' atomics would be part of the cost otherwise).
+// One configuration's error and primitive counts, from one measured frame; its frames are then timed
+// unmeasured (the counters' atomics would be part of the cost otherwise).
 Row measure(const std::string& name, const std::vector<std::string>& sets, gl::Framebuffer& fb) {
   Headless& h = Headless::get();
   Row row;
@@ -35,16 +35,15 @@ Row measure(const std::string& name, const std::vector<std::string>& sets, gl::F
   glCreateQueries(GL_PRIMITIVES_GENERATED, 1, &query);
   h.draw(*row.step, row.params, fb);  // builds the mesh; the next frame's stats no longer count the last row's
   glBeginQuery(GL_PRIMITIVES_GENERATED, query);
-  const FrameStats s = h.draw(*row.step, row.params, fb);
+  const FrameStats s = h.draw(*row.step, row.params, fb, Measure::Now);
   glEndQuery(GL_PRIMITIVES_GENERATED);
   GLuint64 primitives = 0;
   glGetQueryObjectui64v(query, GL_QUERY_RESULT, &primitives);
   glDeleteQueries(1, &query);
-  row.error = measuredError(s.counters);
-  row.mesh = row.step->notes(row.params, s.counters).front().text;
+  row.error = measuredError(s.measured->counters);
+  row.mesh = row.step->notes(row.params, s.measured->counters).front().text;
   row.triangles = primitives, row.bytes = s.bufferBytes;
   row.vertices = row.error.tesRuns ? row.error.tesRuns : s.vertices;  // tessellated: evaluation-shader runs
-  row.params.set("measure_error", "false");
   return row;
 }
 
@@ -53,8 +52,7 @@ void timeInTurns(std::vector<Row>& rows, gl::Framebuffer& fb) {
   constexpr int kRounds = 5, kFramesPerRound = 4;
   for (int r = 0; r < kRounds; ++r)
     for (Row& row : rows)
-      timeFinished(kFramesPerRound, row.timing, [&] { Headless::get().draw(*row.step, row.params, fb); },
-                   [] { return 0.0; });
+      timeFinished(kFramesPerRound, row.timing, [&] { Headless::get().draw(*row.step, row.params, fb); });
 }
 
 // Pareto front: a row is beaten when another is at least as good in cost and in both errors and better in
