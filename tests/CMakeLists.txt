@@ -11,5 +11,6 @@ foreach(kind unit render cli ui)
   target_link_libraries(${kind}_tests PRIVATE cglab_chapters cglab_common GTest::gtest_main)
   target_compile_definitions(${kind}_tests PRIVATE ${TEST_DEFS})
   add_dependencies(${kind}_tests cglab)  # cli and ui tests run the binary
-  gtest_discover_tests(${kind}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${kind})
+  # every test runs with a debug context, so that GL errors are counted (debugErrorCount)
+  gtest_discover_tests(${kind}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${kind} ENVIRONMENT CGLAB_GL_DEBUG=1)
 endforeach()

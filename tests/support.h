@@ -16,6 +16,7 @@ namespace cglab::test {
 struct Render {
   int w = 0, h = 0;
   std::vector<float> color;                         // RGBA32F, as the shader wrote it
+  Measured counters() const { return stats.measured.value().counters; }
   std::map<std::string, std::vector<float>> aovs;  // RGBA32F, A = coverage
   FrameStats stats;
   glm::dvec3 at(const std::string& aov, size_t pixel) const {
@@ -30,10 +31,10 @@ struct Render {
 inline Render renderStep(const std::string& step, const std::vector<std::string>& sets, int w = 160, int h = 120) {
   PreparedStep s = prepare(step, sets);
   Headless& hl = Headless::get();
-  gl::Framebuffer fb(w, h);
+  gl::Framebuffer fb(w, h, gl::ColorFormat::Float);
   Render r;
   r.w = w, r.h = h;
-  r.stats = hl.draw(*s.step, s.params, fb);
+  r.stats = hl.draw(*s.step, s.params, fb, Measure::Now);
   r.color = fb.readColorFloat();
   for (const auto& a : s.step->aovs()) r.aovs[a] = hl.renderer().renderAov(*s.step, s.params, fb, a);
   return r;

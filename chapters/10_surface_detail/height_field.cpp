@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 namespace cglab {
 
@@ -20,15 +19,6 @@ double bilinear(const HeightField::Level& l, glm::dvec2 st, bool wrapU) {
   };
   return (1 - fy) * ((1 - fx) * at(x0, y0) + fx * at(x0 + 1, y0)) + fy * ((1 - fx) * at(x0, y0 + 1) + fx * at(x0 + 1, y0 + 1));
 }
-
-float bitsToFloat(unsigned bits) {
-  float x;
-  std::memcpy(&x, &bits, sizeof x);
-  return x;
-}
-
-// Counters k and k+1 hold one 64-bit sum of values in units of 2^-32.
-double fixed64(const Counters& c, int k) { return c[size_t(k + 1)] + c[size_t(k)] * std::ldexp(1.0, -32); }
 
 }  // namespace
 
@@ -84,7 +74,12 @@ double gridLod(const HeightField& f, GridSize n) {
   return std::max(0.0, std::log2(spacing));
 }
 
-GridError gridError(const HeightField& f, GridSize n, int stride) {
+namespace {
+// Calls visit(x, y, |mesh − post|) for every post (one in `stride` each way) until it returns false: the
+// height error of a grid at the post, in map units, the grid's triangles as planeGrid splits its cells,
+// through its vertices' heights sampled at the grid's mip level.
+template <class Visit>
+void visitPostErrors(const HeightField& f, GridSize n, int stride, Visit visit) {
   // the vertex heights, rows from v = 1 down as planeGrid lays them
   const double lod = gridLod(f, n);
   std::vector<double> vertex(size_t(n.nu) * n.nv);
@@ -103,19 +98,49 @@ GridError gridError(const HeightField& f, GridSize n, int stride) {
       // planeGrid's cell: triangles (a, c, b) and (b, c, d) split along the diagonal b–c, fx + fy = 1
       const double mesh = fx + fy <= 1 ? a[0] + fx * (a[1] - a[0]) + fy * (a[n.nu] - a[0])
                                        : a[n.nu + 1] + (1 - fx) * (a[n.nu] - a[n.nu + 1]) + (1 - fy) * (a[1] - a[n.nu + 1]);
-      const double d = std::abs(mesh - f.post(x, y));
-      e.max = std::max(e.max, d);
-      e.rms += d * d;
-      ++count;
+      if (!visit(x, y, std::abs(mesh - f.post(x, y)))) return;
     }
+}
+}  // namespace
+
+GridError gridError(const HeightField& f, GridSize n, int stride) {
+  GridError e;
+  size_t count = 0;
+  visitPostErrors(f, n, stride, [&](int, int, double d) {
+    e.max = std::max(e.max, d);
+    e.rms += d * d;
+    ++count;
+    return true;
+  });
   e.rms = std::sqrt(e.rms / double(count));
   return e;
+}
+
+double gridScreenError(const HeightField& f, GridSize n, int stride, glm::dvec3 eye, double s, double focalPx,
+                       double limit) {
+  double worst = 0;
+  visitPostErrors(f, n, stride, [&](int x, int y, double d) {
+    const glm::dvec2 uv(double(x) / (f.width() - 1), double(y) / (f.height() - 1));
+    const glm::dvec3 ray = glm::dvec3(2 * uv.x - 1, s * f.post(x, y), 1 - 2 * uv.y) - eye;  // planeGrid(2)
+    const double distance = std::max(glm::length(ray), 1e-6), across = std::sqrt(std::max(0.0, 1 - ray.y * ray.y / (distance * distance)));
+    worst = std::max(worst, d * std::abs(s) * across * focalPx / distance);
+    return worst <= limit;
+  });
+  return worst;
+}
+
+int coarsestGridOnScreen(const HeightField& f, const ErrorTable& t, glm::dvec3 eye, double s, double focalPx,
+                         double pixelError) {
+  for (size_t k = t.grid.size(); k-- > 0;)
+    if (gridScreenError(f, gridSize(f, t.grid[k]), t.stride, eye, s, focalPx, pixelError) <= pixelError) return t.grid[k];
+  return t.grid.front();
 }
 
 ErrorTable errorTable(const HeightField& f) {
   const int full = std::max(f.width(), f.height());
   const int stride = std::max(1, int(std::ceil(std::sqrt(double(f.width()) * f.height() / (512.0 * 512.0)))));
   ErrorTable t;
+  t.stride = stride;
   for (int k = 0, last = 0;; ++k) {
     const int grid = std::max(2, int(std::lround(1 + (full - 1) * std::exp2(-k / 4.0))));
     if (grid == last) continue;
@@ -149,14 +174,22 @@ double nearestDistance(glm::dvec3 eye, const HeightField& f, double s, bool moon
   return std::max(d, 1e-6);
 }
 
-MeasuredError measuredError(const Counters& c) {
+std::vector<CounterDecl> heightCounters() {
+  return {{"fragments", CounterDecl::Events, "fragments that passed the depth test (early fragment tests)"},
+          {"max_height_error", CounterDecl::Max, "largest |height − s·h_full| / relief"},
+          {"height_error2", CounterDecl::Sum, "Σ (that)²"},
+          {"normal_error2", CounterDecl::Sum, "Σ (angle to the full-resolution normal in radians)²"},
+          {"tes_runs", CounterDecl::Events, "tessellation evaluation shader runs: the vertices tessellation made"},
+          {"max_normal_error", CounterDecl::Max, "largest angle to the full-resolution normal, °"}};
+}
+
+MeasuredError measuredError(const Measured& c) {
   MeasuredError m;
-  m.fragments = c[kFragments], m.tesRuns = c[kTesRuns];
-  m.maxHeight = bitsToFloat(c[kMaxHeightError]);
-  m.maxNormalDeg = bitsToFloat(c[kMaxNormalError]);
-  if (m.fragments == 0) return m;
-  m.rmsHeight = std::sqrt(fixed64(c, kHeightError2) / m.fragments);
-  m.rmsNormalDeg = glm::degrees(std::sqrt(fixed64(c, kNormalError2) / m.fragments));
+  m.fragments = c.events("fragments"), m.tesRuns = c.events("tes_runs");
+  m.maxHeight = c.max("max_height_error");
+  m.maxNormalDeg = c.max("max_normal_error");
+  m.rmsHeight = std::sqrt(c.mean("height_error2", "fragments"));
+  m.rmsNormalDeg = glm::degrees(std::sqrt(c.mean("normal_error2", "fragments")));
   return m;
 }
 

@@ -61,29 +61,32 @@ int patchGrid(const HeightField& f, int maxLevel);
 struct ErrorTable {
   std::vector<int> grid;
   std::vector<double> spacing, maxError;
+  int stride = 1;  // the posts subsampled, one in stride each way
 };
 ErrorTable errorTable(const HeightField& f);
 // The coarsest grid of the table whose error stays within `allowed` (map units); the finest if none does.
 int coarsestGridWithin(const ErrorTable& t, double allowed);
 
+// A terrain grid's height error on the screen, in pixels, seen from `eye` (object space): the largest over
+// the posts of |mesh − post|·|s|, the vertical offset's part across the view ray (√(1 − ray_y²/|ray|²)),
+// at focalPx / distance pixels per unit. Once a post exceeds `limit` it stops and returns that post's error.
+double gridScreenError(const HeightField& f, GridSize n, int stride, glm::dvec3 eye, double s, double focalPx,
+                       double limit);
+// The coarsest grid of the table whose screen error stays within pixelError; the finest if none does.
+int coarsestGridOnScreen(const HeightField& f, const ErrorTable& t, glm::dvec3 eye, double s, double focalPx,
+                         double pixelError);
+
 // From `eye` to the nearest point that the surface displaced by s·h can reach: the terrain's box (x, z in
 // [−1, 1]) or the moon's sphere, at least 1e-6.
 double nearestDistance(glm::dvec3 eye, const HeightField& f, double s, bool moon);
 
-// The counters of shaders/10_surface_detail/height_mapping.frag and .tese, decoded.
-enum HeightCounter : int {
-  kFragments = 0,       // fragments that passed the depth test (early fragment tests)
-  kMaxHeightError = 1,  // float bits of the largest |height − s·h_full| / relief
-  kHeightError2 = 2,    // Σ (that)², 64-bit fixed point (2^-32) in counters 2 and 3
-  kNormalError2 = 4,    // Σ (angle to the full-resolution normal in radians)², 64-bit in 4 and 5
-  kTesRuns = 6,         // tessellation evaluation shader runs: the vertices tessellation made
-  kMaxNormalError = 7,  // float bits of the largest normal angle, degrees
-};
+// The counters of shaders/10_surface_detail/height_mapping.frag and .tese, and what they measure.
+std::vector<CounterDecl> heightCounters();
 struct MeasuredError {
   unsigned fragments = 0, tesRuns = 0;
   double rmsHeight = 0, maxHeight = 0;  // fractions of the relief |s|·(max h − min h)
   double rmsNormalDeg = 0, maxNormalDeg = 0;
 };
-MeasuredError measuredError(const Counters& c);
+MeasuredError measuredError(const Measured& m);
 
 }  // namespace cglab

@@ -47,7 +47,6 @@ class HeightMapping : public Step {
                            "most segments per patch edge (llvmpipe: slow above 8, drops patches from 16)"),
         ParamDecl::choice("view", "shaded", {"shaded", "height_error", "normal_error"},
                           "lit, or the error against the full-resolution surface: red 1 % of the relief / 1°, yellow 10"),
-        ParamDecl::flag("measure_error", true, "measure height and normal error per fragment for the panel (costs time)"),
     };
     for (auto d : adsParams()) {
       if (d.name == "material") d.def[0] = 1;  // silver: the texture gives the colour
@@ -67,12 +66,15 @@ class HeightMapping : public Step {
     const gl::Texture& heights = f.gpu.texture(p, map, opt);
     const HeightField& hf = field(heights, map, p.str(map), moon);
     const double s = p.f("height_scale"), focal = f.camera.proj[1][1] * f.height / 2;  // px per unit at distance 1
-    shown_ = {hf.colour, tess, focal / nearestDistance(f.camera.eye, hf, s, moon), std::abs(s), std::abs(s) * (hf.maxH - hf.minH)};
+    shown_ = {hf.colour, tess, focal / nearestDistance(f.camera.eye, hf, s, moon), std::abs(s), std::abs(s) * (hf.maxH - hf.minH),
+              f.camera.eye, focal};
 
     const MeshPlan m = moon ? moonMesh(p, hf) : terrainMesh(p, hf, tess);
     const gl::Mesh& mesh = f.gpu.mesh(m.key + (tess ? " patches" : ""), [&] {
       const unsigned attrs = tess ? UV : Position | Normal | UV;  // patches carry only uv
-      return moon ? sphere(m.nu, attrs) : planeGrid(2.0f, m.nu, m.nv, attrs);
+      MeshData d = moon ? sphere(m.nu, attrs) : planeGrid(2.0f, m.nu, m.nv, attrs);
+      d.closed = false;  // displaced, the surface can fold over and show the back of its triangles
+      return d;
     });
     gl::Program& prog = f.gpu.program(tess ? kPatchStages : kVertexStages, p);
     if (!prog.ok()) return;
@@ -103,7 +105,9 @@ class HeightMapping : public Step {
     mesh.drawPatches();
   }
 
-  std::vector<Note> notes(const ParamSet& p, const Counters& c) const override {
+  std::vector<CounterDecl> counters() const override { return heightCounters(); }
+
+  std::vector<Note> notes(const ParamSet& p, const Measured& c) const override {
     char mesh[160], height[160], normal[96];
     if (shown_.tess)
       std::snprintf(mesh, sizeof mesh, "%s patches, up to level %d, mip level by distance", mesh_.label.c_str(),
@@ -113,12 +117,11 @@ class HeightMapping : public Step {
     std::vector<Note> n = {{"mesh", mesh}, {"height map", mapLabel_}};
     const MeasuredError m = measuredError(c);
     if (shown_.tess) n.push_back({"tessellated vertices", std::to_string(m.tesRuns) + " evaluation-shader runs"});
-    if (mesh_.predictedError >= 0) {
-      const double px = mesh_.predictedError * shown_.scale * shown_.pxPerUnit;
-      std::snprintf(height, sizeof height, "%.2f px at the nearest point", px);
-      n.push_back({"grid height error (CPU, at the posts)", height, px > p.f("pixel_error")});
+    if (mesh_.predictedPx >= 0) {
+      std::snprintf(height, sizeof height, "%.2f px on the screen, largest over the posts", mesh_.predictedPx);
+      n.push_back({"grid height error (CPU, at the posts)", height, mesh_.predictedPx > p.f("pixel_error")});
     }
-    if (p.b("measure_error")) {
+    if (c.taken()) {
       const double px = m.maxHeight * shown_.relief * shown_.pxPerUnit;  // as if at the nearest point: a bound
       std::snprintf(height, sizeof height, "RMS %.3g %%, max %.3g %% of the relief (≤ %.2g px)", 100 * m.rmsHeight,
                     100 * m.maxHeight, px);
@@ -136,17 +139,21 @@ class HeightMapping : public Step {
     std::string key, label;
     int nu = 2, nv = 2;
     double lod = 0;
-    double predictedError = -1;  // the grid's largest error at the posts, map units; -1: not estimated
+    double predictedPx = -1;  // the grid's largest height error at the posts, px on the screen; -1: not estimated
   };
   struct Shown {  // what the last frame drew, for the panel
     bool colour = false, tess = false;
     double pxPerUnit = 0, scale = 0, relief = 0;  // px per unit at the nearest point; |s|; |s|·(max h − min h)
+    glm::dvec3 eye{0};
+    double focal = 0;  // px per unit at distance 1
   };
   struct Cached {  // the map in use: its levels read back, and what was measured on them
     std::string key;
     HeightField f;
     std::unique_ptr<ErrorTable> table;
-    std::map<std::pair<int, int>, double> gridErrors;
+    std::string viewKey;  // the view, scale and grid the screen error below was found for
+    int grid = 0;
+    double px = 0;
   };
   static inline const std::vector<std::string> kVertexStages = {"10_surface_detail/height_mapping.vert",
                                                                  "10_surface_detail/height_mapping.frag"};
@@ -161,24 +168,32 @@ class HeightMapping : public Step {
     return mesh_ = {"moon " + std::to_string(prec), "sphere prec " + std::to_string(prec), prec, prec, lod};
   }
 
-  // The terrain grid: `grid`, or derived: for the vertex variant the coarsest grid whose largest height error
-  // stays within pixel_error pixels seen from the nearest point; for tessellation the coarsest patch grid
-  // whose patches need at most max_tess_level segments a side.
+  // The terrain grid: `grid`, or derived: for the vertex variant the coarsest grid whose height error stays
+  // within pixel_error pixels on the screen at every post, each seen from where it lies (derived from the
+  // nearest point alone, the default view took the full 403 × 344 grid at 140 ms a frame on llvmpipe); for
+  // tessellation the coarsest patch grid whose patches need at most max_tess_level segments a side. Found
+  // again only when the view, the scale or the grid changes.
   MeshPlan terrainMesh(const ParamSet& p, const HeightField& hf, bool tess) {
     int grid = p.i("grid");
     if (grid == 1) throw InputError("grid=1: a grid needs 2 vertices a side at least; give 2 or more, or 0 to derive it");
     const bool derived = grid == 0;
     if (derived && tess) grid = patchGrid(hf, p.i("max_tess_level"));
-    if (derived && !tess)  // in map units: pixel_error at the nearest point
-      grid = coarsestGridWithin(table(), shown_.scale > 0 ? p.f("pixel_error") / (shown_.scale * shown_.pxPerUnit) : 1e300);
+    const double s = p.f("height_scale");
+    if (!tess) {
+      char key[160];
+      std::snprintf(key, sizeof key, "%.9g %.9g %.9g %.9g %.9g %.9g %d", shown_.eye.x, shown_.eye.y, shown_.eye.z, s,
+                    shown_.focal, p.f("pixel_error"), grid);
+      if (cached_.viewKey != key) {
+        cached_.viewKey = key;
+        cached_.grid = derived ? coarsestGridOnScreen(hf, table(), shown_.eye, s, shown_.focal, p.f("pixel_error")) : grid;
+        cached_.px = gridScreenError(hf, gridSize(hf, cached_.grid), table().stride, shown_.eye, s, shown_.focal, 1e300);
+      }
+      grid = cached_.grid;
+    }
     const GridSize n = gridSize(hf, grid);
     const std::string size = std::to_string(n.nu) + " × " + std::to_string(n.nv);
     mesh_ = {"terrain " + size, size + (derived ? " derived" : ""), n.nu, n.nv, gridLod(hf, n)};
-    if (!tess) {
-      auto [it, fresh] = cached_.gridErrors.try_emplace({n.nu, n.nv}, 0.0);
-      if (fresh) it->second = gridError(hf, n).max;
-      mesh_.predictedError = it->second;
-    }
+    if (!tess) mesh_.predictedPx = cached_.px;
     return mesh_;
   }
 
@@ -190,7 +205,7 @@ class HeightMapping : public Step {
     if (f.width() < 2 || f.height() < 2)
       throw InputError(param + "=" + value + ": a " + std::to_string(f.width()) + "x" + std::to_string(f.height()) +
                        " map has no relief between texels; give an image of at least 2x2 texels");
-    cached_ = Cached{key, std::move(f), nullptr, {}};
+    cached_ = Cached{key, std::move(f), nullptr, "", 0, 0};
     const Metadata meta = readMetadata(resolveImage(param, value));
     mapLabel_ = std::to_string(t.width) + "×" + std::to_string(t.height) + " texels";
     if (meta.count("cglab.height.min"))  // a converted DEM

@@ -26,8 +26,6 @@ constexpr float kPlaneSize = 400;         // reaches 200 units ahead, 0.2° belo
 const glm::vec3 kMoonCentre(0, 7, -150);  // far: its visible half of the map, 512 texels, spans ~100 px at 720p
 constexpr float kMoonRadius = 8;
 const SequenceSpec kPanelSpec{160, 90, 8, 1.0 / 30, 8};  // the panel's measurement: 1.2-1.8 s on llvmpipe
-// The shader's counters (COUNT_* in mipmapping.frag); the sums are in 1/256.
-enum Count { kFragments, kFallback, kLevelSum, kLengthSum, kToksvigFragments, kFactorSum };
 }  // namespace
 
 class Mipmapping : public Step {
@@ -87,17 +85,26 @@ class Mipmapping : public Step {
   }
 
   // Means over the frame (both sides of the divider), then with `measure` a line per mode.
-  std::vector<Note> notes(const ParamSet& p, const Counters& c) const override {
-    auto mean = [&](Count sum, Count n) { return c[n] ? c[sum] / 256.0 / c[n] : 0.0; };
+  std::vector<CounterDecl> counters() const override {
+    return {{"fragments", CounterDecl::Events, "fragments shaded"},
+            tangentFallbackCounter(),
+            {"level", CounterDecl::Sum, "Σ mip level read from the normal map"},
+            {"length", CounterDecl::Sum, "Σ |N| of the filtered map before normalizing"},
+            {"toksvig", CounterDecl::Events, "fragments shaded with Toksvig's factor"},
+            {"factor", CounterDecl::Sum, "Σ Toksvig's factor ft"}};
+  }
+
+  std::vector<Note> notes(const ParamSet& p, const Measured& m) const override {
     char level[64], length[64], factor[64], fallback[64];
-    std::snprintf(level, sizeof level, "%.2f (mean over %u fragments)", mean(kLevelSum, kFragments), c[kFragments]);
-    std::snprintf(length, sizeof length, "%.3f (mean; 1 = no spread)", mean(kLengthSum, kFragments));
-    std::snprintf(factor, sizeof factor, "%.3f (mean over %u fragments)", mean(kFactorSum, kToksvigFragments),
-                  c[kToksvigFragments]);
-    std::snprintf(fallback, sizeof fallback, "%u fragments", c[kFallback]);
+    std::snprintf(level, sizeof level, "%.2f (mean over %u fragments)", m.mean("level", "fragments"),
+                  m.events("fragments"));
+    std::snprintf(length, sizeof length, "%.3f (mean; 1 = no spread)", m.mean("length", "fragments"));
+    std::snprintf(factor, sizeof factor, "%.3f (mean over %u fragments)", m.mean("factor", "toksvig"),
+                  m.events("toksvig"));
+    std::snprintf(fallback, sizeof fallback, "%u fragments", m.events("fallback"));
     std::vector<Note> n = {{"mip level read", level}, {"|N| before normalizing", length}};
-    if (c[kToksvigFragments]) n.push_back({"Toksvig factor ft", factor});
-    n.push_back({"zero-length tangent fallback", fallback, c[kFallback] > 0});
+    if (m.events("toksvig")) n.push_back({"Toksvig factor ft", factor});
+    n.push_back({"zero-length tangent fallback", fallback, m.events("fallback") > 0});
     if (!p.b("measure")) return n;
     for (const auto& r : measured_) {
       char flicker[32], line[160];
@@ -170,7 +177,7 @@ class Mipmapping : public Step {
     std::map<std::pair<int, int>, std::unique_ptr<gl::Framebuffer>> fbs;
     auto render = [&](const ParamSet& q, int w, int h) {
       auto& fb = fbs[{w, h}];
-      if (!fb) fb = std::make_unique<gl::Framebuffer>(w, h);
+      if (!fb) fb = std::make_unique<gl::Framebuffer>(w, h, gl::ColorFormat::Float);
       fb->bind();
       fb->clear();
       Frame nested{orbitCamera(q, float(w) / float(h)), w, h, 0, f.gpu};

@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 
 #include <glm/gtc/constants.hpp>
 
@@ -56,8 +55,6 @@ glm::vec3 lightEyePosition(const ParamSet& p) {
   return glm::vec3(0, 0, -float(p.f("cam_distance"))) + kLightDistance * glm::vec3(std::sin(angle), 0, std::cos(angle));
 }
 
-// moon.frag's counters
-enum Counter { kFragments = 0, kBendDecidegrees = 1, kMaxBendBits = 2 };
 // The smallest prec, in steps of 8, whose silhouette error stays under half a pixel at 720 px tall (the
 // window's and the bench's frame) from the default distance 3.2: 0.48 px (56: 0.62, 48: 0.85; cglab bench 10.3).
 constexpr int kDefaultPrec = 64;
@@ -127,17 +124,21 @@ class Moon : public Step {
     mesh.draw();
   }
 
-  std::vector<Note> notes(const ParamSet& p, const Counters& c) const override {
+  std::vector<CounterDecl> counters() const override {
+    return {{"fragments", CounterDecl::Events, "fragments shaded"},
+            {"bend", CounterDecl::Sum, "Σ angle by which the map bends the normal, °"},
+            {"max_bend", CounterDecl::Max, "the largest such angle, °"},
+            tangentFallbackCounter()};
+  }
+
+  std::vector<Note> notes(const ParamSet& p, const Measured& m) const override {
     char silhouette[96], bend[64];
     const double px = sphereSilhouetteErrorPx(p.i("prec"), p.f("cam_distance"), viewHeight_, kFovDeg);
     if (px < 0)
       std::snprintf(silhouette, sizeof silhouette, "none: the camera is inside the sphere");
     else
       std::snprintf(silhouette, sizeof silhouette, "%.2f px at %d px tall", px, viewHeight_);
-    float maxBend;
-    std::memcpy(&maxBend, &c[kMaxBendBits], sizeof maxBend);
-    const unsigned n = c[kFragments];
-    std::snprintf(bend, sizeof bend, "mean %.2f°, max %.1f°", n ? 0.1 * c[kBendDecidegrees] / n : 0.0, double(maxBend));
+    std::snprintf(bend, sizeof bend, "mean %.2f°, max %.1f°", m.mean("bend", "fragments"), m.max("max_bend"));
     return {{"silhouette error", silhouette, px >= 0.5}, {"normal bent by the map", bend}};
   }
 

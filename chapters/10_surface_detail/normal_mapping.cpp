@@ -6,7 +6,6 @@
 // `view` (the map, T, B, N, the tangent error against the sphere's exact frame), `normal_map`, `mesh`.
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -64,24 +63,26 @@ class NormalMapping : public Step {
     mesh.draw();
   }
 
-  std::vector<Note> notes(const ParamSet& p, const Counters& c) const override {
+  std::vector<CounterDecl> counters() const override {
+    return {{"fragments", CounterDecl::Events, "fragments shaded"},
+            {"max_error", CounterDecl::Max, "largest angle between the tangent used and the sphere's exact one, °"},
+            {"max_cap_error", CounterDecl::Max, "the same in the polar-cap triangles, °"},
+            tangentFallbackCounter()};
+  }
+
+  std::vector<Note> notes(const ParamSet& p, const Measured& m) const override {
     char all[64], cap[64], fallback[64];
-    std::snprintf(all, sizeof all, "%.3g°", asFloat(c[1]));
-    std::snprintf(cap, sizeof cap, "%.3g°", asFloat(c[2]));
-    std::snprintf(fallback, sizeof fallback, "%u of %u fragments", c[3], c[0]);
+    std::snprintf(all, sizeof all, "%.3g°", m.max("max_error"));
+    std::snprintf(cap, sizeof cap, "%.3g°", m.max("max_cap_error"));
+    std::snprintf(fallback, sizeof fallback, "%u of %u fragments", m.events("fallback"), m.events("fragments"));
     if (!p.str("mesh").empty() || p.choice("object") != "sphere")
       return {{"tangent error", "exact frame known for the sphere only"}, {"zero-length tangent fallback", fallback}};
-    return {{"max tangent error", all, asFloat(c[1]) > 1},
-            {"max tangent error, polar caps", cap, asFloat(c[2]) > 1},
+    return {{"max tangent error", all, !(m.max("max_error") <= 1)},
+            {"max tangent error, polar caps", cap, !(m.max("max_cap_error") <= 1)},
             {"zero-length tangent fallback", fallback}};
   }
 
  private:
-  static float asFloat(unsigned bits) {
-    float x;
-    std::memcpy(&x, &bits, sizeof x);
-    return x;
-  }
 
   // The mesh with the tangents the chosen mode stores (none for `derivative`).
   static MeshData buildMesh(const ParamSet& p) {

@@ -51,16 +51,24 @@ class ProceduralBump : public Step {
     mesh.draw();
   }
 
-  std::vector<Note> notes(const ParamSet& p, const Counters& c) const override {
+  std::vector<CounterDecl> counters() const override {
+    return {{"fragments", CounterDecl::Events, "fragments shaded"},
+            {"flipped", CounterDecl::Events, "perturbed normals facing away from the geometric normal"},
+            {"fallback", CounterDecl::Events, "perturbed normals too short to normalize"}};
+  }
+
+  std::vector<Note> notes(const ParamSet& p, const Measured& m) const override {
     char share[64], fallback[64], phase[96];
-    std::snprintf(share, sizeof share, "%.2f %% of %u fragments", c[0] ? 100.0 * c[1] / c[0] : 0.0, c[0]);
-    std::snprintf(fallback, sizeof fallback, "%u fragments", c[2]);
+    const unsigned fragments = m.events("fragments"), flipped = m.events("flipped");
+    std::snprintf(share, sizeof share, "%.2f %% of %u fragments", fragments ? 100.0 * flipped / fragments : 0.0,
+                  fragments);
+    std::snprintf(fallback, sizeof fallback, "%u fragments", m.events("fallback"));
     // sin(b·x) in float32: b·x carries a relative error of 2^-24, an absolute phase error of |b·x|·2^-24
     const double maxCoord = p.choice("object") == "torus" ? 0.7 : 1.0;
     const double phaseErr = p.f("b") * maxCoord * std::ldexp(1.0, -24);
     std::snprintf(phase, sizeof phase, "%.2g rad at |b·P| = %.3g", phaseErr, p.f("b") * maxCoord);
-    return {{"normals facing away", share, c[1] > 0},
-            {"zero-length fallback", fallback, c[2] > 0},
+    return {{"normals facing away", share, flipped > 0},
+            {"zero-length fallback", fallback, m.events("fallback") > 0},
             {"float32 phase error", phase, phaseErr > 1e-2}};
   }
 };

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "common/app/step.h"
 #include "common/params/params.h"
 #include "common/scene/geometry.h"
 
@@ -11,6 +12,10 @@ namespace cglab {
 
 // tangents, handedness: the uniforms of shaders/10_surface_detail/calc_new_normal.glsl.
 std::vector<ParamDecl> tangentFrameParams();
+// The counter calc_new_normal.glsl writes.
+inline CounterDecl tangentFallbackCounter() {
+  return {"fallback", CounterDecl::Events, "fragments whose tangent was too short to normalize"};
+}
 
 // The lecture's sphere with the tangents `mode` stores: lecture (pole (0,0,-1)), linear (cross(Y,P), zero at
 // the poles), vertex_normalized (normalized per vertex, the poles guarded), generated (MikkTSpace-style),

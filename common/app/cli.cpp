@@ -25,7 +25,7 @@ const char* kUsage =
     "  (none)                          launcher window with a display; exports the figures without one\n"
     "  list                            the steps: id, slug, title\n"
     "  params STEP [--json]            a step's parameters\n"
-    "  run STEP [--set k=v]... [--frames N --screenshot F.png]\n"
+    "  run STEP [--set k=v]... [--frames N [--screenshot F.png]] [--seconds S] [--frame-log F.json] [--debug]\n"
     "  render STEP [--set k=v]... [--size WxH] [--aov LIST] [--frames N [--dt S] [--filmstrip] [--mp4]] -o PATH\n"
     "  render --from FIG.png -o PATH   re-render a figure from its metadata\n"
     "  export MANIFEST [-o DIR]        every figure the manifest names (default DIR: figures)\n"
@@ -41,9 +41,9 @@ const char* kUsage =
 // The arguments after the subcommand: options with values, and positionals.
 struct Args {
   std::vector<std::string> positional, sets, aovs;
-  std::string out, size, screenshot, from, jsonFile;
+  std::string out, size, screenshot, from, jsonFile, frameLog;
   int frames = 0;
-  double dt = 1.0 / 30;
+  double dt = 1.0 / 30, seconds = 0;
   bool json = false, filmstrip = false, mp4 = false;
 };
 
@@ -54,6 +54,16 @@ std::string need(const std::vector<std::string>& a, size_t& i) {
   return a[++i];
 }
 
+// The value of option a[i], a finite number of seconds above 0.
+double positiveSeconds(const std::vector<std::string>& a, size_t& i, const std::string& fix) {
+  const std::string& option = a[i];
+  const std::string v = need(a, i);
+  char* end = nullptr;
+  const double x = std::strtod(v.c_str(), &end);
+  if (v.empty() || *end || !(x > 0) || !std::isfinite(x)) throw InputError(option + " '" + v + "': give " + fix);
+  return x;
+}
+
 Args parseArgs(const std::vector<std::string>& a, size_t start) {
   Args r;
   for (size_t i = start; i < a.size(); ++i) {
@@ -62,18 +72,15 @@ Args parseArgs(const std::vector<std::string>& a, size_t start) {
     else if (o == "-o" || o == "--output") r.out = need(a, i);
     else if (o == "--size") r.size = need(a, i);
     else if (o == "--screenshot") r.screenshot = need(a, i);
+    else if (o == "--frame-log") r.frameLog = need(a, i);
+    else if (o == "--seconds") r.seconds = positiveSeconds(a, i, "how long the window stays open, e.g. --seconds 5");
+    else if (o == "--debug") setenv("CGLAB_GL_DEBUG", "1", 1);  // read where the GL context is made
     else if (o == "--from") r.from = need(a, i);
     else if (o == "--json" && argvCmd(a) == "bench") r.jsonFile = need(a, i);
     else if (o == "--filmstrip") r.filmstrip = true;
     else if (o == "--mp4") r.mp4 = true;
     else if (o == "--json") r.json = true;
-    else if (o == "--dt") {
-      const std::string v = need(a, i);
-      char* end = nullptr;
-      r.dt = std::strtod(v.c_str(), &end);
-      if (v.empty() || *end || !(r.dt > 0) || !std::isfinite(r.dt))
-        throw InputError("--dt '" + v + "': give a positive time step in seconds, e.g. --dt 0.04");
-    }
+    else if (o == "--dt") r.dt = positiveSeconds(a, i, "a positive time step in seconds, e.g. --dt 0.04");
     else if (o == "--aov") {
       const std::string list = need(a, i);
       for (size_t s = 0, c; s <= list.size(); s = c + 1) {
@@ -192,7 +199,7 @@ void parseSize(const std::string& text, int& w, int& h) {
 int runCli(const std::vector<std::string>& argv) {
   try {
     if (argv.empty()) {
-      if (haveDisplay()) return runWindow("", {}, 0, "");
+      if (haveDisplay()) return runWindow({});
       std::vector<std::string> exportArgs = {"export", CGLAB_SOURCE_DIR "/slides/figures.toml", "-o", "figures"};
       std::printf("no display: exporting the chapter's figures headless into ./figures\n");
       return runCli(exportArgs);
@@ -210,7 +217,7 @@ int runCli(const std::vector<std::string>& argv) {
     if (cmd == "run") {
       if (a.frames > 0 && a.screenshot.empty() == false && a.screenshot.size() < 5)
         throw InputError("--screenshot '" + a.screenshot + "': give a file name ending in .png");
-      return runWindow(oneStep(a, "run"), a.sets, a.frames, a.screenshot);
+      return runWindow({oneStep(a, "run"), a.sets, a.frames, a.screenshot, a.seconds, a.frameLog});
     }
     if (cmd == "bench") return runBench(a.positional, a.jsonFile);
     if (cmd == "slides") return runSlides(a.out.empty() ? "slides-out" : a.out);

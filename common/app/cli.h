@@ -9,8 +9,15 @@ namespace cglab {
 int runCli(const std::vector<std::string>& args);
 
 // Subcommands implemented elsewhere in common/.
-int runWindow(const std::string& step, const std::vector<std::string>& sets, int frames,
-              const std::string& screenshot);  // app/window.cpp; step "" = the launcher
+struct WindowOptions {
+  std::string step;  // "" = the launcher
+  std::vector<std::string> sets;
+  int frames = 0;          // > 0: exit after this many frames, every one drawn
+  std::string screenshot;  // with frames: the window saved after the last
+  double seconds = 0;       // > 0: close the window after this many seconds
+  std::string frameLog;    // every frame drawn as JSON, written at exit (FrameLogEntry in window.cpp)
+};
+int runWindow(const WindowOptions& options);  // app/window.cpp
 int runBench(const std::vector<std::string>& steps, const std::string& jsonPath = "");  // measure/bench.cpp
 int runExport(const std::string& manifest, const std::string& dir);  // app/export.cpp
 

@@ -39,7 +39,7 @@ std::vector<float> renderPanel(const FigureSpec& f, const std::vector<std::strin
   PreparedStep s = prepare(f.step, sets);
   Headless& headless = Headless::get();  // the GL context, before any GL object
   const int n = f.supersample, w = f.width * n, h = f.height * n;
-  gl::Framebuffer fb(w, h);
+  gl::Framebuffer fb(w, h, gl::ColorFormat::Float);  // the samples are averaged before rounding
   headless.draw(*s.step, s.params, fb);
   const std::vector<float> big = fb.readColorFloat();
   std::vector<float> out(size_t(f.width) * f.height * 4, 0.0f);

@@ -46,8 +46,8 @@ Headless& Headless::get() {
 
 Headless::Headless() : renderer_(std::make_unique<Renderer>()) {}
 
-FrameStats Headless::draw(Step& step, const ParamSet& p, gl::Framebuffer& fb) {
-  FrameStats s = renderer_->drawFrame(step, p, fb);
+FrameStats Headless::draw(Step& step, const ParamSet& p, gl::Framebuffer& fb, Measure m) {
+  FrameStats s = renderer_->drawFrame(step, p, fb, m);
   if (!s.errors.empty()) {
     std::string first = s.errors.front().substr(0, s.errors.front().find('\n'));
     throw InputError("shader does not compile: " + first + "; fix the shader (cglab run shows the whole log)");

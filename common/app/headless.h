@@ -38,8 +38,9 @@ class Headless {
  public:
   static Headless& get();
   Renderer& renderer() { return *renderer_; }
-  // Draws the colour pass; throws InputError when the step's shaders do not compile (file:line).
-  FrameStats draw(Step& step, const ParamSet& p, gl::Framebuffer& fb);
+  // Draws the colour pass, measured as `m` says; throws InputError when the step's shaders do not compile
+  // (file:line).
+  FrameStats draw(Step& step, const ParamSet& p, gl::Framebuffer& fb, Measure m = Measure::None);
 
  private:
   Headless();

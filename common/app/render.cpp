@@ -6,54 +6,74 @@
 namespace cglab {
 
 Renderer::Renderer() {
-  glCreateBuffers(2, counterBuffers_);
-  for (unsigned b : counterBuffers_) glNamedBufferStorage(b, sizeof(Counters), nullptr, GL_DYNAMIC_STORAGE_BIT);
+  glCreateBuffers(1, &counterBuffer_);
+  glNamedBufferStorage(counterBuffer_, sizeof(Counters), nullptr, GL_DYNAMIC_STORAGE_BIT);
 }
 
-Renderer::~Renderer() { glDeleteBuffers(2, counterBuffers_); }
+Renderer::~Renderer() {
+  if (pending_) glDeleteSync(static_cast<GLsync>(pending_->fence));
+  glDeleteBuffers(1, &counterBuffer_);
+}
 
-void Renderer::pass(Step& step, const ParamSet& p, gl::Framebuffer& fb, int aov) {
-  res_.beginFrame();
+void Renderer::pass(Step& step, const ParamSet& p, gl::Framebuffer& fb, int aov, bool measure) {
+  res_.beginFrame(measure, step.counters());
   fb.bind(aov != 0);
   fb.clear();
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
-  const Counters zero{};
-  const unsigned counters = counterBuffers_[frame_ % 2];
-  glNamedBufferSubData(counters, 0, sizeof zero, zero.data());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, counters);
-  Frame f{orbitCamera(p, float(fb.width()) / float(fb.height())), fb.width(), fb.height(), aov, res_};
+  if (measure) {
+    const Counters zero{};
+    glNamedBufferSubData(counterBuffer_, 0, sizeof zero, zero.data());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, counterBuffer_);
+  }
+  Frame f{orbitCamera(p, float(fb.width()) / float(fb.height())), fb.width(), fb.height(), aov, res_, measure};
   step.draw(p, f);
 }
 
-FrameStats Renderer::drawFrame(Step& step, const ParamSet& p, gl::Framebuffer& fb) {
+FrameStats Renderer::drawFrame(Step& step, const ParamSet& p, gl::Framebuffer& fb, Measure m) {
   const auto t0 = std::chrono::steady_clock::now();
-  res_.reloadChanged();
-  timer_.begin();
+  const bool measure = m != Measure::None;
+  if (measure && pending_) collect();  // one measured frame in flight at a time: the older one is dropped
+  if (measure) timer_.begin();
   try {
-    pass(step, p, fb, 0);
+    pass(step, p, fb, 0, measure);
   } catch (...) {  // a step that throws (a broken asset, say) must not leave the timer query running
-    timer_.end();
+    if (measure) timer_.end();
     throw;
   }
-  timer_.end();
   FrameStats s;
-  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);  // shader atomics become visible to the read-back
-  if (!lateCounters_ || frame_ > 0)  // waits for the pass that wrote them: this one, or the previous one
-    glGetNamedBufferSubData(counterBuffers_[(frame_ + (lateCounters_ ? 1 : 0)) % 2], 0, sizeof s.counters,
-                            s.counters.data());
-  ++frame_;
+  if (measure) {
+    timer_.end();
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);  // shader atomics become visible to the read-back
+    pending_ = Pending{glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0), step.counters(), p};
+    if (m == Measure::Now) s.measured = collect();
+  }
   s.cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  s.gpuMs = timer_.lastMs();
   s.vertices = res_.vertices(), s.triangles = res_.triangles();
   s.bufferBytes = res_.meshBytes(), s.textureBytes = res_.textureBytes();
   s.errors = res_.errors();
-  return last_ = s;
+  return s;
+}
+
+Measurement Renderer::collect() {
+  Counters raw{};
+  glGetNamedBufferSubData(counterBuffer_, 0, sizeof raw, raw.data());
+  Measurement m{Measured(std::move(pending_->decls), raw), timer_.ms(), std::move(pending_->params)};
+  glDeleteSync(static_cast<GLsync>(pending_->fence));
+  pending_.reset();
+  return m;
+}
+
+std::optional<Measurement> Renderer::poll() {
+  if (!pending_) return std::nullopt;
+  const GLenum state = glClientWaitSync(static_cast<GLsync>(pending_->fence), GL_SYNC_FLUSH_COMMANDS_BIT, 0);
+  if (state != GL_ALREADY_SIGNALED && state != GL_CONDITION_SATISFIED) return std::nullopt;
+  return collect();
 }
 
 std::vector<float> Renderer::renderAov(Step& step, const ParamSet& p, gl::Framebuffer& fb, const std::string& aov) {
   checkAovs(step, {aov});
-  pass(step, p, fb, aovIndex(aov));
+  pass(step, p, fb, aovIndex(aov), false);
   return fb.readAov();
 }
 

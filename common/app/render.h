@@ -2,6 +2,7 @@
 // renders, tests and the benchmark alike.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,10 +11,23 @@
 
 namespace cglab {
 
+// What a frame pays for measuring (docs/architecture.md, "Measuring"):
+//   None:  nothing: its programs count nothing (MEASURE 0) and no GPU timer runs; what a student watches
+//   Now:   counters and GPU time, read back after the pass (waits for it): renders, tests and benches that report
+//   Later: counters and GPU time, collected by a later poll() once the GPU is done (never waits): the window
+enum class Measure { None, Now, Later };
+
+// The counters and GPU time of one measured frame, and the parameters it was drawn with.
+struct Measurement {
+  Measured counters;
+  double gpuMs = 0;
+  ParamSet params;
+};
+
 struct FrameStats {
   size_t vertices = 0, triangles = 0, bufferBytes = 0, textureBytes = 0;
-  double cpuMs = 0, gpuMs = 0;
-  Counters counters{};
+  double cpuMs = 0;                 // submitting the frame
+  std::optional<Measurement> measured;  // with Measure::Now
   std::vector<std::string> errors;  // shader compile errors, file:line
 };
 
@@ -21,24 +35,27 @@ class Renderer {
  public:
   Renderer();
   ~Renderer();
-  // The shaded colour pass into fb (attachment 0). Counters are read back after the pass, or with
-  // setLateCounters(true) those of the previous frame, so that a loop never waits for the frame it
-  // just submitted (the window; measured +7..20 % per frame otherwise).
-  FrameStats drawFrame(Step& step, const ParamSet& p, gl::Framebuffer& fb);
-  void setLateCounters(bool late) { lateCounters_ = late; }
+  // The shaded colour pass into fb (attachment 0), measured as `m` says.
+  FrameStats drawFrame(Step& step, const ParamSet& p, gl::Framebuffer& fb, Measure m = Measure::None);
+  // The measurement of the last Measure::Later frame, once the GPU has finished it; never waits.
+  std::optional<Measurement> poll();
+  bool measurementPending() const { return pending_.has_value(); }
   // One AOV pass: returns RGBA32F, top row first, A = coverage. `aov` must be one the step lists.
   std::vector<float> renderAov(Step& step, const ParamSet& p, gl::Framebuffer& fb, const std::string& aov);
   Resources& resources() { return res_; }
-  const FrameStats& last() const { return last_; }
 
  private:
-  void pass(Step& step, const ParamSet& p, gl::Framebuffer& fb, int aov);
+  void pass(Step& step, const ParamSet& p, gl::Framebuffer& fb, int aov, bool measure);
+  Measurement collect();  // reads the counters and the timer of the pending frame (waits for it)
   Resources res_;
   gl::GpuTimer timer_;
-  unsigned counterBuffers_[2] = {};  // this frame's and the previous frame's
-  unsigned long frame_ = 0;
-  bool lateCounters_ = false;
-  FrameStats last_;
+  unsigned counterBuffer_ = 0;
+  struct Pending {  // a measured frame not yet read back
+    void* fence;
+    std::vector<CounterDecl> decls;
+    ParamSet params;
+  };
+  std::optional<Pending> pending_;
 };
 
 // Throws InputError unless every name is an AOV of the contract that the step writes.

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
 
 #include <glm/gtc/matrix_inverse.hpp>
 
@@ -21,6 +24,53 @@ int aovIndex(const std::string& name) {
   return it == n.end() ? 0 : int(it - n.begin());
 }
 
+namespace {
+std::string defineLine(std::string name, size_t value) {  // "#define NAME value", the name in upper case
+  std::transform(name.begin(), name.end(), name.begin(), [](unsigned char ch) { return std::toupper(ch); });
+  return "#define " + name + " " + std::to_string(value) + "\n";
+}
+}  // namespace
+
+std::vector<size_t> Measured::slots(const std::vector<CounterDecl>& decls) {
+  std::vector<size_t> first;
+  size_t next = 0;
+  for (const auto& d : decls) {
+    first.push_back(next);
+    next += d.kind == CounterDecl::Sum ? 2 : 1;
+  }
+  if (next > kCounterSlots)
+    throw std::logic_error("the step's counters need " + std::to_string(next) + " slots, FrameCounters has " +
+                           std::to_string(kCounterSlots));
+  return first;
+}
+
+size_t Measured::slot(const std::string& name, CounterDecl::Kind kind) const {
+  const auto first = slots(decls_);
+  for (size_t k = 0; k < decls_.size(); ++k)
+    if (decls_[k].name == name && decls_[k].kind == kind) return first[k];
+  throw std::logic_error("no counter '" + name + "' of that kind is declared by the step");
+}
+
+unsigned Measured::events(const std::string& name) const { return taken_ ? raw_[slot(name, CounterDecl::Events)] : 0; }
+
+double Measured::sum(const std::string& name) const {  // slot k: the 2^-32 part, k+1: the integer part
+  if (!taken_) return 0;
+  const size_t k = slot(name, CounterDecl::Sum);
+  return raw_[k + 1] + raw_[k] * std::ldexp(1.0, -32);
+}
+
+double Measured::max(const std::string& name) const {  // counters.glsl stores the float's bits
+  if (!taken_) return 0;
+  float x;
+  std::memcpy(&x, &raw_[slot(name, CounterDecl::Max)], sizeof x);
+  return x;
+}
+
+double Measured::mean(const std::string& sumName, const std::string& eventsName) const {
+  const unsigned n = events(eventsName);
+  return n ? sum(sumName) / n : 0.0;
+}
+
 const gl::Mesh& Resources::mesh(const std::string& key, const std::function<MeshData()>& build) {
   CachedMesh& c = meshes_[key];
   if (!c.mesh) c.mesh = std::make_unique<gl::Mesh>(build());
@@ -31,13 +81,10 @@ const gl::Mesh& Resources::mesh(const std::string& key, const std::function<Mesh
 gl::Program& Resources::program(const std::vector<std::string>& stages, const ParamSet& params) {
   std::string key, preamble;
   for (const auto& s : stages) key += s + ";";
-  auto define = [&preamble](std::string name, size_t value) {
-    std::transform(name.begin(), name.end(), name.begin(), [](unsigned char ch) { return std::toupper(ch); });
-    preamble += "#define " + name + " " + std::to_string(value) + "\n";
-  };
-  for (size_t k = 1; k < aovNames().size(); ++k) define("AOV_" + aovNames()[k], k);
+  for (size_t k = 1; k < aovNames().size(); ++k) preamble += defineLine("AOV_" + aovNames()[k], k);
   for (const auto& d : params.decls())
-    for (size_t k = 0; k < d.choices.size(); ++k) define(d.name + "_" + d.choices[k], k);
+    for (size_t k = 0; k < d.choices.size(); ++k) preamble += defineLine(d.name + "_" + d.choices[k], k);
+  preamble += frameDefines_;
   CachedProgram& c = programs_[key + preamble];
   if (!c.program) c.program = std::make_unique<gl::Program>(stages, preamble);
   c.used = true;
@@ -70,7 +117,10 @@ size_t Resources::textureBytes() const {
   return n;
 }
 
-void Resources::beginFrame() {
+void Resources::beginFrame(bool measure, const std::vector<CounterDecl>& counters) {
+  frameDefines_ = defineLine("measure", measure);
+  const auto slots = Measured::slots(counters);
+  for (size_t k = 0; k < counters.size(); ++k) frameDefines_ += defineLine("count_" + counters[k].name, slots[k]);
   std::erase_if(meshes_, [](const auto& kv) { return !kv.second.used; });
   std::erase_if(textures_, [](const auto& kv) { return !kv.second.used; });
   for (auto& [k, c] : meshes_) c.used = false;
@@ -78,8 +128,13 @@ void Resources::beginFrame() {
   for (auto& [k, c] : programs_) c.used = false;
 }
 
-void Resources::reloadChanged() {
-  for (auto& [k, c] : programs_) c.program->reloadIfChanged();
+bool Resources::reloadChanged() {
+  bool changed = false;
+  for (auto& [k, c] : programs_) {
+    const std::string error = c.program->error();
+    changed |= c.program->reloadIfChanged() || c.program->error() != error;
+  }
+  return changed;
 }
 
 std::vector<std::string> Resources::errors() const {

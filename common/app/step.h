@@ -25,8 +25,42 @@ struct StepInfo {
 const std::vector<std::string>& aovNames();
 int aovIndex(const std::string& name);  // 0 when unknown
 
-// Per-frame event counters written by shaders (shaders/common/counters.glsl): counter k is countEvent(k).
-using Counters = std::array<unsigned, 8>;
+// A per-frame counter a step's shaders write (shaders/common/counters.glsl), declared once by the step: the
+// framework numbers the counters, defines COUNT_<NAME> in every program of the step, and decodes the values.
+struct CounterDecl {
+  enum Kind {
+    Events,  // countEvent(COUNT_X): how many times it happened
+    Sum,     // countSum(COUNT_X, x >= 0): a 64-bit fixed-point sum, exact to 2^-32 per term (two slots)
+    Max,     // countMax(COUNT_X, x >= 0): the largest value (NaN wins, so a NaN is never hidden)
+  };
+  std::string name;  // lower case, as in the shader's COUNT_NAME
+  Kind kind;
+  std::string meaning;
+};
+constexpr size_t kCounterSlots = 16;  // FrameCounters in counters.glsl
+using Counters = std::array<unsigned, kCounterSlots>;
+
+// The counters of one measured frame, decoded by name.
+class Measured {
+ public:
+  Measured() = default;
+  Measured(std::vector<CounterDecl> decls, const Counters& raw) : decls_(std::move(decls)), raw_(raw), taken_(true) {}
+  bool taken() const { return taken_; }  // false: no frame was measured (every value reads 0)
+  unsigned events(const std::string& name) const;
+  double sum(const std::string& name) const;
+  double max(const std::string& name) const;
+  double mean(const std::string& sumName, const std::string& eventsName) const;  // 0 when no events
+  const Counters& raw() const { return raw_; }
+  // The first counter slot of each declared counter, in declaration order; throws std::logic_error when the
+  // declarations need more than kCounterSlots slots.
+  static std::vector<size_t> slots(const std::vector<CounterDecl>& decls);
+
+ private:
+  size_t slot(const std::string& name, CounterDecl::Kind kind) const;
+  std::vector<CounterDecl> decls_;
+  Counters raw_{};
+  bool taken_ = false;
+};
 
 // A line the step adds to the panel (and bench/metadata), measured from the last frame.
 struct Note {
@@ -39,14 +73,16 @@ class Resources {
  public:
   // A mesh cached by key; meshes not used for a frame are released at the next frame's start.
   const gl::Mesh& mesh(const std::string& key, const std::function<MeshData()>& build);
-  // A program cached by its stages; its preamble #defines NAME_CHOICE for every enum parameter.
+  // A program cached by its stages; its preamble #defines NAME_CHOICE for every enum parameter, COUNT_NAME for
+  // every counter of the step drawn, and MEASURE 1 in a measured frame, else 0 (counters.glsl: no counting).
   gl::Program& program(const std::vector<std::string>& stages, const ParamSet& params);
   // The texture of an image parameter (asset name or file), loaded once per value and options. A normal
   // map asset the manifest declares DirectX-style is turned to OpenGL's convention here, a DEM asset reads as
   // its converted 16-bit height map (common/assets/dem.h).
   const gl::Texture& texture(const ParamSet& p, const std::string& param, gl::TextureOptions opt);
-  void beginFrame();
-  void reloadChanged();                     // hot reload of every program
+  // A frame begins: what the last one did not use is released; `measure` and `counters` choose the programs.
+  void beginFrame(bool measure, const std::vector<CounterDecl>& counters);
+  bool reloadChanged();  // hot reload of every program; true when one was rebuilt or its error changed
   std::vector<std::string> errors() const;  // compile errors of the programs used in the last frame
   size_t meshBytes() const, vertices() const, triangles() const;
   size_t textureBytes() const;
@@ -72,6 +108,7 @@ class Resources {
   std::map<std::string, CachedMesh> meshes_;
   std::map<std::string, CachedTexture> textures_;
   std::map<std::string, CachedProgram> programs_;
+  std::string frameDefines_;  // MEASURE and COUNT_* of the frame being drawn
 };
 
 // What a step sees while it draws one frame.
@@ -80,6 +117,7 @@ struct Frame {
   int width = 0, height = 0;
   int aov = 0;  // the AOV being captured, 0 for the shaded colour pass
   Resources& gpu;
+  bool measured = false;  // this pass counts (its programs have MEASURE 1)
   // Uses `prog` and uploads every uniform parameter under its own name, the aov index and the
   // textbook's matrices (mv_matrix, proj_matrix, norm_matrix) for `model`.
   void use(gl::Program& prog, const ParamSet& p, const glm::mat4& model) const;
@@ -92,8 +130,10 @@ class Step {
   virtual std::vector<ParamDecl> params() const = 0;
   virtual std::vector<std::string> aovs() const = 0;  // the AOVs its shaders write
   virtual void draw(const ParamSet& p, Frame& f) = 0;
-  // Measured lines for the panel, from the colour pass's counters.
-  virtual std::vector<Note> notes(const ParamSet&, const Counters&) const { return {}; }
+  // The counters its shaders write (none by default).
+  virtual std::vector<CounterDecl> counters() const { return {}; }
+  // Measured lines for the panel, from a measured colour pass's counters (all 0 when none was measured).
+  virtual std::vector<Note> notes(const ParamSet&, const Measured&) const { return {}; }
 };
 
 // The step registry, in id order.

@@ -1,6 +1,10 @@
 // The window: GLFW (GL 4.5 core), the framework FBO blitted to the screen, the ImGui panel over it,
 // the mouse orbiting the camera, and the step switcher keeping each step's values while you switch.
+// A frame pays only for what it shows: no debug context unless asked (--debug), an RGBA8 scene, one frame
+// measured every Panel::kSampleS while the panel's "measured" section is open, and no frame at all while
+// nothing changes.
 #include <cstdio>
+#include <optional>
 
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
@@ -17,12 +21,50 @@ namespace cglab {
 
 namespace {
 
+// The window's frame clock: the rate of the frames drawn one after the other in the last half second, and
+// when to draw at all. It draws while something moves (input in the last few frames, the `time` parameter
+// playing, a measurement due or on its way, --frames) and otherwise sleeps in glfwWaitEventsTimeout, waking
+// every kFileCheckS to look for edited shaders; minimised or zero-sized, it sleeps until an event.
+class FrameClock {
+ public:
+  static constexpr double kFileCheckS = 0.25;
+  static constexpr int kSettleFrames = 3;  // ImGui needs a few frames after an input to show its result
+  void input() { settle_ = kSettleFrames; }
+  bool settling() const { return settle_ > 0; }
+  void drawn(double now, double cpuMs, bool continuous) {
+    if (settle_ > 0) --settle_;
+    if (!continuous) times_.clear();  // after a sleep the interval says nothing about the frame's cost
+    times_.push_back({now, cpuMs});
+    while (times_.size() > 2 && now - times_.front().at > Panel::kSampleS) times_.erase(times_.begin());
+  }
+  void idle() { times_.clear(); }
+  PanelStatus status() const {
+    PanelStatus st;
+    if (times_.size() < 2) return st;
+    const double span = times_.back().at - times_.front().at;
+    double cpu = 0;
+    for (size_t k = 1; k < times_.size(); ++k) cpu += times_[k].cpuMs;
+    st.fps = double(times_.size() - 1) / span, st.frameMs = 1000 * span / double(times_.size() - 1);
+    st.cpuMs = cpu / double(times_.size() - 1);
+    return st;
+  }
+
+ private:
+  struct Tick {
+    double at, cpuMs;
+  };
+  std::vector<Tick> times_;
+  int settle_ = kSettleFrames;
+};
+
 struct Session {  // every step of the chapter, each with its own parameter values
   std::vector<std::unique_ptr<Step>> steps;
   std::vector<ParamSet> params;
   std::vector<StepInfo> infos;
-  double scroll = 0;
+  double scroll = 0, lastSwap = 0;
+  FrameClock clock;
 };
+
 
 // The CJK UI font (asset cjk_font) with just the glyphs the steps' texts use, so the atlas stays small.
 // Without the asset the panel falls back to ImGui's own font and says why on stderr.
@@ -46,7 +88,11 @@ ImVector<ImWchar> loadUiFont(const Session& s) {
   return ranges;  // must outlive the font atlas build
 }
 
-void onScroll(GLFWwindow* w, double, double dy) { static_cast<Session*>(glfwGetWindowUserPointer(w))->scroll += dy; }
+void onScroll(GLFWwindow* w, double, double dy) {
+  auto* s = static_cast<Session*>(glfwGetWindowUserPointer(w));
+  s->scroll += dy;
+  s->clock.input();
+}
 
 void screenshot(const std::string& path, int w, int h) {
   std::vector<unsigned char> raw(size_t(w) * h * 3), img(raw.size());
@@ -59,10 +105,31 @@ void screenshot(const std::string& path, int w, int h) {
   writePng(path, w, h, 3, img, {{"Software", std::string("CG Lab ") + CGLAB_VERSION}});
 }
 
+void onInput(GLFWwindow* w) { static_cast<Session*>(glfwGetWindowUserPointer(w))->clock.input(); }
+
+// Every frame drawn: when (s since the window opened) and, for a frame drawn right after the one before
+// (no sleep between), the ms between their swaps.
+struct FrameLogEntry {
+  double at, ms;  // ms < 0: the window slept before this frame
+};
+void writeFrameLog(const std::string& path, const std::vector<FrameLogEntry>& log) {
+  writeAtomically(path, [&](const std::string& tmp) {
+    std::FILE* f = std::fopen(tmp.c_str(), "w");
+    if (!f) throw std::runtime_error("cannot write " + tmp);
+    std::fprintf(f, "[");
+    for (size_t k = 0; k < log.size(); ++k) {
+      std::fprintf(f, "%s\n{\"t\": %.4f, \"ms\": ", k ? "," : "", log[k].at);
+      if (log[k].ms < 0) std::fprintf(f, "null}");
+      else std::fprintf(f, "%.4f}", log[k].ms);
+    }
+    std::fprintf(f, "\n]\n");
+    if (std::fclose(f) != 0) throw std::runtime_error("cannot write " + tmp);
+  });
+}
+
 }  // namespace
 
-int runWindow(const std::string& stepName, const std::vector<std::string>& sets, int frames,
-              const std::string& shot) {
+int runWindow(const WindowOptions& opt) {
   Session s;
   int current = 0;
   for (const auto& f : steps()) {
@@ -70,29 +137,37 @@ int runWindow(const std::string& stepName, const std::vector<std::string>& sets,
     s.params.emplace_back(s.steps.back()->params());
     s.infos.push_back(s.steps.back()->info());
   }
-  if (!stepName.empty()) {
-    const std::string id = makeStep(stepName)->info().id;  // InputError for an unknown step
+  if (!opt.step.empty()) {
+    const std::string id = makeStep(opt.step)->info().id;  // InputError for an unknown step
     for (size_t k = 0; k < s.infos.size(); ++k)
       if (s.infos[k].id == id) current = int(k);
-    for (const auto& a : sets) s.params[size_t(current)].set(a);
+    for (const auto& a : opt.sets) s.params[size_t(current)].set(a);
   }
   if (!glfwInit())
     throw InputError("no display for a window (set DISPLAY, or run under xvfb-run); headless: cglab render");
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  glfwWindowHint(GLFW_OPENGL_DEBUG_CONTEXT, GLFW_TRUE);
+  glfwWindowHint(GLFW_OPENGL_DEBUG_CONTEXT, gl::debugRequested());  // measured: +1 ms a frame
   GLFWwindow* win = glfwCreateWindow(1280, 720, "CG Lab", nullptr, nullptr);
   if (!win) {
     glfwTerminate();
     throw std::runtime_error("GLFW could not open an OpenGL 4.5 core window");
   }
   glfwMakeContextCurrent(win);
-  glfwSwapInterval(frames > 0 ? 0 : 1);
+  glfwSwapInterval(opt.frames > 0 ? 0 : 1);
   gladLoadGL(reinterpret_cast<GLADloadfunc>(glfwGetProcAddress));
-  gl::installDebugOutput();
+  if (gl::debugRequested()) gl::installDebugOutput();
   glfwSetWindowUserPointer(win, &s);
-  glfwSetScrollCallback(win, onScroll);  // before ImGui, which chains to it
+  // before ImGui, which chains to them: any input wakes the window
+  glfwSetScrollCallback(win, onScroll);
+  glfwSetCursorPosCallback(win, [](GLFWwindow* w, double, double) { onInput(w); });
+  glfwSetMouseButtonCallback(win, [](GLFWwindow* w, int, int, int) { onInput(w); });
+  glfwSetKeyCallback(win, [](GLFWwindow* w, int, int, int, int) { onInput(w); });
+  glfwSetCharCallback(win, [](GLFWwindow* w, unsigned) { onInput(w); });
+  glfwSetWindowSizeCallback(win, [](GLFWwindow* w, int, int) { onInput(w); });
+  glfwSetWindowRefreshCallback(win, onInput);
+  glfwSetWindowFocusCallback(win, [](GLFWwindow* w, int) { onInput(w); });
 
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini litter in the user's folder
@@ -101,40 +176,73 @@ int runWindow(const std::string& stepName, const std::vector<std::string>& sets,
   ImGui_ImplOpenGL3_Init("#version 450");
   {
     Renderer renderer;
-    renderer.setLateCounters(true);  // the panel shows the previous frame's counts; the loop never waits
     Panel panel;
     int fbw = 0, fbh = 0;
-    glfwGetFramebufferSize(win, &fbw, &fbh);
     gl::Framebuffer fb(1, 1);
-    double lastX = 0, lastY = 0;
+    double lastX = 0, lastY = 0, lastFileCheck = 0;
     glfwGetCursorPos(win, &lastX, &lastY);
-    for (int frame = 1; !glfwWindowShouldClose(win); ++frame) {
-      glfwPollEvents();
+    std::optional<Measurement> measured;  // the latest measurement of the shown step
+    unsigned long version = 1, measuredVersion = 0;  // `version` counts changes of what is shown
+    double sampledAt = -1e9;
+    std::vector<FrameLogEntry> frameLog;
+    bool continuous = false;
+    int shownStep = -1;
+    for (int frame = 1; !glfwWindowShouldClose(win) && (opt.seconds <= 0 || glfwGetTime() < opt.seconds);) {
+      const bool animating = panel.playing() && s.params[size_t(current)].has("time");
+      const bool due = panel.measuredOpen() && measuredVersion != version;  // the picture changed since
+      if (opt.frames > 0 || animating || s.clock.settling() || renderer.measurementPending()) {
+        glfwPollEvents();
+      } else {
+        const double wait = due ? std::max(0.0, sampledAt + Panel::kSampleS - glfwGetTime()) : FrameClock::kFileCheckS;
+        glfwWaitEventsTimeout(std::min(wait, FrameClock::kFileCheckS));
+        continuous = false;
+      }
       glfwGetFramebufferSize(win, &fbw, &fbh);
       const int viewW = fbw - int(Panel::kWidth);  // the scene left of the panel, same pixels as headless
-      if (viewW < 1 || fbh < 1) continue;          // minimised or too narrow
+      if (glfwGetWindowAttrib(win, GLFW_ICONIFIED) || viewW < 1 || fbh < 1) {  // nothing to draw into
+        s.clock.idle();
+        glfwWaitEvents();
+        continue;
+      }
+      const double now = glfwGetTime();
+      if (now - lastFileCheck >= FrameClock::kFileCheckS) {  // an edited shader: rebuilt and redrawn
+        lastFileCheck = now;
+        if (renderer.resources().reloadChanged()) s.clock.input(), ++version;
+      }
+      if (auto m = renderer.poll()) measured = std::move(m);
+      const bool measureNow = due && now - sampledAt >= Panel::kSampleS && !renderer.measurementPending();
+      if (!(opt.frames > 0 || animating || s.clock.settling() || measureNow || renderer.measurementPending())) continue;
+
       fb.resize(viewW, fbh);
       Step& step = *s.steps[size_t(current)];
       ParamSet& p = s.params[size_t(current)];
+      if (shownStep != current) {  // the title names the step
+        shownStep = current;
+        glfwSetWindowTitle(win, ("CG Lab  " + s.infos[size_t(current)].id + "  " + s.infos[size_t(current)].title).c_str());
+        measured.reset();
+      }
 
       // the mouse orbits the camera where the panel does not want it
       double x, y;
       glfwGetCursorPos(win, &x, &y);
       const ImGuiIO& io = ImGui::GetIO();
-      if (!io.WantCaptureMouse && glfwGetMouseButton(win, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS)
-        orbitDrag(p, x - lastX, y - lastY);
-      if (!io.WantCaptureMouse && s.scroll != 0) orbitZoom(p, s.scroll);
+      if (!io.WantCaptureMouse && glfwGetMouseButton(win, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS &&
+          (x != lastX || y != lastY))
+        orbitDrag(p, x - lastX, y - lastY), ++version;
+      if (!io.WantCaptureMouse && s.scroll != 0) orbitZoom(p, s.scroll), ++version;
       s.scroll = 0, lastX = x, lastY = y;
-      if (panel.playing() && p.has("time")) {  // real time, wrapped to the parameter's range
+      if (animating) {  // real time, wrapped to the parameter's range
         const ParamDecl& t = p.decl("time");
         double& time = p.edit("time")[0];
         time += io.DeltaTime;
         if (time > t.max) time = t.min;
+        ++version;
       }
 
       FrameStats stats;
       try {
-        stats = renderer.drawFrame(step, p, fb);
+        stats = renderer.drawFrame(step, p, fb, measureNow ? Measure::Later : Measure::None);
+        if (measureNow) sampledAt = now, measuredVersion = version;
       } catch (const InputError& e) {  // a bad image path typed in the panel, say: shown, not fatal
         stats.errors = {e.what()};
       }
@@ -147,23 +255,32 @@ int runWindow(const std::string& stepName, const std::vector<std::string>& sets,
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();
-      panel.draw(s.infos, current, p, stats, step.notes(p, stats.counters));
+      PanelStatus status = s.clock.status();
+      if (measured) status.measuredAgoS = now - sampledAt, status.gpuMs = measured->gpuMs;
+      const int before = current;
+      const auto notes = measured ? step.notes(measured->params, measured->counters) : step.notes(p, Measured());
+      if (panel.draw(s.infos, current, p, stats, status, notes) || current != before) ++version, s.clock.input();
       ImGui::Render();
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-      glfwSetWindowTitle(win, ("CG Lab  " + s.infos[size_t(current)].id + "  " + s.infos[size_t(current)].title).c_str());
-      if (frames > 0 && frame >= frames) {
-        if (!shot.empty()) screenshot(shot, fbw, fbh);
+      if (opt.frames > 0 && frame >= opt.frames) {
+        if (!opt.screenshot.empty()) screenshot(opt.screenshot, fbw, fbh);
         break;
       }
       glfwSwapBuffers(win);
+      const double done = glfwGetTime();
+      frameLog.push_back({done, continuous ? 1000 * (done - s.lastSwap) : -1});
+      s.clock.drawn(done, stats.cpuMs, continuous);
+      s.lastSwap = done, continuous = true;
+      ++frame;
     }
+    if (!opt.frameLog.empty()) writeFrameLog(opt.frameLog, frameLog);
   }
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
   glfwDestroyWindow(win);
   glfwTerminate();
-  if (!shot.empty()) std::printf("wrote %s\n", shot.c_str());
+  if (!opt.screenshot.empty()) std::printf("wrote %s\n", opt.screenshot.c_str());
   return 0;
 }
 

@@ -6,11 +6,15 @@
 
 namespace cglab::gl {
 
+// Whether a debug context is asked for: CGLAB_GL_DEBUG=1 (`--debug`; the tests set it). Only then are GL
+// errors reported through KHR_debug: a debug context with synchronous output costs about 1 ms a frame.
+bool debugRequested();
+
 // Headless GL 4.5 core context on EGL's Mesa surfaceless platform. Throws std::runtime_error with the
 // fix (install Mesa's EGL) if no such context can be made.
 class HeadlessContext {
  public:
-  HeadlessContext();
+  explicit HeadlessContext(bool debug = debugRequested());
   ~HeadlessContext();
   HeadlessContext(const HeadlessContext&) = delete;
   HeadlessContext& operator=(const HeadlessContext&) = delete;

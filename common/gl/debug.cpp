@@ -1,4 +1,5 @@
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "common/gl/context.h"
@@ -25,6 +26,11 @@ void installDebugOutput() {
   glEnable(GL_DEBUG_OUTPUT);
   glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);  // the error is reported inside the call that made it
   glDebugMessageCallback(onMessage, nullptr);
+}
+
+bool debugRequested() {
+  const char* v = std::getenv("CGLAB_GL_DEBUG");
+  return v && *v && std::string(v) != "0";
 }
 
 int debugErrorCount() { return g_errors; }

@@ -15,7 +15,7 @@ namespace {
 }
 }  // namespace
 
-HeadlessContext::HeadlessContext() {
+HeadlessContext::HeadlessContext(bool debug) {
   if (!gladLoaderLoadEGL(EGL_NO_DISPLAY)) fail("libEGL could not be loaded");
   EGLDisplay dpy = EGL_NO_DISPLAY;
   if (GLAD_EGL_MESA_platform_surfaceless && GLAD_EGL_EXT_platform_base)  // client extensions, before any display
@@ -32,13 +32,13 @@ HeadlessContext::HeadlessContext() {
   EGLConfig* cfgp = eglChooseConfig(dpy, cfgAttribs, &cfg, 1, &count) && count > 0 ? &cfg : nullptr;
   const EGLint ctxAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
                                EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                               EGL_CONTEXT_OPENGL_DEBUG, EGL_TRUE, EGL_NONE};
+                               EGL_CONTEXT_OPENGL_DEBUG, debug ? EGL_TRUE : EGL_FALSE, EGL_NONE};
   EGLContext ctx = eglCreateContext(dpy, cfgp ? cfg : EGLConfig(nullptr), EGL_NO_CONTEXT, ctxAttribs);
   if (ctx == EGL_NO_CONTEXT) fail("no OpenGL 4.5 core context");
   display_ = dpy, context_ = ctx;
   makeCurrent();
   if (!gladLoadGL(reinterpret_cast<GLADloadfunc>(eglGetProcAddress))) fail("GL entry points did not load");
-  installDebugOutput();
+  if (debug) installDebugOutput();
 }
 
 HeadlessContext::~HeadlessContext() {

@@ -7,7 +7,9 @@
 
 namespace cglab::gl {
 
-Framebuffer::Framebuffer(int width, int height) : w_(width), h_(height) { create(); }
+Framebuffer::Framebuffer(int width, int height, ColorFormat color) : w_(width), h_(height), format_(color) {
+  create();
+}
 Framebuffer::~Framebuffer() { destroy(); }
 
 void Framebuffer::create() {
@@ -18,13 +20,10 @@ void Framebuffer::create() {
                                 " outside 1.." + std::to_string(maxSize));
   glCreateFramebuffers(1, &fbo_);
   glCreateRenderbuffers(1, &color_);
-  glNamedRenderbufferStorage(color_, GL_RGBA32F, w_, h_);
-  glCreateRenderbuffers(1, &aov_);
-  glNamedRenderbufferStorage(aov_, GL_RGBA32F, w_, h_);
+  glNamedRenderbufferStorage(color_, format_ == ColorFormat::Float ? GL_RGBA32F : GL_RGBA8, w_, h_);
   glCreateRenderbuffers(1, &depth_);
   glNamedRenderbufferStorage(depth_, GL_DEPTH_COMPONENT24, w_, h_);
   glNamedFramebufferRenderbuffer(fbo_, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
-  glNamedFramebufferRenderbuffer(fbo_, GL_COLOR_ATTACHMENT1, GL_RENDERBUFFER, aov_);
   glNamedFramebufferRenderbuffer(fbo_, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
   bind(false);
   if (glCheckNamedFramebufferStatus(fbo_, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
@@ -34,7 +33,8 @@ void Framebuffer::create() {
 void Framebuffer::destroy() {
   glDeleteFramebuffers(1, &fbo_);
   GLuint rbs[] = {color_, aov_, depth_};
-  glDeleteRenderbuffers(3, rbs);
+  glDeleteRenderbuffers(3, rbs);  // 0 (no AOV attachment yet) is ignored
+  aov_ = 0;
 }
 
 void Framebuffer::resize(int width, int height) {
@@ -45,6 +45,11 @@ void Framebuffer::resize(int width, int height) {
 }
 
 void Framebuffer::bind(bool aov) const {
+  if (aov && !aov_) {
+    glCreateRenderbuffers(1, &aov_);
+    glNamedRenderbufferStorage(aov_, GL_RGBA32F, w_, h_);
+    glNamedFramebufferRenderbuffer(fbo_, GL_COLOR_ATTACHMENT1, GL_RENDERBUFFER, aov_);
+  }
   const GLenum bufs[] = {GL_COLOR_ATTACHMENT0, aov ? GLenum(GL_COLOR_ATTACHMENT1) : GLenum(GL_NONE)};
   glNamedFramebufferDrawBuffers(fbo_, 2, bufs);
   aovBound_ = aov;
@@ -79,7 +84,10 @@ std::vector<float> Framebuffer::readColorFloat() const {
   return readFlipped<float>(fbo_, GL_COLOR_ATTACHMENT0, w_, h_, 4, GL_RGBA, GL_FLOAT);
 }
 
-std::vector<unsigned char> Framebuffer::readColor() const { return quantizeRgb8(readColorFloat()); }
+std::vector<unsigned char> Framebuffer::readColor() const {
+  if (format_ == ColorFormat::Float) return quantizeRgb8(readColorFloat());
+  return readFlipped<unsigned char>(fbo_, GL_COLOR_ATTACHMENT0, w_, h_, 3, GL_RGB, GL_UNSIGNED_BYTE);
+}
 
 std::vector<unsigned char> quantizeRgb8(const std::vector<float>& f) {
   std::vector<unsigned char> rgb(f.size() / 4 * 3);
@@ -95,29 +103,15 @@ std::vector<float> Framebuffer::readAov() const {
   return readFlipped<float>(fbo_, GL_COLOR_ATTACHMENT1, w_, h_, 4, GL_RGBA, GL_FLOAT);
 }
 
-GpuTimer::GpuTimer() { glCreateQueries(GL_TIME_ELAPSED, 2, q_); }
-GpuTimer::~GpuTimer() { glDeleteQueries(2, q_); }
+GpuTimer::GpuTimer() { glCreateQueries(GL_TIME_ELAPSED, 1, &query_); }
+GpuTimer::~GpuTimer() { glDeleteQueries(1, &query_); }
+void GpuTimer::begin() { glBeginQuery(GL_TIME_ELAPSED, query_); }
+void GpuTimer::end() { glEndQuery(GL_TIME_ELAPSED); }
 
-void GpuTimer::begin() {
-  // before reusing a query object, collect the result it holds from two frames ago
-  GLuint q = q_[frame_ % 2];
-  if (frame_ >= 2) {
-    GLuint64 ns = 0;
-    glGetQueryObjectui64v(q, GL_QUERY_RESULT, &ns);
-    last_ = ns * 1e-6;
-  }
-  glBeginQuery(GL_TIME_ELAPSED, q);
-}
-
-void GpuTimer::end() {
-  glEndQuery(GL_TIME_ELAPSED);
-  ++frame_;
-}
-
-double GpuTimer::waitMs() {
+double GpuTimer::ms() {
   GLuint64 ns = 0;
-  glGetQueryObjectui64v(q_[(frame_ - 1) % 2], GL_QUERY_RESULT, &ns);
-  return last_ = ns * 1e-6;
+  glGetQueryObjectui64v(query_, GL_QUERY_RESULT, &ns);
+  return double(ns) * 1e-6;
 }
 
 }  // namespace cglab::gl

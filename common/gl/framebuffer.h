@@ -1,7 +1,9 @@
 // The framework-owned framebuffer every step draws into, in a window and headless alike:
-// attachment 0 = the shaded colour as the shader computed it (RGBA32F, so a test sees a NaN or a value
-// above 1; the PNG gets it rounded to 8 bits), attachment 1 = the AOV being captured (RGBA32F: xyz value,
-// w = coverage), depth 24.
+// attachment 0 = the shaded colour, RGBA8 (what a PNG and the screen hold: GL rounds clamp(c, 0, 1)·255 as
+// quantizeRgb8 does) or RGBA32F where the floats are kept (a test that must see a NaN or a value above 1, a
+// supersampled figure, a flicker measurement: measured, RGBA32F costs 10.1's frame +2-3 ms on llvmpipe);
+// attachment 1 = the AOV being captured (RGBA32F: xyz value, w = coverage), made on the first AOV pass;
+// depth 24.
 #pragma once
 
 #include <vector>
@@ -10,9 +12,11 @@
 
 namespace cglab::gl {
 
+enum class ColorFormat { Rgba8, Float };
+
 class Framebuffer {
  public:
-  Framebuffer(int width, int height);
+  Framebuffer(int width, int height, ColorFormat color = ColorFormat::Rgba8);
   ~Framebuffer();
   Framebuffer(const Framebuffer&) = delete;
   Framebuffer& operator=(const Framebuffer&) = delete;
@@ -26,35 +30,33 @@ class Framebuffer {
   GLuint id() const { return fbo_; }
   // Read back, top row first (image order).
   std::vector<unsigned char> readColor() const;  // RGB8: round(clamp(c, 0, 1) · 255), NaN as 0
-  std::vector<float> readColorFloat() const;     // RGBA32F as written
+  std::vector<float> readColorFloat() const;     // RGBA as floats: as written with ColorFormat::Float
   std::vector<float> readAov() const;            // RGBA32F
 
  private:
   void create();
   void destroy();
   int w_, h_;
-  GLuint fbo_ = 0, color_ = 0, aov_ = 0, depth_ = 0;
+  ColorFormat format_;
+  GLuint fbo_ = 0, color_ = 0, depth_ = 0;
+  mutable GLuint aov_ = 0;  // made on the first bind(true)
   mutable bool aovBound_ = false;
 };
 
 // RGBA floats to RGB8 as the PNGs hold them: round(clamp(c, 0, 1) · 255), NaN as 0.
 std::vector<unsigned char> quantizeRgb8(const std::vector<float>& rgba);
 
-// GPU time of the commands between begin() and end(), from GL_TIME_ELAPSED queries (two in flight, so
-// reading the previous frame's result never stalls the pipeline).
+// GPU time of the commands between begin() and end(), from a GL_TIME_ELAPSED query.
 class GpuTimer {
  public:
   GpuTimer();
   ~GpuTimer();
   void begin();
   void end();
-  double lastMs() const { return last_; }  // most recent finished measurement
-  double waitMs();                          // blocks until the latest measurement is available
+  double ms();  // the time of the last begin() .. end(), waiting for it if the GPU is not done
 
  private:
-  GLuint q_[2] = {};
-  int frame_ = 0;
-  double last_ = 0;
+  GLuint query_ = 0;
 };
 
 }  // namespace cglab::gl

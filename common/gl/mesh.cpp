@@ -13,7 +13,7 @@ void attribute(GLuint vao, GLuint buffer, GLuint location, const std::vector<T>&
 }
 }  // namespace
 
-Mesh::Mesh(const MeshData& d) {
+Mesh::Mesh(const MeshData& d) : closed(d.closed) {
   glCreateVertexArrays(1, &vao_);
   glCreateBuffers(5, buffers_);
   // locations as the lecture's shaders declare them
@@ -33,11 +33,14 @@ Mesh::~Mesh() {
 }
 
 void Mesh::draw() const {
+  if (closed) glEnable(GL_CULL_FACE);
+  else glDisable(GL_CULL_FACE);
   glBindVertexArray(vao_);
   glDrawElements(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr);
 }
 
 void Mesh::drawPatches() const {
+  glDisable(GL_CULL_FACE);
   glBindVertexArray(vao_);
   glPatchParameteri(GL_PATCH_VERTICES, 3);
   glDrawElements(GL_PATCHES, indexCount_, GL_UNSIGNED_INT, nullptr);

@@ -12,9 +12,10 @@ class Mesh {
   ~Mesh();
   Mesh(const Mesh&) = delete;
   Mesh& operator=(const Mesh&) = delete;
-  void draw() const;
+  void draw() const;  // back faces culled where the mesh is closed
   void drawPatches() const;  // the same triangles as 3-vertex patches, for tessellation shaders
   size_t vertices = 0, triangles = 0, bytes = 0;  // bytes: vertex + index buffers
+  bool closed = false;
 
  private:
   GLuint vao_ = 0, buffers_[5] = {};

@@ -16,7 +16,7 @@ RenderColor headlessColor(const std::string& stepName) {
   return [step, fbs](const ParamSet& p, int w, int h) {
     Headless& headless = Headless::get();  // the GL context, before any GL object
     auto& fb = (*fbs)[{w, h}];
-    if (!fb) fb = std::make_unique<gl::Framebuffer>(w, h);
+    if (!fb) fb = std::make_unique<gl::Framebuffer>(w, h, gl::ColorFormat::Float);  // flicker in float
     headless.draw(*step, p, *fb);
     return fb->readColorFloat();
   };

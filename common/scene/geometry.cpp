@@ -57,6 +57,7 @@ MeshData sphere(int prec, unsigned attrs) {
     }
   latticeIndices(m, prec, prec, true);
   keep(m, attrs);
+  m.closed = true;
   return m;
 }
 
@@ -78,6 +79,7 @@ MeshData torus(float inner, float outer, int prec, unsigned attrs) {
   }
   latticeIndices(m, prec, prec, false);
   keep(m, attrs);
+  m.closed = true;
   return m;
 }
 

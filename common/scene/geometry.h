@@ -20,6 +20,9 @@ struct MeshData {
   // B = cross(T, N), which for a right-handed (unmirrored) uv layout is -dP/dv: there w = -1.
   std::vector<glm::vec4> tangents;
   std::vector<uint32_t> indices;    // triangles
+  // A closed surface wound counter-clockwise seen from outside: its back faces are never visible, so they
+  // are culled (measured, 10.2's default sphere at 1280x720 on llvmpipe: 155 ms a frame drawn, 44 ms culled).
+  bool closed = false;
   size_t vertexCount() const { return positions.size(); }
   size_t triangleCount() const { return indices.size() / 3; }
   size_t vertexBytes() const;  // bytes of the attribute arrays actually built

@@ -68,7 +68,7 @@ bool Panel::widget(const ParamDecl& d, ParamSet& p) {
 }
 
 bool Panel::draw(const std::vector<StepInfo>& stepList, int& current, ParamSet& p, const FrameStats& s,
-                 const std::vector<Note>& notes) {
+                 const PanelStatus& status, const std::vector<Note>& notes) {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   ImGui::SetNextWindowPos(ImVec2(display.x - kWidth, 0), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(kWidth, display.y), ImGuiCond_Always);
@@ -92,15 +92,26 @@ bool Panel::draw(const std::vector<StepInfo>& stepList, int& current, ParamSet& 
   }
 
   section("cost of this frame");
+  if (status.fps > 0)
+    ImGui::Text("%.1f fps   %.2f ms a frame   CPU %.2f ms", status.fps, status.frameMs, status.cpuMs);
+  else
+    ImGui::TextDisabled("idle: redrawn only when something changes");
   ImGui::Text("vertices %zu   triangles %zu", s.vertices, s.triangles);
   ImGui::Text("buffers %.1f KiB   textures %.1f KiB", s.bufferBytes / 1024.0, s.textureBytes / 1024.0);
-  ImGui::Text("CPU %.2f ms   GPU %.2f ms", s.cpuMs, s.gpuMs);
 
-  if (!notes.empty()) section("measured");
-  for (const auto& n : notes) {
-    if (n.warning) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.6f, 0.2f, 1));
-    ImGui::TextWrapped("%s: %s", n.label.c_str(), n.text.c_str());
-    if (n.warning) ImGui::PopStyleColor();
+  ImGui::Spacing();
+  measuredOpen_ = ImGui::CollapsingHeader("measured", ImGuiTreeNodeFlags_DefaultOpen);
+  if (measuredOpen_) {
+    if (status.measuredAgoS < 0)
+      ImGui::TextDisabled("measuring...");
+    else
+      ImGui::TextDisabled("one frame in %.1f s is measured (%.1f s ago), GPU %.2f ms", kSampleS,
+                          status.measuredAgoS, status.gpuMs);
+    for (const auto& n : notes) {
+      if (n.warning) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.6f, 0.2f, 1));
+      ImGui::TextWrapped("%s: %s", n.label.c_str(), n.text.c_str());
+      if (n.warning) ImGui::PopStyleColor();
+    }
   }
   for (const auto& e : s.errors) {
     section("shader error (last good program still running)");

@@ -13,12 +13,22 @@
 
 namespace cglab {
 
+// How fast the window draws, smoothed over about half a second, and when its measurement was taken.
+struct PanelStatus {
+  double fps = 0, frameMs = 0, cpuMs = 0;  // 0 fps: idle, nothing redrawn since the last change
+  double measuredAgoS = -1;                 // age of the measurement the notes show; -1: none yet
+  double gpuMs = 0;                         // of that measured frame
+};
+
 class Panel {
  public:
   // Draws the panel docked at the right of a display of the given size. `current` is the index of the
   // shown step in `stepList`; the switcher may change it. Returns true when a parameter changed.
   bool draw(const std::vector<StepInfo>& stepList, int& current, ParamSet& p, const FrameStats& stats,
-            const std::vector<Note>& notes);
+            const PanelStatus& status, const std::vector<Note>& notes);
+  // Whether the "measured" section is open: the window measures frames only while it is.
+  bool measuredOpen() const { return measuredOpen_; }
+  static constexpr double kSampleS = 0.5;  // the window measures a frame at most this often
   // Screen rectangle of each parameter's widget in the last drawn frame (for tests and screenshots).
   struct Rect {
     ImVec2 min, max;
@@ -31,7 +41,7 @@ class Panel {
  private:
   bool widget(const ParamDecl& d, ParamSet& p);
   std::map<std::string, Rect> rects_;
-  bool playing_ = false;
+  bool playing_ = false, measuredOpen_ = true;
 };
 
 }  // namespace cglab

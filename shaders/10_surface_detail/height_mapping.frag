@@ -23,21 +23,7 @@ layout (binding=0) uniform sampler2D t;   // for texture
 uniform bool useColorMap;    // else tinted by height
 uniform vec2 heightRange;    // the map's lowest and highest value
 uniform float invRelief;     // 1 / (|height_scale| · relief of the map); 0 when flat
-uniform bool measure_error;
 uniform int view;            // VIEW_SHADED | VIEW_HEIGHT_ERROR | VIEW_NORMAL_ERROR
-
-const int COUNT_FRAGMENTS = 0, COUNT_MAX_HEIGHT_ERROR = 1, COUNT_HEIGHT_ERROR2 = 2, COUNT_NORMAL_ERROR2 = 4,
-          COUNT_MAX_NORMAL_ERROR = 7;
-
-// frameCounters[k] + 2^32·frameCounters[k+1] += x·2^32 for x >= 0: a 64-bit sum from 32-bit atomics.
-void addFixed64(int k, float x)
-{
-    uint high = uint(floor(x));
-    uint low = uint(min(fract(x) * 4294967296.0, 4294967040.0));
-    uint before = atomicAdd(frameCounters[k], low);
-    if (before + low < before) high += 1u;   // the low word wrapped: carry
-    if (high != 0u) atomicAdd(frameCounters[k + 1], high);
-}
 
 // Hypsometric tint: green lowland, brown slopes, snow on the highest tenth.
 vec3 tint(float height)
@@ -62,20 +48,17 @@ void main(void)
     vec4 texel = useColorMap ? texture(t, tc) : vec4(tint(varyingHeight), 1.0);   // standard texture
     fragColor = texel * adsColor(dot(L, N), dot(H, N));
 
-    if (measure_error || view != VIEW_SHADED) {
+    if (MEASURING || view != VIEW_SHADED) {
         // the full-resolution surface at this uv: height s·h and normal from level 0
         float heightError = abs(heightAbove(originalVertex) - height_scale * heightAt(tc, 0.0)) * invRelief;
         vec3 exact = displacedNormal(surfaceAt(tc), tc, 0.0);
         vec3 used = safeNormalize(objectNormal, exact);
         float normalError = atan(length(cross(used, exact)), dot(used, exact));   // radians, exact when small
-        if (measure_error) {
-            countEvent(COUNT_FRAGMENTS);
-            // positive floats order like their bit patterns: atomicMax keeps the largest
-            atomicMax(frameCounters[COUNT_MAX_HEIGHT_ERROR], floatBitsToUint(heightError));
-            atomicMax(frameCounters[COUNT_MAX_NORMAL_ERROR], floatBitsToUint(degrees(normalError)));
-            addFixed64(COUNT_HEIGHT_ERROR2, min(heightError, 10.0) * min(heightError, 10.0));
-            addFixed64(COUNT_NORMAL_ERROR2, normalError * normalError);
-        }
+        countEvent(COUNT_FRAGMENTS);
+        countMax(COUNT_MAX_HEIGHT_ERROR, heightError);
+        countMax(COUNT_MAX_NORMAL_ERROR, degrees(normalError));
+        countSum(COUNT_HEIGHT_ERROR2, min(heightError, 10.0) * min(heightError, 10.0));
+        countSum(COUNT_NORMAL_ERROR2, normalError * normalError);
         if (view == VIEW_HEIGHT_ERROR) fragColor = errorColour(100.0 * heightError);   // red 1 %, yellow 10 %
         if (view == VIEW_NORMAL_ERROR) fragColor = errorColour(degrees(normalError));  // red 1°, yellow 10°
     }

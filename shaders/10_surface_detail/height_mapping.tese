@@ -12,7 +12,6 @@ in vec2 patchUv[];
 #include "10_surface_detail/tess_error.glsl"
 
 uniform int normals;   // NORMALS_LECTURE | NORMALS_FROM_HEIGHT
-const int COUNT_TES_RUNS = 6;
 
 void main(void)
 {   vec2 uv = gl_TessCoord.x * patchUv[0] + gl_TessCoord.y * patchUv[1] + gl_TessCoord.z * patchUv[2];

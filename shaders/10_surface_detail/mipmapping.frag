@@ -24,9 +24,6 @@ uniform int view;          // VIEW_SHADED | _MIP_LEVEL | _NORMAL_LENGTH | _TOKSV
 uniform float shininess;   // the lecture's material.shininess; the exponent is 3 * shininess (ads.glsl)
 
 // Per-frame sums for the panel, in fixed point (1/256): they overflow beyond ~16 M fragments a frame.
-const int COUNT_FRAGMENTS = 0, COUNT_FALLBACK = 1, COUNT_LEVEL = 2, COUNT_LENGTH = 3, COUNT_TOKSVIG = 4,
-          COUNT_FACTOR = 5;
-
 #include "10_surface_detail/calc_new_normal.glsl"
 
 // Toksvig (2005). The unit normals under a pixel spread about their mean direction with a variance σ²; the
@@ -69,11 +66,11 @@ void main(void)
     fragColor = adsColor(dot(L, N), dot(H, N), sCorrected / 3.0, (1.0 + sCorrected) / (1.0 + s));
 
     countEvent(COUNT_FRAGMENTS);
-    atomicAdd(frameCounters[COUNT_LEVEL], uint(level * 256.0 + 0.5));
-    atomicAdd(frameCounters[COUNT_LENGTH], uint(clamp(lengthNa, 0.0, 2.0) * 256.0 + 0.5));
+    countSum(COUNT_LEVEL, level);
+    countSum(COUNT_LENGTH, clamp(lengthNa, 0.0, 2.0));
     if (mip == MIP_TOKSVIG) {
         countEvent(COUNT_TOKSVIG);
-        atomicAdd(frameCounters[COUNT_FACTOR], uint(ft * 256.0 + 0.5));
+        countSum(COUNT_FACTOR, ft);
     }
     // debug views: raw values in grey (|Na|, ft) so that a test reads them back exactly
     if (view == VIEW_MIP_LEVEL) fragColor = vec4(levelColor(level), 1.0);

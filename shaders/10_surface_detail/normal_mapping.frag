@@ -22,8 +22,6 @@ uniform mat4 v_matrix;     // world to camera, for space = world
 uniform bool analyticSphere;  // the object is the lecture's sphere: its exact tangent is cross(Y, P)
 uniform float capY;           // |y| above which a point lies in a polar-cap triangle
 
-const int COUNT_FRAGMENTS = 0, COUNT_MAX_ERROR = 1, COUNT_MAX_CAP_ERROR = 2, COUNT_FALLBACK = 3;
-
 #include "10_surface_detail/calc_new_normal.glsl"
 
 // "Why tangent space": the map's normal taken as a world-space direction, whatever the surface's facing.
@@ -52,10 +50,11 @@ void main(void)
     fragColor = adsColor(dot(L, N), dot(H, N));
 
     countEvent(COUNT_FRAGMENTS);
-    float err = space == SPACE_TANGENT ? tangentErrorDeg() : -1.0;
-    if (err >= 0.0) {   // positive floats order like their bit patterns: atomicMax keeps the largest
-        atomicMax(frameCounters[COUNT_MAX_ERROR], floatBitsToUint(err));
-        if (abs(originalVertex.y) > capY) atomicMax(frameCounters[COUNT_MAX_CAP_ERROR], floatBitsToUint(err));
+    // only where it is measured or shown: computed in every frame it cost 20 % of the default frame
+    float err = space == SPACE_TANGENT && (MEASURING || view == VIEW_TANGENT_ERROR) ? tangentErrorDeg() : -1.0;
+    if (err >= 0.0) {
+        countMax(COUNT_MAX_ERROR, err);
+        if (abs(originalVertex.y) > capY) countMax(COUNT_MAX_CAP_ERROR, err);
     }
     if (view == VIEW_NORMAL_MAP) fragColor = vec4(texture(normMap, tc).rgb, 1.0);
     if (view == VIEW_TANGENT) fragColor = vec4(usedTangent * 0.5 + 0.5, 1.0);

@@ -99,14 +99,14 @@ struct Shown {
 Shown show(const std::vector<std::string>& sets, int w = 128, int h = 128) {
   PreparedStep p = prepare("10.5", sets);
   Headless& hl = Headless::get();
-  gl::Framebuffer fb(w, h);
+  gl::Framebuffer fb(w, h, gl::ColorFormat::Float);
   Shown s;
   s.r.w = w, s.r.h = h;
   hl.draw(*p.step, p.params, fb);  // a frame's stats still count the meshes the frame before used
-  s.r.stats = hl.draw(*p.step, p.params, fb);
+  s.r.stats = hl.draw(*p.step, p.params, fb, Measure::Now);
   s.r.color = fb.readColorFloat();
-  s.notes = p.step->notes(p.params, s.r.stats.counters);
-  s.measured = measuredError(s.r.stats.counters);
+  s.notes = p.step->notes(p.params, s.r.counters());
+  s.measured = measuredError(s.r.counters());
   for (const auto& a : p.step->aovs()) s.r.aovs[a] = hl.renderer().renderAov(*p.step, p.params, fb, a);
   return s;
 }

@@ -114,13 +114,15 @@ TEST(Mipmapping, SplitScreenIsTheTwoModesSideBySide) {
 TEST(Mipmapping, PanelMeasurementLeavesTheFrameAlone) {
   PreparedStep s = prepare("10.4", {"measure=1"});
   Headless& headless = Headless::get();
-  gl::Framebuffer fb(96, 54);
-  const FrameStats stats = headless.draw(*s.step, s.params, fb);
+  gl::Framebuffer fb(96, 54, gl::ColorFormat::Float);
+  const FrameStats stats = headless.draw(*s.step, s.params, fb, Measure::Now);
   const auto measured = fb.readColorFloat();
   const Render plain = renderStep("10.4", {"measure=0"}, 96, 54);
   EXPECT_EQ(measured, plain.color);
-  EXPECT_EQ(stats.counters[0], plain.stats.counters[0]) << "the nested passes count into their own buffer";
-  const auto notes = s.step->notes(s.params, stats.counters);
+  const Measured counted = stats.measured.value().counters;
+  EXPECT_EQ(counted.events("fragments"), plain.counters().events("fragments"))
+      << "the nested passes count into their own buffer";
+  const auto notes = s.step->notes(s.params, counted);
   for (const auto& n : notes) std::printf("%-30s %s\n", n.label.c_str(), n.text.c_str());
   for (const char* mode : {"none", "nearest", "trilinear", "anisotropic", "toksvig"})
     EXPECT_TRUE(std::any_of(notes.begin(), notes.end(), [&](const Note& n) { return n.label == mode; })) << mode;

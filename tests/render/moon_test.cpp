@@ -153,9 +153,10 @@ TEST_F(MoonTest, NormalMapChangesTheTexturedRenderOnlyThroughTheNormal) {
   ASSERT_GT(checked, both.pixels() / 8);
   EXPECT_LT(worst, 1e-4);
   EXPECT_GT(bent, checked / 10) << "the normal map must bend the normal somewhere";
-  // and the panel's bend counters agree: zero without a normal map
-  EXPECT_GT(both.stats.counters[1], 0u);
-  EXPECT_EQ(tex.stats.counters[1], 0u);
+  // and the panel's bend counters agree: zero without a normal map, up to float32's acos next to 1, whose
+  // smallest step acos(1 - 2^-24) is 0.02°
+  EXPECT_GT(both.counters().mean("bend", "fragments"), 1.0);
+  EXPECT_LT(tex.counters().mean("bend", "fragments"), 0.05);
 }
 
 // The sphere duplicates its seam vertices: j = 0 and j = prec share position, normal and tangent, with

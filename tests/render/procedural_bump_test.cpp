@@ -86,15 +86,15 @@ TEST_F(BumpTest, FlipsOnlyWhereTheoryAllowsThem) {
     SCOPED_TRACE(object);
     const Render low = renderStep("10.1", {"a=0.57", object});
     EXPECT_EQ(flippedShare(low), 0.0);
-    EXPECT_EQ(low.stats.counters[1], 0u);
+    EXPECT_EQ(low.counters().events("flipped"), 0u);
     const Render high = renderStep("10.1", {"a=1", object});
     EXPECT_GT(flippedShare(high), 0.02);  // the failure the lecture's formula shows (design: 7.6 %)
-    EXPECT_GT(high.stats.counters[1], 0u);
+    EXPECT_GT(high.counters().events("flipped"), 0u);
     for (const char* a : {"a=1", "a=2", "a=-2", "a=0.75"})
       for (const char* b : {"b=1", "b=100", "b=10000"}) {
         const Render g = renderStep("10.1", {"variant=surface_gradient", a, b, object}, 96, 72);
         EXPECT_EQ(flippedShare(g), 0.0) << a << " " << b;
-        EXPECT_EQ(g.stats.counters[1], 0u) << a << " " << b;
+        EXPECT_EQ(g.counters().events("flipped"), 0u) << a << " " << b;
       }
   }
 }

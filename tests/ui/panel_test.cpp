@@ -4,7 +4,11 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
 
 #include "common/ui/panel.h"
 #include "tests/support.h"
@@ -36,7 +40,7 @@ struct HeadlessImGui {
     io.MouseDown[0] = down;
     ImGui_ImplOpenGL3_NewFrame();
     ImGui::NewFrame();
-    panel.draw(infos, current, p, FrameStats{}, {});
+    panel.draw(infos, current, p, FrameStats{}, PanelStatus{}, {});
     ImGui::Render();
     fb.bind();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
@@ -131,4 +135,66 @@ TEST(Window, SmokeTestUnderXvfbShowsThePanel) {
       for (int c = 0; c < 3; ++c)
         differ += px(x, y, c) != headless.pixels[(size_t(y) * headless.width + x) * 3 + c];
   EXPECT_EQ(differ, 0u) << "window and headless disagree";
+}
+
+namespace {
+
+struct LoggedFrame {
+  double at;
+  bool continuous;
+};
+
+// `cglab run 10.1 --seconds S` under Xvfb, with `during` run beside it (a shell command, on the same display,
+// started `afterS` seconds in); the frames the window drew, from its --frame-log.
+std::vector<LoggedFrame> windowFrames(const std::string& name, double seconds, const std::string& during = "",
+                                      double afterS = 0, const std::string& env = "") {
+  const std::string log = std::string(CGLAB_TEST_TMP) + "/" + name + ".json";
+  std::filesystem::remove(log);
+  std::string script = env + " " CGLAB_BINARY " run 10.1 --seconds " + std::to_string(seconds) + " --frame-log " + log +
+                       " > /dev/null & ";
+  if (!during.empty()) script += "sleep " + std::to_string(afterS) + "; " + during + "; ";
+  script += "wait $!";
+  const std::string cmd = "xvfb-run -a -s '-screen 0 1280x720x24' sh -c '" + script + "'";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  std::vector<LoggedFrame> frames;
+  for (const auto& f : nlohmann::json::parse(std::ifstream(log))) frames.push_back({f["t"], f["ms"].is_number()});
+  return frames;
+}
+
+// The frames drawn after the window first slept for a second or more: what woke it up again.
+size_t framesAfterSleeping(const std::vector<LoggedFrame>& frames) {
+  for (size_t k = 1; k < frames.size(); ++k)
+    if (frames[k].at - frames[k - 1].at >= 1) return frames.size() - k;
+  return 0;
+}
+
+}  // namespace
+
+// Nothing moves, nothing is typed, no file changes: after the first frames (ImGui settling, the one measured
+// frame) the window sleeps instead of redrawing.
+TEST(Window, GoesIdleWhenNothingChanges) {
+  const auto frames = windowFrames("idle", 4);
+  ASSERT_FALSE(frames.empty()) << "the window drew nothing";
+  EXPECT_LE(frames.size(), 12u) << "it kept redrawing an unchanged picture";
+  EXPECT_EQ(framesAfterSleeping(frames), 0u) << "it woke up with nothing changed";
+  EXPECT_LT(frames.back().at - frames.front().at, 1.0) << "it drew for longer than ImGui needs to settle";
+}
+
+// A shader saved while the window sleeps is rebuilt and drawn (the window wakes every 0.25 s to look).
+TEST(Window, RedrawsWhenAShaderFileIsEdited) {
+  const std::filesystem::path dir = std::string(CGLAB_TEST_TMP) + "/window_shaders";
+  std::filesystem::remove_all(dir);
+  std::filesystem::copy(std::string(CGLAB_SOURCE_DIR) + "/shaders", dir, std::filesystem::copy_options::recursive);
+  const std::string edit = "echo // edited >> " + (dir / "10_surface_detail/procedural_bump.frag").string();
+  const auto frames = windowFrames("edit", 5, edit, 3, "CGLAB_SHADER_DIR=" + dir.string());
+  ASSERT_FALSE(frames.empty());
+  EXPECT_GT(framesAfterSleeping(frames), 0u) << "no frame after the edit";
+  EXPECT_LE(framesAfterSleeping(frames), 12u);
+}
+
+// Dragging over the scene orbits the camera: a parameter change, drawn at once.
+TEST(Window, RedrawsWhenTheMouseOrbitsTheCamera) {
+  const auto frames = windowFrames("orbit", 5, "xdotool mousemove 300 300 mousedown 1 mousemove 360 320 mouseup 1", 3);
+  ASSERT_FALSE(frames.empty());
+  EXPECT_GT(framesAfterSleeping(frames), 0u) << "no frame after the drag";
 }

@@ -17,8 +17,6 @@ uniform float b;       // b controls width of bumps
 uniform int variant;   // VARIANT_LECTURE | VARIANT_SURFACE_GRADIENT
 uniform int view;      // VIEW_SHADED | VIEW_NORMAL | VIEW_GEONORMAL | VIEW_FLIPPED
 
-const int COUNT_FRAGMENTS = 0, COUNT_FLIPPED = 1, COUNT_FALLBACK = 2;
-
 void main(void)
 {   vec3 geoN = safeNormalize(varyingNormal, vec3(0.0, 0.0, 1.0));
     vec3 N;

@@ -21,7 +21,6 @@ uniform int mode;   // MODE_TEXTURE | MODE_NORMAL_MAP | MODE_BOTH
 uniform int uv;     // UV_VERTEX | UV_PER_PIXEL | UV_TARINI
 uniform int view;   // VIEW_SHADED | VIEW_LOD
 
-const int COUNT_FRAGMENTS = 0, COUNT_BEND_DECIDEG = 1, COUNT_MAX_BEND = 2, COUNT_FALLBACK = 3;
 const float PI = 3.14159265358979;
 
 vec2 tc;   // the texture coordinate of every lookup, set first thing in main()
@@ -79,8 +78,8 @@ void main(void)
     // how far the normal map bends the normal: its effect on the moon, for the panel
     float bendDeg = degrees(acos(clamp(dot(N, geoN), -1.0, 1.0)));
     countEvent(COUNT_FRAGMENTS);
-    atomicAdd(frameCounters[COUNT_BEND_DECIDEG], uint(bendDeg * 10.0 + 0.5));
-    atomicMax(frameCounters[COUNT_MAX_BEND], floatBitsToUint(bendDeg));   // positive floats order like uints
+    countSum(COUNT_BEND, bendDeg);
+    countMax(COUNT_MAX_BEND, bendDeg);
 
     if (view == VIEW_LOD)   // red: the texture's mip level, green: the normal map's, each over its last level
         fragColor = vec4(mode == MODE_NORMAL_MAP ? 0.0 : mipShare(s1), mode == MODE_TEXTURE ? 0.0 : mipShare(normMap),

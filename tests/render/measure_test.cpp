@@ -1,0 +1,81 @@
+// Measuring on demand (common/app/render.h): a frame nobody measures counts nothing and looks the same; a
+// measured one counts exactly, whether it is read back at once (renders, tests, benches) or later, without
+// waiting (the window's sampled frames).
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "tests/support.h"
+
+using namespace cglab;
+using namespace cglab::test;
+
+namespace {
+
+// The lecture's sphere is convex and its back faces are culled: every covered pixel is shaded exactly once.
+TEST(Measuring, CountsEveryFragmentOfTheSphereExactly) {
+  const Render r = renderStep("10.1", {"object=sphere"}, 120, 90);
+  size_t covered = 0;
+  for (size_t k = 0; k < r.pixels(); ++k) covered += r.covered(k);
+  ASSERT_GT(covered, r.pixels() / 4) << "the sphere must fill a good part of the frame";
+  EXPECT_EQ(r.counters().events("fragments"), covered);
+}
+
+TEST(Measuring, UnmeasuredFrameCountsNothingAndLooksTheSame) {
+  PreparedStep s = prepare("10.1", {"a=1"});  // a = 1 flips normals: the counters have something to count
+  Renderer renderer;
+  gl::Framebuffer fb(96, 72);
+  const FrameStats measured = renderer.drawFrame(*s.step, s.params, fb, Measure::Now);
+  const auto measuredColour = fb.readColor();
+  ASSERT_TRUE(measured.measured);
+  EXPECT_GT(measured.measured->counters.events("flipped"), 0u);
+  const FrameStats plain = renderer.drawFrame(*s.step, s.params, fb, Measure::None);
+  EXPECT_FALSE(plain.measured);
+  EXPECT_FALSE(renderer.measurementPending());
+  EXPECT_FALSE(renderer.poll());
+  EXPECT_EQ(fb.readColor(), measuredColour);
+}
+
+TEST(Measuring, SampledMeasurementEqualsTheExactOne) {
+  for (const char* step : {"10.1", "10.2", "10.3", "10.4", "10.5"}) {
+    SCOPED_TRACE(step);
+    PreparedStep s = prepare(step, {});
+    Renderer renderer;
+    gl::Framebuffer fb(80, 60);
+    const Measured exact = renderer.drawFrame(*s.step, s.params, fb, Measure::Now).measured.value().counters;
+    renderer.drawFrame(*s.step, s.params, fb, Measure::Later);
+    EXPECT_TRUE(renderer.measurementPending());
+    std::optional<Measurement> later;
+    for (int k = 0; k < 1000 && !later; ++k) {  // poll() never waits: finish the frame, then it is ready
+      glFinish();
+      later = renderer.poll();
+    }
+    ASSERT_TRUE(later);
+    EXPECT_EQ(later->counters.raw(), exact.raw());
+    EXPECT_TRUE(later->counters.taken());
+    EXPECT_GT(exact.events("fragments"), 0u);
+    EXPECT_FALSE(renderer.measurementPending());
+  }
+}
+
+TEST(Measuring, CountersAreDeclaredOnceAndNumberedByTheFramework) {
+  const std::vector<CounterDecl> decls = {{"a", CounterDecl::Events, ""}, {"b", CounterDecl::Sum, ""},
+                                          {"c", CounterDecl::Max, ""}};
+  EXPECT_EQ(Measured::slots(decls), (std::vector<size_t>{0, 1, 3}));  // a sum takes two slots
+  Counters raw{};
+  raw[0] = 7, raw[1] = 1u << 31, raw[2] = 3;  // 3 + 2^31·2^-32 = 3.5
+  const float largest = 2.25f;
+  std::memcpy(&raw[3], &largest, sizeof largest);
+  const Measured m(decls, raw);
+  EXPECT_EQ(m.events("a"), 7u);
+  EXPECT_DOUBLE_EQ(m.sum("b"), 3.5);
+  EXPECT_DOUBLE_EQ(m.max("c"), 2.25);
+  EXPECT_DOUBLE_EQ(m.mean("b", "a"), 0.5);
+  EXPECT_THROW(m.events("b"), std::logic_error);  // a name of another kind
+  std::vector<CounterDecl> tooMany(kCounterSlots / 2 + 1, {"s", CounterDecl::Sum, ""});
+  EXPECT_THROW(Measured::slots(tooMany), std::logic_error);
+  EXPECT_EQ(Measured().events("anything"), 0u) << "no measured frame reads 0";
+  for (const auto& f : steps()) Measured::slots(f()->counters());  // every step's fit
+}
+
+}  // namespace
