@@ -2,7 +2,7 @@
 //
 // A terrain map's texels are posts, point samples of the ground: the shaders map uv 0 to the first texel
 // centre and uv 1 to the last, so that a grid of one vertex per texel puts every vertex on a post. A grid
-// coarser than the map samples the mip level whose texels lie as far apart as its vertices (design.md §5),
+// coarser than the map samples the mip level whose texels lie as far apart as its vertices (docs/architecture.md),
 // as textureLod does on the GPU: the levels here are the texture's own, read back, so that the CPU's
 // error estimates see the heights the GPU draws.
 #pragma once

@@ -61,7 +61,7 @@ class HeightMapping : public Step {
   void draw(const ParamSet& p, Frame& f) override {
     const bool moon = p.choice("object") == "moon", tess = p.choice("variant") == "tessellation";
     const std::string map = moon ? "moon_heightmap" : "heightmap", colour = moon ? "moon_color" : "color_map";
-    // vertex-shader lookups: a mip chain for coarse meshes, no anisotropy (design.md §5); only the moon wraps in u
+    // vertex-shader lookups: a mip chain for coarse meshes, no anisotropy (docs/architecture.md); the moon wraps u
     const gl::TextureOptions opt{gl::MinFilter::Trilinear, 1, false, moon, false};
     const gl::Texture& heights = f.gpu.texture(p, map, opt);
     const HeightField& hf = field(heights, map, p.str(map), moon);

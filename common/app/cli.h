@@ -1,4 +1,4 @@
-// The `cglab` command line (design.md §3). Exit status: 0 done, 2 bad input, 1 internal failure.
+// The `cglab` command line (docs/architecture.md). Exit status: 0 done, 2 bad input, 1 internal failure.
 #pragma once
 
 #include <string>

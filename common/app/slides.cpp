@@ -110,10 +110,7 @@ int runSlides(const std::string& outDir) {
   resolveDeck(deck, figures, plots, ids, false);  // a bad reference fails before anything is rendered
   if (runExport(manifest, figures) != 0) return 2;
   // the measured figures: the benchmarks' series, drawn by Debian's matplotlib
-  std::vector<std::string> measured;
-  for (const char* b : {"10.1", "10.2", "10.4"})  // the benchmarks that record the plotted series
-    if (bench::hasBench(b)) measured.push_back(b);
-  if (runBench(measured, json) != 0) return 1;
+  if (runBench(bench::plottedBenches(), json) != 0) return 1;
   if (std::system(("/usr/bin/python3 '" CGLAB_SOURCE_DIR "/slides/plots.py' '" + json + "' '" + plots + "'").c_str()) != 0)
     throw InputError("slides/plots.py failed; it needs Debian's python3-matplotlib (apt-get install python3-matplotlib)");
   const fs::path md = fs::path(outDir) / "chapter10.md";

@@ -23,7 +23,7 @@ enum class SlopeMethod {
   Forward,  // z[i+1] − z[i]: first order at the texel, really the slope half a texel further on
 };
 
-// Which way green points. The framework works in OpenGL convention (design.md §4); DirectX maps store −y.
+// Which way green points. The framework works in OpenGL convention (docs/architecture.md); DirectX maps store −y.
 enum class NormalConvention { OpenGL, DirectX };
 
 // The normals of the surface z = scale·h over the texel grid.
@@ -51,7 +51,7 @@ std::vector<glm::vec3> heightToNormals(const Image& height, double scale, SlopeM
 // OpenImageIO's UINT16 and GL_UNSIGNED_SHORT buffers). DirectX convention stores −y in green.
 //
 // Note that 0 is not representable: (0+1)/2·255 = 127.5 rounds to 128, which decodes to +1/255, so the
-// flat normal (0,0,1) comes back as (128,128,255), tilted by 0.32° (design.md §5).
+// flat normal (0,0,1) comes back as (128,128,255), tilted by 0.32° (docs/architecture.md).
 std::vector<unsigned char> encodeNormalMap(const std::vector<glm::vec3>& normals, int width, int height, int bits,
                                            NormalConvention convention);
 

@@ -87,6 +87,11 @@ std::map<std::string, std::function<void(double)>>& registry() {
   return r;
 }
 
+std::vector<std::string>& plotted() {
+  static std::vector<std::string> p;
+  return p;
+}
+
 nlohmann::json& records() {
   static nlohmann::json r = nlohmann::json::object();
   return r;
@@ -96,10 +101,16 @@ void record(const std::string& key, nlohmann::json value) { records()[key] = std
 
 bool hasBench(const std::string& name) { return registry().count(name) != 0; }
 
-bool registerBench(const std::string& name, std::function<void(double)> fn) {
+bool registerBench(const std::string& name, std::function<void(double)> fn, bool isPlotted) {
   registry()[name] = std::move(fn);
+  if (isPlotted) {
+    plotted().push_back(name);
+    std::sort(plotted().begin(), plotted().end());
+  }
   return true;
 }
+
+std::vector<std::string> plottedBenches() { return plotted(); }
 
 }  // namespace bench
 

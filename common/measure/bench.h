@@ -1,4 +1,5 @@
-// The benchmark harness of `cglab bench` (design.md §3): timing helpers and the registry of benchmarks.
+// The benchmark harness of `cglab bench` (docs/architecture.md, "Measuring"): timing helpers and the registry
+// of benchmarks. A step's benchmark lives beside it (chapters/.../*_bench.cpp) and registers itself.
 // A benchmark prints tables, headless, in the process's EGL context; it is not a test. Wall time is taken
 // with std::chrono around submit + glFinish; tables give medians (and 90th percentiles) over many frames.
 #pragma once
@@ -47,8 +48,10 @@ double timeFreshRender(const std::string& step, bool shaderCache);
 
 // Registers the benchmark `name` (a step id such as "10.1", or a name such as "export"). `fn` receives the
 // milliseconds the process's GL context took to create when it is the first benchmark run, else -1.
-bool registerBench(const std::string& name, std::function<void(double contextMs)> fn);
+// `plotted`: it records the series slides/plots.py draws, so `cglab slides` runs it.
+bool registerBench(const std::string& name, std::function<void(double contextMs)> fn, bool plotted = false);
 bool hasBench(const std::string& name);
+std::vector<std::string> plottedBenches();  // in name order
 
 // A measured series for `cglab bench --json FILE` (the plots of slides/plots.py read it): key -> value.
 void record(const std::string& key, nlohmann::json value);
@@ -56,3 +59,5 @@ void record(const std::string& key, nlohmann::json value);
 }  // namespace cglab::bench
 
 #define CGLAB_BENCH(name, fn) static const bool cglab_bench_registered_##fn = ::cglab::bench::registerBench(name, fn)
+#define CGLAB_PLOTTED_BENCH(name, fn) \
+  static const bool cglab_bench_registered_##fn = ::cglab::bench::registerBench(name, fn, true)

@@ -1,5 +1,5 @@
 // normalize() where float32 can do it, a fallback where it cannot. On llvmpipe normalize(vec3(0)) is NaN,
-// a largest component below ~1e-19 gives inf and above ~1e19 gives 0 (design.md §5); between 1e-18 and
+// a largest component below ~1e-19 gives inf and above ~1e19 gives 0 (docs/architecture.md); between 1e-18 and
 // 1e18 the squares stay normal floats, and there safeNormalize is exactly normalize.
 bool normalizable(vec3 v)
 {

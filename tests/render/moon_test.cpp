@@ -240,7 +240,7 @@ SeamRows seamRows(const Render& r, double textureLevels, double normalLevels) {
 
 }  // namespace
 
-// design.md §5: a u that jumps 1 -> 0 inside a 2x2 quad makes that quad read the smallest mip, a 2-pixel
+// docs/architecture.md: a u that jumps 1 -> 0 inside a 2x2 quad makes that quad read the smallest mip, a 2-pixel
 // line. Two views half a pixel apart put the seam at x = w/2 + 0.25 (between quads on the equator) and
 // w/2 + 0.75 (inside one; off the equator the meridian bends back toward w/2, between quads again). Per-pixel
 // u without the fix shows the line exactly on the in-quad rows: the measurement sees it when it is there.

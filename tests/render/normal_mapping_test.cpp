@@ -81,7 +81,7 @@ TEST(SphereTangents, LinearIsExactEverywhereIncludingThePolarCaps) {
   EXPECT_GT(e.capPixels, 50u) << "the polar cap must be in view";
 }
 
-// The lecture's pole value (0,0,-1) dominates the cap triangles (design.md §5: up to 72° at 256×128);
+// The lecture's pole value (0,0,-1) dominates the cap triangles (docs/architecture.md: up to 72° at 256×128);
 // assert the error so that the demonstration cannot silently vanish, and that it stays in the cap.
 TEST(SphereTangents, LecturePoleValueShowsItsError) {
   std::vector<std::string> sets = kTopView;

@@ -147,7 +147,7 @@ TEST(NormalMap, ColourHeightMapUsesRec709Luminance) {
 }
 
 // Central differences are exact on a parabola; forward differences give the slope half a texel further
-// on (design.md §5), so on the bowl they equal the exact slope at (i + ½, y + ½), and at the texel they
+// on (docs/architecture.md), so on the bowl they equal the exact slope at (i + ½, y + ½), and at the texel they
 // are first order.
 TEST(NormalMap, BowlCentralIsExactForwardIsShiftedHalfATexel) {
   const int n = 17;
@@ -249,7 +249,7 @@ TEST(NormalMap, FlatNormalComesBackTiltedByAThirdOfADegree) {
   EXPECT_NEAR(angleDeg(n, glm::dvec3(0, 0, 1)), 0.32, 0.005);
 }
 
-// design.md §5: RGB8 mean 0.17°, max 0.39° (√3/255 rad = 0.389°: a half step in all three channels, at
+// docs/architecture.md: RGB8 mean 0.17°, max 0.39° (√3/255 rad = 0.389°: a half step in all three channels, at
 // right angles to N); two channels with z rebuilt reach 5.7° near the horizon. Field: hemisphereField(100000).
 // Measured on it: RGB8 mean 0.170° max 0.384°, RGB16 0.0007° / 0.0015°, RG8 0.467° / 5.86°.
 TEST(NormalMap, EncodingErrorsMatchTheMeasuredFacts) {

@@ -11,7 +11,7 @@ uniform bool colourHeight;       // a colour image: its Rec.709 luminance is the
 const float PI = 3.14159265358979;
 
 // The height map at uv. textureLod, never texture(): a vertex shader has no derivatives to pick a mip
-// level, and anisotropic filtering there gives wrong heights (design.md §5).
+// level, and anisotropic filtering there gives wrong heights (docs/architecture.md).
 float heightAt(vec2 uv, float lod)
 {
     vec4 texel = textureLod(h, mix(postFirst, postLast, uv), lod);

@@ -17,7 +17,8 @@ namespace {
 
 using namespace bench;
 
-const std::vector<std::string> kModes = {"none", "nearest", "trilinear", "anisotropic", "toksvig"};
+// The step's own choices of `mip`.
+std::vector<std::string> mipModes() { return ParamSet(makeStep("10.4")->params()).decl("mip").choices; }
 const std::vector<std::string> kCommon = {"split=1", "measure=0", "view=shaded"};
 
 // The step through the framework's renderer, with the comparisons' common settings.
@@ -71,7 +72,7 @@ void benchMipmapping(double) {
   std::printf("reference: mip=none at %dx%d (%dx%d samples a pixel), each sample clamped to [0,1], box-filtered\n",
               spec.w * spec.supersample, spec.h * spec.supersample, spec.supersample, spec.supersample);
   auto t0 = Clock::now();
-  const auto rows = shimmerSweep(hs.render, defaults, {}, "mip", kModes, {"mip=none"}, spec);
+  const auto rows = shimmerSweep(hs.render, defaults, {}, "mip", mipModes(), {"mip=none"}, spec);
   std::printf("%-12s %9s %8s %9s %8s %8s\n", "mip", "flicker", "x ref", "PSNR dB", "min dB", "bias %");
   nlohmann::json series = nlohmann::json::array();
   for (const auto& r : rows) {
@@ -93,7 +94,7 @@ void benchMipmapping(double) {
               "texture B", "vs none");
   gl::Framebuffer big(kWidth, kHeight);
   std::map<std::string, std::pair<Timing, size_t>> cost;
-  for (const auto& mode : kModes) {
+  for (const auto& mode : mipModes()) {
     ParamSet p = hs.params({"mip=" + mode});
     FrameStats s;
     Timing t;
@@ -102,7 +103,7 @@ void benchMipmapping(double) {
     timePipelined(kFrames, t, draw);
     cost[mode] = {t, s.textureBytes};  // after the warm-up: this mode's textures only
   }
-  for (const auto& mode : kModes) {
+  for (const auto& mode : mipModes()) {
     const auto& [t, bytes] = cost[mode];
     std::printf("%-12s %9.2f %9.2f %10.2f %12.2f %11zu %+7.1f%%\n", mode.c_str(), t.wall(), t.wall(0.9),
                 t.pipelined(), t.wall() / cost["trilinear"].first.wall(), bytes,
@@ -150,6 +151,6 @@ void benchMipmapping(double) {
 
 }  // namespace
 
-CGLAB_BENCH("10.4", benchMipmapping);
+CGLAB_PLOTTED_BENCH("10.4", benchMipmapping);
 
 }  // namespace cglab

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "chapters/10_surface_detail/height_field.h"
+#include "height_field.h"
 #include "common/app/headless.h"
 #include "common/measure/bench.h"
 

@@ -62,13 +62,13 @@ void tangentRows() {
   Headless& hl = Headless::get();
   gl::Framebuffer fb(kWidth, kHeight);
   nlohmann::json series = nlohmann::json::array();
-  for (const char* mode : {"lecture", "linear", "vertex_normalized", "generated", "derivative"}) {
+  for (const std::string& mode : ParamSet(makeStep("10.2")->params()).decl("tangents").choices) {
     const ModeError e = modeError(mode, kErrorSize, kErrorSize);
-    PreparedStep s = prepare("10.2", {std::string("tangents=") + mode});
+    PreparedStep s = prepare("10.2", {"tangents=" + mode});
     FrameStats stats;
     Timing t;
     timeFinished(kFrames, t, [&] { stats = hl.draw(*s.step, s.params, fb); });
-    std::printf("%-18s %10.4f %10.3f %12.3f %12.3f %10.2f %10zu\n", mode, e.mean, e.max, e.capMean, e.capMax, t.wall(),
+    std::printf("%-18s %10.4f %10.3f %12.3f %12.3f %10.2f %10zu\n", mode.c_str(), e.mean, e.max, e.capMean, e.capMax, t.wall(),
                 stats.bufferBytes);
     series.push_back({{"tangents", mode}, {"mean_deg", e.mean}, {"max_deg", e.max}, {"cap_mean_deg", e.capMean},
                       {"cap_max_deg", e.capMax}, {"ms", t.wall()}});
@@ -84,6 +84,6 @@ void benchNormalMapping(double) {
 
 }  // namespace
 
-CGLAB_BENCH("10.2", benchNormalMapping);
+CGLAB_PLOTTED_BENCH("10.2", benchNormalMapping);
 
 }  // namespace cglab

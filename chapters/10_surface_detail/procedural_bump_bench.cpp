@@ -127,6 +127,6 @@ void benchBumpAndFlips(double contextMs) {
 
 }  // namespace
 
-CGLAB_BENCH("10.1", benchBumpAndFlips);
+CGLAB_PLOTTED_BENCH("10.1", benchBumpAndFlips);
 
 }  // namespace cglab
