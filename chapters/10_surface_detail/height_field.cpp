@@ -1,5 +1,7 @@
 #include "height_field.h"
 
+#include "common/assets/dem.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -86,8 +88,6 @@ void visitPostErrors(const HeightField& f, GridSize n, int stride, Visit visit) 
   for (int i = 0; i < n.nv; ++i)
     for (int j = 0; j < n.nu; ++j)
       vertex[size_t(i) * n.nu + j] = f.sample(f.postCoord({double(j) / (n.nu - 1), 1.0 - double(i) / (n.nv - 1)}), lod);
-  GridError e;
-  size_t count = 0;
   for (int y = 0; y < f.height(); y += stride)
     for (int x = 0; x < f.width(); x += stride) {
       // the post's place in its cell: column j, row i (from the top), fractions fx, fy
@@ -172,6 +172,33 @@ double nearestDistance(glm::dvec3 eye, const HeightField& f, double s, bool moon
   const double d = moon ? glm::length(eye) - (1 + hi)
                         : glm::length(eye - glm::clamp(eye, glm::dvec3(-1, lo, -1), glm::dvec3(1, hi, 1)));
   return std::max(d, 1e-6);
+}
+
+const HeightField& HeightMapCache::field(const gl::Texture& t, const std::string& param, const std::string& value,
+                                         bool moon) {
+  const std::string key = value + (moon ? " (moon)" : "");
+  if (key_ == key) return field_;
+  HeightField f = readHeightField(t, moon);
+  if (f.width() < 2 || f.height() < 2)
+    throw InputError(param + "=" + value + ": a " + std::to_string(f.width()) + "x" + std::to_string(f.height()) +
+                     " map has no relief between texels; give an image of at least 2x2 texels");
+  key_ = key, field_ = std::move(f), table_.reset(), viewKey_.clear();
+  const Metadata meta = readMetadata(resolveImage(param, value));
+  label_ = std::to_string(t.width) + "×" + std::to_string(t.height) + " texels";
+  if (meta.count("cglab.height.min"))  // a converted DEM
+    label_ += ", " + meta.at("cglab.height.min") + "–" + meta.at("cglab.height.max") + " " +
+              meta.at("cglab.height.unit") + " as 0–1";
+  return field_;
+}
+
+const ErrorTable& HeightMapCache::table() {
+  if (!table_) table_ = std::make_unique<ErrorTable>(errorTable(field_));
+  return *table_;
+}
+
+const HeightMapCache::ViewGrid& HeightMapCache::viewGrid(const std::string& key, const std::function<ViewGrid()>& find) {
+  if (viewKey_ != key) view_ = find(), viewKey_ = key;
+  return view_;
 }
 
 std::vector<CounterDecl> heightCounters() {

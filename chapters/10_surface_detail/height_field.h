@@ -7,6 +7,9 @@
 // error estimates see the heights the GPU draws.
 #pragma once
 
+#include <functional>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -75,6 +78,27 @@ double gridScreenError(const HeightField& f, GridSize n, int stride, glm::dvec3 
 // The coarsest grid of the table whose screen error stays within pixelError; the finest if none does.
 int coarsestGridOnScreen(const HeightField& f, const ErrorTable& t, glm::dvec3 eye, double s, double focalPx,
                          double pixelError);
+
+// The map a step draws with: its levels read back from its texture once per map (an InputError for a map
+// under 2x2 texels), its error table, its label for the panel, and the grid found for the latest view.
+class HeightMapCache {
+ public:
+  const HeightField& field(const gl::Texture& t, const std::string& param, const std::string& value, bool moon);
+  const ErrorTable& table();
+  const std::string& label() const { return label_; }
+  struct ViewGrid {
+    int grid = 0;
+    double px = 0;  // its height error on the screen
+  };
+  // The grid for the view `key` names: `find()`'s, kept until the key or the map changes.
+  const ViewGrid& viewGrid(const std::string& key, const std::function<ViewGrid()>& find);
+
+ private:
+  std::string key_, label_, viewKey_;
+  HeightField field_;
+  std::unique_ptr<ErrorTable> table_;
+  ViewGrid view_;
+};
 
 // From `eye` to the nearest point that the surface displaced by s·h can reach: the terrain's box (x, z in
 // [−1, 1]) or the moon's sphere, at least 1e-6.

@@ -7,8 +7,6 @@
 // `variant`, `view` (the error against the full-resolution surface), `heightmap` (any grey image).
 #include <cmath>
 #include <cstdio>
-#include <map>
-#include <memory>
 
 #include "common/assets/dem.h"
 #include "common/scene/lighting.h"
@@ -64,7 +62,7 @@ class HeightMapping : public Step {
     // vertex-shader lookups: a mip chain for coarse meshes, no anisotropy (docs/architecture.md); the moon wraps u
     const gl::TextureOptions opt{gl::MinFilter::Trilinear, 1, false, moon, false};
     const gl::Texture& heights = f.gpu.texture(p, map, opt);
-    const HeightField& hf = field(heights, map, p.str(map), moon);
+    const HeightField& hf = map_.field(heights, map, p.str(map), moon);
     const double s = p.f("height_scale"), focal = f.camera.proj[1][1] * f.height / 2;  // px per unit at distance 1
     shown_ = {hf.colour, tess, focal / nearestDistance(f.camera.eye, hf, s, moon), std::abs(s), std::abs(s) * (hf.maxH - hf.minH),
               f.camera.eye, focal};
@@ -92,7 +90,7 @@ class HeightMapping : public Step {
     if (textured) f.gpu.texture(p, colour, opt).bind(0);
     heights.bind(1);
     if (!tess) return mesh.draw();
-    const ErrorTable& t = table();
+    const ErrorTable& t = map_.table();
     const size_t entries = std::min<size_t>(t.spacing.size(), 48);  // TABLE_SIZE in tess_error.glsl
     for (size_t k = 0; k < entries; ++k) {
       prog.set("tableSpacing[" + std::to_string(k) + "]", float(t.spacing[k]));
@@ -114,7 +112,7 @@ class HeightMapping : public Step {
                     p.i("max_tess_level"));
     else
       std::snprintf(mesh, sizeof mesh, "%s vertices, mip level %.2f", mesh_.label.c_str(), mesh_.lod);
-    std::vector<Note> n = {{"mesh", mesh}, {"height map", mapLabel_}};
+    std::vector<Note> n = {{"mesh", mesh}, {"height map", map_.label()}};
     const MeasuredError m = measuredError(c);
     if (shown_.tess) n.push_back({"tessellated vertices", std::to_string(m.tesRuns) + " evaluation-shader runs"});
     if (mesh_.predictedPx >= 0) {
@@ -147,14 +145,6 @@ class HeightMapping : public Step {
     glm::dvec3 eye{0};
     double focal = 0;  // px per unit at distance 1
   };
-  struct Cached {  // the map in use: its levels read back, and what was measured on them
-    std::string key;
-    HeightField f;
-    std::unique_ptr<ErrorTable> table;
-    std::string viewKey;  // the view, scale and grid the screen error below was found for
-    int grid = 0;
-    double px = 0;
-  };
   static inline const std::vector<std::string> kVertexStages = {"10_surface_detail/height_mapping.vert",
                                                                  "10_surface_detail/height_mapping.frag"};
   static inline const std::vector<std::string> kPatchStages = {
@@ -179,49 +169,27 @@ class HeightMapping : public Step {
     const bool derived = grid == 0;
     if (derived && tess) grid = patchGrid(hf, p.i("max_tess_level"));
     const double s = p.f("height_scale");
+    double px = -1;
     if (!tess) {
       char key[160];
       std::snprintf(key, sizeof key, "%.9g %.9g %.9g %.9g %.9g %.9g %d", shown_.eye.x, shown_.eye.y, shown_.eye.z, s,
                     shown_.focal, p.f("pixel_error"), grid);
-      if (cached_.viewKey != key) {
-        cached_.viewKey = key;
-        cached_.grid = derived ? coarsestGridOnScreen(hf, table(), shown_.eye, s, shown_.focal, p.f("pixel_error")) : grid;
-        cached_.px = gridScreenError(hf, gridSize(hf, cached_.grid), table().stride, shown_.eye, s, shown_.focal, 1e300);
-      }
-      grid = cached_.grid;
+      const HeightMapCache::ViewGrid& v = map_.viewGrid(key, [&] {
+        const int g = derived ? coarsestGridOnScreen(hf, map_.table(), shown_.eye, s, shown_.focal, p.f("pixel_error")) : grid;
+        return HeightMapCache::ViewGrid{g, gridScreenError(hf, gridSize(hf, g), map_.table().stride, shown_.eye, s,
+                                                           shown_.focal, 1e300)};
+      });
+      grid = v.grid, px = v.px;
     }
     const GridSize n = gridSize(hf, grid);
     const std::string size = std::to_string(n.nu) + " × " + std::to_string(n.nv);
-    mesh_ = {"terrain " + size, size + (derived ? " derived" : ""), n.nu, n.nv, gridLod(hf, n)};
-    if (!tess) mesh_.predictedPx = cached_.px;
+    mesh_ = {"terrain " + size, size + (derived ? " derived" : ""), n.nu, n.nv, gridLod(hf, n), px};
     return mesh_;
   }
 
-  // The height field of the map in use, read back from its texture once per map.
-  const HeightField& field(const gl::Texture& t, const std::string& param, const std::string& value, bool moon) {
-    const std::string key = value + (moon ? " (moon)" : "");
-    if (cached_.key == key) return cached_.f;
-    HeightField f = readHeightField(t, moon);
-    if (f.width() < 2 || f.height() < 2)
-      throw InputError(param + "=" + value + ": a " + std::to_string(f.width()) + "x" + std::to_string(f.height()) +
-                       " map has no relief between texels; give an image of at least 2x2 texels");
-    cached_ = Cached{key, std::move(f), nullptr, "", 0, 0};
-    const Metadata meta = readMetadata(resolveImage(param, value));
-    mapLabel_ = std::to_string(t.width) + "×" + std::to_string(t.height) + " texels";
-    if (meta.count("cglab.height.min"))  // a converted DEM
-      mapLabel_ += ", " + meta.at("cglab.height.min") + "–" + meta.at("cglab.height.max") + " " +
-                   meta.at("cglab.height.unit") + " as 0–1";
-    return cached_.f;
-  }
-  const ErrorTable& table() {
-    if (!cached_.table) cached_.table = std::make_unique<ErrorTable>(errorTable(cached_.f));
-    return *cached_.table;
-  }
-
-  Cached cached_;
+  HeightMapCache map_;
   Shown shown_;
   MeshPlan mesh_;
-  std::string mapLabel_;
 };
 
 CGLAB_STEP(HeightMapping);

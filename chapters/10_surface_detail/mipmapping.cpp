@@ -69,19 +69,9 @@ class Mipmapping : public Step {
   // The scene once, or twice side by side: the same view, `mip` left of the divider, `mip_right` right of it.
   void draw(const ParamSet& p, Frame& f) override {
     if (p.b("measure") && f.aov == 0) measureModes(p, f);
-    const int divider = int(std::lround(p.f("split") * f.width));
-    if (divider >= f.width) return drawScene(p, f);
     ParamSet right = p;
     right.set("mip", p.choice("mip_right"));
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(0, 0, divider, f.height);
-    drawScene(p, f);
-    glScissor(divider, 0, f.width - divider, f.height);
-    drawScene(right, f);
-    const float white[] = {1, 1, 1, 1};
-    glScissor(divider - 1, 0, 2, f.height);  // the divider line, in the colour pass only
-    if (divider > 0 && f.aov == 0) glClearBufferfv(GL_COLOR, 0, white);
-    glDisable(GL_SCISSOR_TEST);
+    f.split(int(std::lround(p.f("split") * f.width)), [&] { drawScene(p, f); }, [&] { drawScene(right, f); });
   }
 
   // Means over the frame (both sides of the divider), then with `measure` a line per mode.
@@ -152,9 +142,8 @@ class Mipmapping : public Step {
     moon.draw();
   }
 
-  // The panel's measurement runs inside the frame being drawn: nested passes into its own framebuffers, the
-  // frame's framebuffer, viewport and counter buffer put back afterwards. Redone when a parameter that
-  // changes the picture changes.
+  // The panel's measurement runs inside the frame being drawn, in nested passes (Frame::subPass). Redone when a
+  // parameter that changes the picture changes.
   void measureModes(const ParamSet& p, Frame& f) {
     std::string key;
     for (const auto& [k, v] : p.texts())
@@ -166,30 +155,9 @@ class Mipmapping : public Step {
       bytes_[m] = f.gpu.texture(q, "normal_map", textureOptions(q, false)).bytes +
                   f.gpu.texture(q, "moon_map", textureOptions(q, true)).bytes;
     }
-    GLint fbo = 0, counters = 0, viewport[4];
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &fbo);
-    glGetIntegerv(GL_VIEWPORT, viewport);
-    glGetIntegeri_v(GL_SHADER_STORAGE_BUFFER_BINDING, 0, &counters);
-    GLuint scratch = 0;  // the nested passes count into this, not into the frame's counters
-    glCreateBuffers(1, &scratch);
-    glNamedBufferStorage(scratch, sizeof(Counters), nullptr, 0);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, scratch);
-    std::map<std::pair<int, int>, std::unique_ptr<gl::Framebuffer>> fbs;
-    auto render = [&](const ParamSet& q, int w, int h) {
-      auto& fb = fbs[{w, h}];
-      if (!fb) fb = std::make_unique<gl::Framebuffer>(w, h, gl::ColorFormat::Float);
-      fb->bind();
-      fb->clear();
-      Frame nested{orbitCamera(q, float(w) / float(h)), w, h, 0, f.gpu};
-      draw(q, nested);
-      return fb->readColorFloat();
-    };
+    auto render = [&](const ParamSet& q, int w, int h) { return f.subPass(q, w, h, [&](Frame& n) { draw(q, n); }); };
     measured_ = shimmerSweep(render, p, {"split=1", "measure=0", "view=shaded"}, "mip", kModes, {"mip=none"},
                              kPanelSpec);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, GLuint(counters));
-    glDeleteBuffers(1, &scratch);
-    glBindFramebuffer(GL_FRAMEBUFFER, GLuint(fbo));
-    glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
     measuredKey_ = key;
   }
 

@@ -9,6 +9,7 @@
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include "common/assets/dem.h"
+#include "common/gl/framebuffer.h"
 
 namespace cglab {
 
@@ -164,6 +165,42 @@ void Frame::use(gl::Program& prog, const ParamSet& p, const glm::mat4& model) co
   prog.set("proj_matrix", camera.proj);
   prog.set("norm_matrix", glm::inverseTranspose(mv));
   prog.set("aov", aov);
+}
+
+void Frame::split(int divider, const std::function<void()>& left, const std::function<void()>& right) const {
+  if (divider >= width) return left();
+  if (divider <= 0) return right();
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(0, 0, divider, height);
+  left();
+  glScissor(divider, 0, width - divider, height);
+  right();
+  const float white[] = {1, 1, 1, 1};
+  glScissor(divider - 1, 0, 2, height);
+  if (aov == 0) glClearBufferfv(GL_COLOR, 0, white);
+  glDisable(GL_SCISSOR_TEST);
+}
+
+std::vector<float> Frame::subPass(const ParamSet& p, int w, int h, const std::function<void(Frame&)>& draw) const {
+  GLint fbo = 0, counters = 0, viewport[4];
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &fbo);
+  glGetIntegerv(GL_VIEWPORT, viewport);
+  glGetIntegeri_v(GL_SHADER_STORAGE_BUFFER_BINDING, 0, &counters);
+  gl::Framebuffer target(w, h, gl::ColorFormat::Float);
+  GLuint scratch = 0;  // the nested pass counts into this, not into the frame's counters
+  glCreateBuffers(1, &scratch);
+  glNamedBufferStorage(scratch, sizeof(Counters), nullptr, 0);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, scratch);
+  target.bind();
+  target.clear();
+  Frame nested{orbitCamera(p, float(w) / float(h)), w, h, 0, gpu, measured};
+  draw(nested);
+  std::vector<float> colour = target.readColorFloat();
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, GLuint(counters));
+  glDeleteBuffers(1, &scratch);
+  glBindFramebuffer(GL_FRAMEBUFFER, GLuint(fbo));
+  glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+  return colour;
 }
 
 std::vector<StepFactory>& registry() {

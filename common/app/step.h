@@ -121,6 +121,13 @@ struct Frame {
   // Uses `prog` and uploads every uniform parameter under its own name, the aov index and the
   // textbook's matrices (mv_matrix, proj_matrix, norm_matrix) for `model`.
   void use(gl::Program& prog, const ParamSet& p, const glm::mat4& model) const;
+  // A split view: `left` draws the columns left of `divider`, `right` the rest, a 2-pixel white line between
+  // them in the colour pass. divider <= 0 or >= width draws one side only.
+  void split(int divider, const std::function<void()>& left, const std::function<void()>& right) const;
+  // A pass nested in this frame: `draw` into a w × h RGBA32F framebuffer of its own, seen by the orbit camera
+  // of `p`, counting into a counter buffer of its own; this frame's framebuffer, viewport and counters are
+  // put back after. Returns its colour, top row first.
+  std::vector<float> subPass(const ParamSet& p, int w, int h, const std::function<void(Frame&)>& draw) const;
 };
 
 class Step {

@@ -5,7 +5,7 @@
 //   window:   `cglab run STEP --frames N --frame-log F` in a child process under Xvfb (started here when
 //             there is no DISPLAY): the ms between consecutive swaps of the whole 1280x720 window, panel and
 //             presentation included, the scene being the 900x720 left of the panel.
-// Goals (docs/architecture.md, "Measuring"): the first step at most 1.10x the bare loop headless and 1.5x
+// Goals: the first step at most 1.10x the bare loop headless and 1.5x
 // in the window; every step in the window at most 4x the bare loop (60 fps here).
 #include <unistd.h>
 

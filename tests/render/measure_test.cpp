@@ -23,6 +23,7 @@ TEST(Measuring, CountsEveryFragmentOfTheSphereExactly) {
 
 TEST(Measuring, UnmeasuredFrameCountsNothingAndLooksTheSame) {
   PreparedStep s = prepare("10.1", {"a=1"});  // a = 1 flips normals: the counters have something to count
+  Headless::get();                            // the GL context, before any GL object
   Renderer renderer;
   gl::Framebuffer fb(96, 72);
   const FrameStats measured = renderer.drawFrame(*s.step, s.params, fb, Measure::Now);
@@ -40,6 +41,7 @@ TEST(Measuring, SampledMeasurementEqualsTheExactOne) {
   for (const char* step : {"10.1", "10.2", "10.3", "10.4", "10.5"}) {
     SCOPED_TRACE(step);
     PreparedStep s = prepare(step, {});
+    Headless::get();  // the GL context, before any GL object
     Renderer renderer;
     gl::Framebuffer fb(80, 60);
     const Measured exact = renderer.drawFrame(*s.step, s.params, fb, Measure::Now).measured.value().counters;
