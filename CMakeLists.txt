@@ -14,6 +14,7 @@ find_package(glm REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(GTest REQUIRED)
 find_package(tinyobjloader REQUIRED)
+find_package(TinyGLTF REQUIRED)  # Debian builds tinygltf as a shared library (README.Debian)
 find_package(ZLIB REQUIRED)  # .npz archives (the DEM asset) are zips of deflated .npy arrays
 find_program(GLAD glad REQUIRED)
 
@@ -38,7 +39,7 @@ list(FILTER COMMON_SOURCES EXCLUDE REGEX "common/app/main\\.cpp$")
 add_library(cglab_common OBJECT ${COMMON_SOURCES})
 target_include_directories(cglab_common PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(cglab_common PUBLIC glad PkgConfig::DEPS glm::glm nlohmann_json::nlohmann_json
-                      tinyobjloader::tinyobjloader ZLIB::ZLIB)
+                      tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF ZLIB::ZLIB)
 target_compile_definitions(cglab_common PUBLIC
   CGLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   CGLAB_VERSION="${PROJECT_VERSION}"

@@ -2,8 +2,9 @@
 // The normal comes from a map (RGB = (N+1)/2) whose x and y tilt away from "straight up" in the surface's
 // own frame: tangent T, bitangent B, normal N, assembled per fragment into the TBN matrix.
 // Tweak: `tangents` (the lecture's pole value, the exact linear one, per-vertex normalized, generated for
-// any mesh, or none at all from screen derivatives), `space=world` (why tangent space: try wall vs floor),
-// `view` (the map, T, B, N, the tangent error against the sphere's exact frame), `normal_map`, `mesh`.
+// any mesh, a glTF file's stored ones, or none at all from screen derivatives), `space=world` (why tangent
+// space: try wall vs floor), `view` (the map, T, B, N, the tangent error against the sphere's exact frame),
+// `normal_map`, `mesh` (an OBJ or glTF file).
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -13,7 +14,7 @@
 #include "common/app/step.h"
 #include "common/assets/assets.h"
 #include "common/scene/lighting.h"
-#include "common/scene/obj.h"
+#include "common/scene/mesh_file.h"
 #include "tangent_frames.h"
 
 namespace cglab {
@@ -31,7 +32,7 @@ class NormalMapping : public Step {
         ParamDecl::choice("object", "sphere", {"sphere", "torus", "floor", "wall"},
                           "the mapped surface: the lecture's sphere, the torus, a floor facing +y, a wall facing +z")
             .cpuOnly(),
-        ParamDecl::file("mesh", ParamType::Mesh, "", "an OBJ file to map instead of `object` (needs vt)"),
+        ParamDecl::file("mesh", ParamType::Mesh, "", "an OBJ or glTF file to map instead of `object` (needs uvs)"),
         ParamDecl::integer("prec", 48, 3, 1024, "", "sphere and torus resolution (textbook 48)").cpuOnly(),
         ParamDecl::real("tile_u", 4, 0.25, 64, "", "map repeats around u").cpuOnly(),
         ParamDecl::real("tile_v", 2, 0.25, 64, "", "map repeats along v").cpuOnly(),
@@ -60,7 +61,15 @@ class NormalMapping : public Step {
     prog.set("tiling", glm::vec2(p.f("tile_u"), p.f("tile_v")));
     prog.set("analyticSphere", int(obj.empty() && object == "sphere"));
     prog.set("capY", float(std::cos(glm::pi<double>() / prec)));  // y of the first ring below a pole
-    f.gpu.texture(p, "normal_map", {}).bind(0);
+    // a mesh file's own normal map (glTF normalTexture) replaces the default one
+    const std::string own = obj.empty() ? "" : fileInfo(obj).normalTexture;
+    if (!own.empty() && p.str("normal_map") == p.decl("normal_map").defText) {
+      ParamSet withOwn = p;
+      withOwn.set("normal_map", own);
+      f.gpu.texture(withOwn, "normal_map", {}).bind(0);
+    } else {
+      f.gpu.texture(p, "normal_map", {}).bind(0);
+    }
     mesh.draw();
   }
 
@@ -69,7 +78,8 @@ class NormalMapping : public Step {
     std::snprintf(all, sizeof all, "%.3g°", asFloat(c[1]));
     std::snprintf(cap, sizeof cap, "%.3g°", asFloat(c[2]));
     std::snprintf(fallback, sizeof fallback, "%u of %u fragments", c[3], c[0]);
-    if (!p.str("mesh").empty() || p.choice("object") != "sphere")
+    if (!p.str("mesh").empty()) return {fileInfo(p.str("mesh")).stored, {"zero-length tangent fallback", fallback}};
+    if (p.choice("object") != "sphere")
       return {{"tangent error", "exact frame known for the sphere only"}, {"zero-length tangent fallback", fallback}};
     return {{"max tangent error", all, asFloat(c[1]) > 1},
             {"max tangent error, polar caps", cap, asFloat(c[2]) > 1},
@@ -83,13 +93,31 @@ class NormalMapping : public Step {
     return x;
   }
 
+  // What a mesh file brings besides its triangles: its normal map, and its stored tangents against those we
+  // generate, over its corners. Read once per file.
+  struct FileInfo {
+    Note stored;
+    std::string normalTexture;
+  };
+  const FileInfo& fileInfo(const std::string& mesh) const {
+    if (fileInfoOf_.first != mesh) {
+      const FileMesh m = loadMeshFile(resolveInput("mesh", mesh), Position | Normal | UV | Tangent);
+      const StoredTangentError e = storedTangentError(m);
+      char text[96] = "the file stores no tangents";
+      if (!m.storedTangents.empty())
+        std::snprintf(text, sizeof text, "max %.3g°, w differs at %zu of %zu corners", e.maxDeg, e.wMismatches,
+                      m.storedTangents.size());
+      fileInfoOf_ = {mesh, {{"stored vs generated tangents", text, !(e.maxDeg <= 0.5) || e.wMismatches > 0},
+                            m.normalTexture}};
+    }
+    return fileInfoOf_.second;
+  }
+  mutable std::pair<std::string, FileInfo> fileInfoOf_;
+
   // The mesh with the tangents the chosen mode stores (none for `derivative`).
   static MeshData buildMesh(const ParamSet& p) {
     const std::string mode = p.choice("tangents"), object = p.choice("object");
-    if (!p.str("mesh").empty()) {  // an OBJ has no analytic tangents: generated unless derivative
-      MeshData m = loadObj(resolveInput("mesh", p.str("mesh")), Position | Normal | UV);
-      return withTangents(m, mode == "derivative" ? mode : "generated");
-    }
+    if (!p.str("mesh").empty()) return meshFileWithTangents(resolveInput("mesh", p.str("mesh")), mode);
     const unsigned all = Position | Normal | UV | Tangent;
     if (object == "sphere") return sphereWithTangents(p.i("prec"), mode);
     return withTangents(object == "torus" ? torus(0.5f, 0.2f, p.i("prec"), all) : planeGrid(2.0f, 2, all), mode);

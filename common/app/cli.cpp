@@ -33,7 +33,7 @@ const char* kUsage =
     "  bench [STEP...] [--json FILE]   speed / accuracy tables; the measured series as JSON for the plots\n"
     "  normalmap --from-height H.png -o N.png [--scale S] [--method central|sobel|forward] [--bits 8|16]\n"
     "            [--convention gl|dx] [--wrap]   height map to tangent-space normal map\n"
-    "  tangents FILE.obj [--json]      generated tangents of every face corner\n"
+    "  tangents FILE [--json]          generated tangents of every face corner (.obj, .gltf, .glb)\n"
     "  grade ASSIGNMENT SUBMISSION_DIR -o results.json [--time-limit S]   a student's shaders scored\n"
     "  assignment list | make ID -o DIR | solution ID -o DIR | check ID   assignments, for staff\n"
     "  test                            the whole test suite\n";

@@ -7,13 +7,13 @@
 #include <nlohmann/json.hpp>
 
 #include "common/params/params.h"
-#include "common/scene/obj.h"
+#include "common/scene/mesh_file.h"
 
 namespace cglab {
 
 namespace {
 
-const char* kUsage = "usage: cglab tangents FILE.obj [--json]";
+const char* kUsage = "usage: cglab tangents FILE.obj|FILE.gltf|FILE.glb [--json]";
 
 struct TangentsArgs {
   std::string file;
@@ -50,14 +50,14 @@ nlohmann::ordered_json numbers(const glm::vec<N, float>& v) {
 
 // Calls row(face, corner, vertex) for every file corner, in file order.
 template <class Row>
-void forEachCorner(const ObjMesh& obj, Row row) {
+void forEachCorner(const FileMesh& obj, Row row) {
   size_t corner = 0;
   for (size_t face = 0; face < obj.faceSizes.size(); ++face)
     for (unsigned k = 0; k < obj.faceSizes[face]; ++k) row(face, k, obj.cornerVertex[corner++]);
 }
 
 // One corner an output line, so the array reads (and greps) like the table.
-void printJson(const ObjMesh& obj) {
+void printJson(const FileMesh& obj) {
   const MeshData& m = obj.mesh;
   const char* separator = "[\n";
   forEachCorner(obj, [&](size_t face, unsigned corner, uint32_t v) {
@@ -73,7 +73,7 @@ void printJson(const ObjMesh& obj) {
   std::cout << "\n]\n";
 }
 
-void printTable(const ObjMesh& obj) {
+void printTable(const FileMesh& obj) {
   const MeshData& m = obj.mesh;
   std::printf("%4s %6s  %-29s  %-29s  %-19s  %s\n", "face", "corner", "position", "normal", "uv", "tangent (xyz, w)");
   forEachCorner(obj, [&](size_t face, unsigned corner, uint32_t v) {
@@ -89,7 +89,7 @@ void printTable(const ObjMesh& obj) {
 
 int runTangentsCmd(const std::vector<std::string>& args) {
   const TangentsArgs a = parseTangentsArgs(args);
-  const ObjMesh obj = loadObjMesh(a.file, Position | Normal | UV | Tangent);
+  const FileMesh obj = loadMeshFile(a.file, Position | Normal | UV | Tangent);
   if (a.json) printJson(obj);
   else printTable(obj);
   return 0;

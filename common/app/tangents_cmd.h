@@ -1,4 +1,4 @@
-// `cglab tangents FILE.obj [--json]`: the tangent frame generateTangents gives every face corner of an OBJ.
+// `cglab tangents FILE [--json]`: the tangent frame generateTangents gives every face corner of an OBJ or glTF mesh.
 #pragma once
 
 #include <string>

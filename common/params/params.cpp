@@ -87,7 +87,7 @@ std::string ParamDecl::rangeText() const {
     return s;
   }
   if (type == ParamType::Bool) return "true|false";
-  if (isText()) return std::string("an asset name or a file path") + (type == ParamType::Mesh ? " (.obj)" : "");
+  if (isText()) return std::string("an asset name or a file path") + (type == ParamType::Mesh ? " (.obj, .gltf, .glb)" : "");
   std::string r = "[" + shortest(min) + ", " + shortest(max) + "]";
   return type == ParamType::Vec3 ? "x,y,z each in " + r : r;
 }

@@ -53,7 +53,7 @@ MeshData sphere(int prec, unsigned attrs) {
       m.normals.push_back(p);
       m.uvs.emplace_back(float(j) / prec, float(i) / prec);
       const bool pole = i == 0 || i == prec;  // the lecture tests x==0 && y==±1 && z==0
-      m.tangents.emplace_back(pole ? glm::vec3(0, 0, -1) : glm::cross(glm::vec3(0, 1, 0), p), -1.0f);
+      m.tangents.emplace_back(pole ? glm::vec3(0, 0, -1) : glm::cross(glm::vec3(0, 1, 0), p), 1.0f);
     }
   latticeIndices(m, prec, prec, true);
   keep(m, attrs);
@@ -73,7 +73,7 @@ MeshData torus(float inner, float outer, int prec, unsigned attrs) {
       m.positions.push_back(inner * radial + outer * n);
       m.normals.push_back(n);
       m.uvs.emplace_back(float(i) / prec, float(j) / prec);
-      m.tangents.emplace_back(glm::vec3(-std::sin(ring), 0, -std::cos(ring)), -1.0f);  // T = dP/du
+      m.tangents.emplace_back(glm::vec3(-std::sin(ring), 0, -std::cos(ring)), 1.0f);  // T = dP/du
     }
   }
   latticeIndices(m, prec, prec, false);
@@ -92,7 +92,7 @@ MeshData planeGrid(float size, int nu, int nv, unsigned attrs) {
       m.positions.emplace_back((u - 0.5f) * size, 0.0f, (0.5f - v) * size);
       m.normals.emplace_back(0, 1, 0);
       m.uvs.emplace_back(u, v);
-      m.tangents.emplace_back(1, 0, 0, -1);
+      m.tangents.emplace_back(1, 0, 0, 1);
     }
   latticeIndices(m, nv - 1, nu - 1, false);
   keep(m, attrs);

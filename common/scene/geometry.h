@@ -16,8 +16,8 @@ struct MeshData {
   unsigned attrs = 0;
   std::vector<glm::vec3> positions, normals;
   std::vector<glm::vec2> uvs;
-  // xyz = T = dP/du; w = sign such that B = dP/dv = w * cross(T, N). The lecture's shader builds
-  // B = cross(T, N), which for a right-handed (unmirrored) uv layout is -dP/dv: there w = -1.
+  // xyz = T = dP/du; w = sign such that B = dP/dv = w * cross(N, T), as MikkTSpace and glTF store it: an
+  // unmirrored uv layout has w = +1. The lecture's shader builds B = cross(T, N), which there is -dP/dv.
   std::vector<glm::vec4> tangents;
   std::vector<uint32_t> indices;    // triangles
   size_t vertexCount() const { return positions.size(); }

@@ -1,10 +1,12 @@
 #include "common/scene/obj.h"
 
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
 
 // Debian's libtinyobjloader-dev: the header, linked against its shared library (CMakeLists.txt).
 #include <tiny_obj_loader.h>
@@ -42,9 +44,93 @@ std::vector<Vec> unflatten(const std::vector<tinyobj::real_t>& flat) {
   return out;
 }
 
+// tinyobjloader reads what it cannot parse as 0 and does not bound indices, so every line it would use is
+// checked first, with its line number: numbers finite in float, faces of three or more corners whose indices
+// (1-based, or negative: counted back from the last one read) exist.
+class ObjChecker {
+ public:
+  explicit ObjChecker(std::string path) : path_(std::move(path)) {}
+
+  void check(std::istream& in) {
+    std::string text;
+    while (std::getline(in, text)) {
+      ++line_;
+      if (!text.empty() && text.back() == '\r') text.pop_back();
+      std::istringstream words(text.substr(0, text.find('#')));
+      std::string keyword;
+      words >> keyword;
+      std::vector<std::string> args;
+      for (std::string w; words >> w;) args.push_back(w);
+      if (keyword == "v") vertexLine(args, 3, "a vertex (v)", counts_[0]);
+      else if (keyword == "vt") vertexLine(args, 1, "a texture coordinate (vt)", counts_[1]);
+      else if (keyword == "vn") vertexLine(args, 3, "a normal (vn)", counts_[2]);
+      else if (keyword == "f") faceLine(args);
+    }
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& what, const std::string& fix) const {
+    throw InputError("mesh '" + path_ + "' line " + std::to_string(line_) + ": " + what + "; " + fix);
+  }
+
+  float number(const std::string& word) const {
+    const char* begin = word.data() + (word.size() > 1 && word[0] == '+');
+    double d = 0;
+    const auto [end, err] = std::from_chars(begin, word.data() + word.size(), d);
+    if (err != std::errc() || end != word.data() + word.size() || !std::isfinite(d))
+      fail("'" + word + "' is not a finite number", "write a decimal number such as 0.25");
+    if (!std::isfinite(float(d)))
+      fail("'" + word + "' is beyond the float range (about ±3.4e38)", "scale the mesh down or fix the value");
+    return float(d);
+  }
+
+  void vertexLine(const std::vector<std::string>& args, size_t needed, const std::string& what, int& count) {
+    if (args.size() < needed)
+      fail(what + " needs " + std::to_string(needed) + " numbers, this one has " + std::to_string(args.size()),
+           "complete the line");
+    for (const std::string& a : args) number(a);
+    ++count;
+  }
+
+  void faceLine(const std::vector<std::string>& args) {
+    if (args.size() < 3)
+      fail("a face (f) needs at least 3 corners, this one has " + std::to_string(args.size()),
+           "complete the face or delete the line");
+    for (const std::string& corner : args) {
+      size_t start = 0;
+      for (int list = 0; list < 3 && start <= corner.size(); ++list) {
+        const size_t slash = std::min(corner.find('/', start), corner.size());
+        const std::string index = corner.substr(start, slash - start);
+        if (!(index.empty() && list > 0)) checkIndex(index, list, corner);
+        start = slash + 1;
+      }
+    }
+  }
+
+  void checkIndex(const std::string& text, int list, const std::string& corner) const {
+    static const char* names[] = {"vertex (v)", "texture coordinate (vt)", "normal (vn)"};
+    long i = 0;
+    const auto [end, err] = std::from_chars(text.data(), text.data() + text.size(), i);
+    if (err != std::errc() || end != text.data() + text.size() || i == 0)
+      fail("face corner '" + corner + "' has the index '" + text + "'",
+           "indices count from 1 (or back from -1, the last one read)");
+    const long count = counts_[list];
+    if (i > count || -i > count)
+      fail("face corner '" + corner + "' refers to " + names[list] + " " + text + ", but " +
+               std::to_string(count) + " come before it",
+           "fix the face's indices or re-export the mesh");
+  }
+
+  std::string path_;
+  int line_ = 0;
+  std::array<int, 3> counts_{};  // v, vt, vn read so far
+};
+
 tinyobj::ObjReader parseObj(const std::string& path) {
   if (!std::ifstream(path) || std::filesystem::is_directory(path))
     throw InputError("cannot open mesh file '" + path + "'; check the path (a Wavefront .obj file is expected)");
+  std::ifstream in(path);
+  ObjChecker(path).check(in);
   tinyobj::ObjReaderConfig config;
   config.triangulate = false;  // we cut polygons ourselves, so every file corner stays known
   config.vertex_color = false;
@@ -55,13 +141,10 @@ tinyobj::ObjReader parseObj(const std::string& path) {
   return reader;
 }
 
-// tinyobjloader resolves relative indices but does not bound them. −1 means "none", allowed for vt and vn.
-// Faces are numbered from 0, as `cglab tangents` numbers them.
-void checkIndex(int index, size_t count, bool optional, const char* list, size_t face, const std::string& path) {
-  if (index >= (optional ? -1 : 0) && index < int(count)) return;
-  throw InputError("mesh '" + path + "': face " + std::to_string(face) + " refers to " + list + " " +
-                   std::to_string(index + 1) + " but the file has " + std::to_string(count) +
-                   "; fix the face's indices or re-export the mesh");
+// After ObjChecker every index exists; tinyobjloader resolving one differently is our bug, not the file's.
+void expectIndex(int index, size_t count, bool optional) {
+  if (!(index >= (optional ? -1 : 0) && index < int(count)))
+    throw std::logic_error("tinyobjloader returned an index ObjChecker did not see");
 }
 
 ObjFile readObj(const std::string& path) {
@@ -74,11 +157,12 @@ ObjFile readObj(const std::string& path) {
     for (unsigned size : shape.mesh.num_face_vertices) {
       for (unsigned k = 0; k < size; ++k, ++next) {
         const tinyobj::index_t& i = shape.mesh.indices[next];
-        const size_t face = f.faceSizes.size();
-        checkIndex(i.vertex_index, f.positions.size(), false, "vertex (v)", face, path);
-        checkIndex(i.texcoord_index, f.uvs.size(), true, "texture coordinate (vt)", face, path);
-        checkIndex(i.normal_index, f.normals.size(), true, "normal (vn)", face, path);
-        f.corners.push_back({i.vertex_index, i.texcoord_index, i.normal_index});
+        expectIndex(i.vertex_index, f.positions.size(), false);
+        expectIndex(i.texcoord_index, f.uvs.size(), true);
+        expectIndex(i.normal_index, f.normals.size(), true);
+        // A zero normal gives no direction: the corner is read as one without a normal (computed below).
+        const bool zero = i.normal_index >= 0 && !(glm::length(f.normals[i.normal_index]) > 0);
+        f.corners.push_back({i.vertex_index, i.texcoord_index, zero ? -1 : i.normal_index});
       }
       f.faceSizes.push_back(size);
     }
@@ -98,17 +182,6 @@ void requireUvs(const ObjFile& f, const std::string& path) {
       if (f.corners[corner].vt < 0)
         throw InputError("mesh '" + path + "': face " + std::to_string(face) +
                          " has a corner without texture coordinates (vt); give every face corner a vt");
-}
-
-// Each face as a fan of triangles (0, k, k+1) around its first corner, as indices into the file corners.
-std::vector<uint32_t> fanTriangles(const std::vector<uint32_t>& faceSizes) {
-  std::vector<uint32_t> triangles;
-  uint32_t first = 0;
-  for (uint32_t size : faceSizes) {
-    for (uint32_t k = 1; k + 1 < size; ++k) triangles.insert(triangles.end(), {first, first + k, first + k + 1});
-    first += size;
-  }
-  return triangles;
 }
 
 // Angle-weighted smooth normals, one per file position (Thürmer and Wüthrich 1998): each triangle adds its
@@ -139,38 +212,31 @@ bool anyCornerWithoutNormal(const ObjFile& f) {
   return false;
 }
 
-struct Welded {
-  MeshData mesh;
-  std::vector<uint32_t> cornerVertex;
-};
-
-// One vertex per distinct (v, vt, vn) among the attributes built, in order of first appearance.
-Welded weld(const ObjFile& f, bool normals, bool uvs, const std::vector<uint32_t>& triangles) {
-  const std::vector<glm::vec3> smooth =
-      normals && anyCornerWithoutNormal(f) ? smoothNormals(f, triangles) : std::vector<glm::vec3>();
-  Welded w;
-  w.mesh.attrs = Position | (normals ? Normal : 0u) | (uvs ? UV : 0u);
+// One vertex per distinct (v, vt, vn) among the attributes built, in order of first appearance; the faces'
+// corners in file order as `indices` (polygons: triangulateFaces or generateTangents cut them).
+MeshData weld(const ObjFile& f, bool normals, bool uvs) {
+  MeshData m;
+  m.attrs = Position | (normals ? Normal : 0u) | (uvs ? UV : 0u);
   std::map<std::array<int, 3>, uint32_t> vertexOf;
   for (const FileCorner& c : f.corners) {
     const std::array<int, 3> key = {c.v, uvs ? c.vt : -1, normals ? c.vn : -1};
-    const auto [it, added] = vertexOf.try_emplace(key, uint32_t(w.mesh.positions.size()));
+    const auto [it, added] = vertexOf.try_emplace(key, uint32_t(m.positions.size()));
     if (added) {
-      w.mesh.positions.push_back(f.positions[c.v]);
-      if (normals) w.mesh.normals.push_back(c.vn >= 0 ? f.normals[c.vn] : smooth[c.v]);
-      if (uvs) w.mesh.uvs.push_back(f.uvs[c.vt]);
+      m.positions.push_back(f.positions[c.v]);
+      if (normals) m.normals.push_back(c.vn >= 0 ? f.normals[c.vn] : glm::vec3(0));
+      if (uvs) m.uvs.push_back(f.uvs[c.vt]);
     }
-    w.cornerVertex.push_back(it->second);
+    m.indices.push_back(it->second);
   }
-  for (uint32_t corner : triangles) w.mesh.indices.push_back(w.cornerVertex[corner]);
-  return w;
+  return m;
 }
 
-// Where in the index list each file corner is first used. generateTangents keeps the triangles in order, so
-// that slot of its index list names the corner's vertex there too.
-std::vector<uint32_t> firstUse(const std::vector<uint32_t>& triangles, size_t corners) {
-  std::vector<uint32_t> slot(corners, ~0u);
-  for (size_t i = triangles.size(); i-- > 0;) slot[triangles[i]] = uint32_t(i);
-  return slot;
+// Corners without a normal get the smooth normal of their position.
+void fillMissingNormals(MeshData& m, const ObjFile& f, const std::vector<uint32_t>& triangles) {
+  if (!anyCornerWithoutNormal(f)) return;
+  const std::vector<glm::vec3> smooth = smoothNormals(f, triangles);
+  for (size_t c = 0; c < f.corners.size(); ++c)
+    if (f.corners[c].vn < 0) m.normals[m.indices[c]] = smooth[f.corners[c].v];
 }
 
 void keepOnly(MeshData& m, unsigned attrs) {
@@ -181,15 +247,25 @@ void keepOnly(MeshData& m, unsigned attrs) {
 
 }  // namespace
 
-ObjMesh loadObjMesh(const std::string& path, unsigned attrs) {
+FileMesh loadObjMesh(const std::string& path, unsigned attrs) {
   const ObjFile file = readObj(path);
   const bool tangents = attrs & Tangent;
   if (attrs & (UV | Tangent)) requireUvs(file, path);
-  const std::vector<uint32_t> triangles = fanTriangles(file.faceSizes);
-  Welded welded = weld(file, tangents || (attrs & Normal), tangents || (attrs & UV), triangles);
-  ObjMesh out{tangents ? generateTangents(welded.mesh) : std::move(welded.mesh), file.faceSizes, {}};
+  MeshData polygons = weld(file, tangents || (attrs & Normal), tangents || (attrs & UV));
+  const std::vector<uint32_t> triangles = triangulateFaces(polygons, file.faceSizes);
+  if (polygons.attrs & Normal) fillMissingNormals(polygons, file, triangles);
+  FileMesh out{{}, file.faceSizes, {}, {}, {}};
+  if (tangents) {
+    TangentMesh t = generateTangents(polygons, file.faceSizes);
+    out.mesh = std::move(t.mesh);
+    out.cornerVertex = std::move(t.cornerVertex);
+  } else {
+    out.cornerVertex = polygons.indices;
+    out.mesh = std::move(polygons);
+    out.mesh.indices.clear();
+    for (uint32_t corner : triangles) out.mesh.indices.push_back(out.cornerVertex[corner]);
+  }
   keepOnly(out.mesh, attrs);
-  for (uint32_t slot : firstUse(triangles, file.corners.size())) out.cornerVertex.push_back(out.mesh.indices[slot]);
   return out;
 }
 

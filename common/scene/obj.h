@@ -5,21 +5,16 @@
 #include <string>
 #include <vector>
 
-#include "common/scene/geometry.h"
+#include "common/scene/mesh_file.h"
 
 namespace cglab {
 
-struct ObjMesh {
-  MeshData mesh;
-  std::vector<uint32_t> faceSizes;     // corners of each face of the file, in file order
-  std::vector<uint32_t> cornerVertex;  // the vertex of `mesh` each file corner became, face by face
-};
-
-// Reads `path`: faces in file order, each polygon cut into a fan of triangles (0, k, k+1) around its first
-// corner. Corners without a normal get the angle-weighted smooth normal of their position; Tangent builds
-// tangents with generateTangents. Throws InputError for a file that cannot be read, bad indices, no faces,
-// or no texture coordinates when UV or Tangent is asked.
-ObjMesh loadObjMesh(const std::string& path, unsigned attrs);
+// Reads `path`: faces in file order, cut into triangles by triangulateFaces (tangents.h). Corners without
+// a normal, or with a zero one, get the angle-weighted smooth normal of their position; Tangent builds
+// tangents with generateTangents, quads and polygons as faces. Throws InputError naming the file, the line
+// and the fix for a file that cannot be read, a number that is not finite in float, a face of fewer than 3
+// corners, an index that does not exist, no faces, or no texture coordinates when UV or Tangent is asked.
+FileMesh loadObjMesh(const std::string& path, unsigned attrs);
 MeshData loadObj(const std::string& path, unsigned attrs);
 
 }  // namespace cglab

@@ -4,7 +4,7 @@
 layout (location=0) in vec3 vertPos;
 layout (location=1) in vec3 vertNormal;
 layout (location=2) in vec2 texCoord;
-layout (location=3) in vec4 vertTangent;   // xyz = T, w = sign of B = w·cross(T, N); absent in mode texture
+layout (location=3) in vec4 vertTangent;   // xyz = T, w = sign of B = w·cross(N, T); absent in mode texture
 out vec3 varyingLightDir;
 out vec3 varyingVertPos;
 out vec3 varyingNormal;

@@ -3,7 +3,7 @@
 layout (location=0) in vec3 vertPos;
 layout (location=1) in vec3 vertNormal;
 layout (location=2) in vec2 texCoord;
-layout (location=3) in vec4 vertTangent;   // xyz = T, w = sign of B = w·cross(T, N) (design.md §4)
+layout (location=3) in vec4 vertTangent;   // xyz = T, w = sign of B = w·cross(N, T) (design.md §4)
 out vec3 varyingLightDir;
 out vec3 varyingVertPos;
 out vec3 varyingNormal;

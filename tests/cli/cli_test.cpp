@@ -200,8 +200,21 @@ TEST(Cli, NormalmapAndTangentsToolsWorkAndRefuseBadInput) {
   ASSERT_EQ(t.status, 0) << t.err;
   const auto j = nlohmann::json::parse(t.out);
   ASSERT_EQ(j.size(), 3u);
-  EXPECT_EQ(j[0]["tangent"], (nlohmann::json{1.0, 0.0, 0.0, -1.0}));
+  EXPECT_EQ(j[0]["tangent"], (nlohmann::json{1.0, 0.0, 0.0, 1.0}));  // glTF's w: B = w·cross(N, T)
   const Result missing = runCglab("tangents " + dir + "/none.obj");
   EXPECT_EQ(missing.status, 2);
   EXPECT_EQ(lines(missing.err), 1u) << missing.err;
+}
+
+// glTF files, from Debian's assimp-testmodels: a real one lists every corner, broken ones are exit 2.
+TEST(Cli, TangentsReadsGltfAndRejectsBrokenOnes) {
+  const std::string models = "/usr/share/assimp/models/glTF2/";
+  ASSERT_TRUE(std::filesystem::exists(models)) << "install assimp-testmodels (./cglab installs it)";
+  const Result box = runCglab("tangents " + models + "BoxTextured-glTF-Binary/BoxTextured.glb --json");
+  ASSERT_EQ(box.status, 0) << box.err;
+  EXPECT_EQ(nlohmann::json::parse(box.out).size(), 36u);  // 12 triangles
+  const Result range = runCglab("tangents " + models + "IndexOutOfRange/IndexOutOfRange.gltf");
+  EXPECT_EQ(range.status, 2);
+  EXPECT_EQ(lines(range.err), 1u) << range.err;
+  EXPECT_NE(range.err.find("IndexOutOfRange.gltf"), std::string::npos) << range.err;
 }

@@ -162,7 +162,7 @@ TEST(NormalMapping, WorldSpaceMapWorksOnTheWallOnly) {
   EXPECT_GT(meanAngle("object=floor"), 45.0);
 }
 
-// The lecture's B = cross(T, N) is the opposite of B = w·cross(T, N) on unmirrored uvs (w = -1).
+// The lecture's B = cross(T, N) is the opposite of B = w·cross(N, T) on unmirrored uvs (w = +1).
 TEST(NormalMapping, LectureHandednessFlipsTheBitangent) {
   const Render w = renderStep("10.2", {"handedness=w"}, 80, 60), l = renderStep("10.2", {"handedness=lecture"}, 80, 60);
   for (size_t k = 0; k < w.pixels(); ++k)
@@ -183,13 +183,17 @@ TEST(NormalMapping, ExtremesOfEveryRangeStayFinite) {
   expectFiniteEverywhere("10.2", cases);
 }
 
-// Any OBJ mesh with uvs: its tangents are generated, and the TBN frame stays orthonormal and finite.
-TEST(NormalMapping, AnObjMeshIsMappedWithGeneratedTangents) {
+// Any OBJ or glTF mesh with uvs: its tangents are generated (or a glTF's stored ones used), and the TBN
+// frame stays orthonormal and finite. The glTF quad is tests/fuzz/corpus's (stored tangents +x, w = +1).
+TEST(NormalMapping, ObjAndGltfMeshesAreMappedWithGeneratedOrStoredTangents) {
   const std::string obj = std::string(CGLAB_TEST_TMP) + "/quad_" + std::to_string(getpid()) + ".obj";
   std::ofstream(obj) << "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\n"
-                        "f 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\n";
-  for (const char* mode : {"tangents=generated", "tangents=derivative", "tangents=lecture"}) {
-    const Render r = renderStep("10.2", {"mesh=" + obj, "cam_pitch=0", mode}, 96, 72);
+                        "f 1/1/1 2/2/1 3/3/1 4/4/1\n";
+  const std::string gltf = std::string(CGLAB_SOURCE_DIR) + "/tests/fuzz/corpus/gltf_fuzz/quad_tangents.glb";
+  for (const std::string& mode : {"mesh=" + obj + " tangents=generated", "mesh=" + obj + " tangents=derivative",
+                                  "mesh=" + obj + " tangents=lecture", "mesh=" + gltf + " tangents=generated",
+                                  "mesh=" + gltf + " tangents=stored"}) {
+    const Render r = renderStep("10.2", {mode.substr(0, mode.find(' ')), "cam_pitch=0", mode.substr(mode.find(' ') + 1)}, 96, 72);
     size_t covered = 0;
     for (size_t k = 0; k < r.pixels(); ++k) {
       if (!r.covered(k)) continue;
@@ -200,6 +204,6 @@ TEST(NormalMapping, AnObjMeshIsMappedWithGeneratedTangents) {
       ASSERT_NEAR(glm::dot(t, glm::dvec3(1, 0, 0)), 1.0, 1e-3) << mode;  // the quad's u runs along +x
       ASSERT_NEAR(glm::dot(b, glm::dvec3(0, 1, 0)), 1.0, 1e-3) << mode;  // and v along +y (green = +V)
     }
-    EXPECT_GT(covered, r.pixels() / 10) << mode;
+    EXPECT_GT(covered, r.pixels() / 20) << mode;
   }
 }

@@ -1,0 +1,217 @@
+// Mesh files: OBJ input errors with line numbers, glTF 2.0 through tinygltf, and Debian's assimp-testmodels
+// (real and deliberately broken OBJ and glTF files no one here wrote).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+
+#include "common/params/params.h"
+#include "common/scene/mesh_file.h"
+#include "common/scene/obj.h"
+
+using namespace cglab;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr unsigned kAll = Position | Normal | UV | Tangent;
+const fs::path kModels = "/usr/share/assimp/models";
+
+fs::path scratch() {
+  const fs::path dir = fs::path(CGLAB_TEST_TMP) / "mesh_file" /
+                       ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string writeFile(const std::string& name, const std::string& text) {
+  const fs::path file = scratch() / name;
+  std::ofstream(file) << text;
+  return file.string();
+}
+
+std::string inputError(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no InputError)";
+}
+
+// The error for an OBJ whose `line` (1-based) is `bad`, after a valid triangle.
+std::string objError(const std::string& bad, unsigned attrs = Position) {
+  const std::string file = writeFile("bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\n" + bad + "\nf 1 2 3\n");
+  return inputError([&] { loadObj(file, attrs); });
+}
+
+void expectHas(const std::string& text, const std::string& part) {
+  EXPECT_NE(text.find(part), std::string::npos) << text;
+}
+
+void requireModels() {
+  ASSERT_TRUE(fs::is_directory(kModels)) << kModels << " is missing: install assimp-testmodels (./cglab installs it)";
+}
+
+}  // namespace
+
+// Issue 12: each of these was read silently (nan as 0, 1e39 as inf, a zero normal) or reported wrongly
+// (index −5 as −1, a two-corner face as "has no faces"); each is now an error naming file, line and fix,
+// except the zero normal, which now reads as what it says: no direction, so the computed normal.
+TEST(ObjErrors, NanIsNotReadAsZero) {
+  const std::string e = objError("v nan 0 0");
+  expectHas(e, "bad.obj' line 6: 'nan' is not a finite number");
+}
+
+TEST(ObjErrors, AValueBeyondFloatIsNotInfinite) {
+  const std::string e = objError("v 1e39 0 0");
+  expectHas(e, "line 6: '1e39' is beyond the float range");
+}
+
+TEST(ObjErrors, AZeroNormalReadsAsNoNormal) {
+  // A triangle in the xy plane wound counter-clockwise about +z: its computed normal is +z; the file's
+  // corner 2 names the zero normal, corner 3 the normal (1, 0, 0).
+  const std::string file =
+      writeFile("zero_vn.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 0\nvn 1 0 0\nf 1//1 2//1 3//2\n");
+  const FileMesh m = loadObjMesh(file, Position | Normal);
+  EXPECT_EQ(m.mesh.normals[m.cornerVertex[0]], glm::vec3(0, 0, 1));
+  EXPECT_EQ(m.mesh.normals[m.cornerVertex[1]], glm::vec3(0, 0, 1));
+  EXPECT_EQ(m.mesh.normals[m.cornerVertex[2]], glm::vec3(1, 0, 0));
+}
+
+TEST(ObjErrors, ANegativeIndexIsReportedAsWritten) {
+  const std::string file = writeFile("neg.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -5\n");
+  expectHas(inputError([&] { loadObj(file, Position); }),
+            "neg.obj' line 4: face corner '-5' refers to vertex (v) -5, but 3 come before it");
+}
+
+TEST(ObjErrors, ATwoCornerFaceIsNamed) {
+  const std::string file = writeFile("two.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n");
+  expectHas(inputError([&] { loadObj(file, Position); }), "two.obj' line 4: a face (f) needs at least 3 corners, this one has 2");
+}
+
+TEST(ObjErrors, ShortLinesAndWordsThatAreNoNumbers) {
+  expectHas(objError("v 1 2"), "line 6: a vertex (v) needs 3 numbers, this one has 2");
+  expectHas(objError("vt abc"), "line 6: 'abc' is not a finite number");
+  expectHas(objError("f 1/x 2 3"), "line 6: face corner '1/x' has the index 'x'");
+}
+
+TEST(ObjErrors, RelativeIndicesCountBackFromTheLastOneRead) {
+  const std::string file = writeFile("rel.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\nv 1 1 0\nf -3 -2 -1\n");
+  const MeshData m = loadObj(file, Position);
+  ASSERT_EQ(m.indices.size(), 6u);
+  EXPECT_EQ(m.positions[m.indices[3]], glm::vec3(1, 0, 0));
+  EXPECT_EQ(m.positions[m.indices[5]], glm::vec3(1, 1, 0));
+}
+
+// The OBJ files of assimp-testmodels: every one reads, or fails with an InputError naming it.
+TEST(ObjFiles, AssimpTestModelsReadOrFailClearly) {
+  requireModels();
+  size_t read = 0, refused = 0;
+  for (const fs::path& dir : {kModels / "OBJ", kModels / "invalid"})
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      if (entry.path().extension() != ".obj") continue;
+      try {
+        const FileMesh m = loadMeshFile(entry.path().string(), Position | Normal);
+        EXPECT_GT(m.mesh.indices.size(), 0u) << entry.path();
+        ++read;
+      } catch (const InputError& e) {
+        expectHas(e.what(), entry.path().filename().string());
+        ++refused;
+      }
+    }
+  EXPECT_GE(read, 15u);  // the real ones: boxes, cubes, spider, Wuson
+  EXPECT_GE(refused, 3u);  // empty, malformed (indices out of range), point and line files
+  const std::string malformed = inputError([&] { loadObj((kModels / "invalid/malformed.obj").string(), Position); });
+  expectHas(malformed, "come before it");
+}
+
+TEST(ObjFiles, TheSpiderGetsValidTangents) {
+  requireModels();
+  const FileMesh m = loadMeshFile((kModels / "OBJ/spider.obj").string(), kAll);
+  ASSERT_EQ(m.mesh.tangents.size(), m.mesh.vertexCount());
+  for (const glm::vec4& t : m.mesh.tangents) {
+    ASSERT_TRUE(std::isfinite(t.x) && std::isfinite(t.y) && std::isfinite(t.z));
+    ASSERT_NEAR(glm::length(glm::vec3(t)), 1.0f, 1e-5f);
+    ASSERT_TRUE(t.w == 1.0f || t.w == -1.0f);
+  }
+}
+
+// glTF: our own quad (tests/fuzz/corpus), whose stored tangents are MikkTSpace's: +x, w = +1 once glTF's
+// downward v is turned to ours.
+TEST(GltfFiles, StoredTangentsOfTheQuadMatchGeneratedOnes) {
+  for (const char* name : {"quad_tangents.gltf", "quad_tangents.glb"}) {
+    const std::string file = std::string(CGLAB_SOURCE_DIR) + "/tests/fuzz/corpus/gltf_fuzz/" + name;
+    const FileMesh gen = loadMeshFile(file, kAll), stored = loadMeshFile(file, kAll, TangentSource::Stored);
+    ASSERT_EQ(gen.faceSizes, (std::vector<uint32_t>{3, 3})) << name;
+    ASSERT_EQ(gen.storedTangents.size(), 6u) << name;
+    for (size_t c = 0; c < 6; ++c) {
+      EXPECT_EQ(gen.mesh.tangents[gen.cornerVertex[c]], glm::vec4(1, 0, 0, 1)) << name << " corner " << c;
+      EXPECT_EQ(stored.mesh.tangents[stored.cornerVertex[c]], glm::vec4(1, 0, 0, 1)) << name << " corner " << c;
+      EXPECT_EQ(gen.mesh.positions[gen.cornerVertex[c]].z, 0.5f) << "the node's translation";
+    }
+    EXPECT_EQ(gen.mesh.uvs[gen.cornerVertex[0]], glm::vec2(0, 0)) << "v' = 1 - v";
+    const StoredTangentError e = storedTangentError(gen);
+    EXPECT_EQ(e.maxDeg, 0.0);
+    EXPECT_EQ(e.wMismatches, 0u);
+  }
+}
+
+TEST(GltfFiles, RealModelsRead) {
+  requireModels();
+  const FileMesh box = loadMeshFile((kModels / "glTF2/BoxTextured-glTF/BoxTextured.gltf").string(), kAll);
+  EXPECT_EQ(box.faceSizes.size(), 12u);
+  const FileMesh engine =
+      loadMeshFile((kModels / "glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb").string(), Position | Normal);
+  EXPECT_GT(engine.faceSizes.size(), 100000u);
+  // TANGENT, but no uvs to generate them from: the stored ones are kept, unit and w = ±1
+  const FileMesh morph = loadMeshFile(
+      (kModels / "glTF2/glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf").string(), Position | Normal);
+  ASSERT_EQ(morph.storedTangents.size(), morph.cornerVertex.size());
+  for (const glm::vec4& t : morph.storedTangents) {
+    ASSERT_NEAR(glm::length(glm::vec3(t)), 1.0f, 1e-3f);
+    ASSERT_TRUE(t.w == 1.0f || t.w == -1.0f);
+  }
+  const FileMesh coat = loadMeshFile((kModels / "glTF2/ClearCoat-glTF/ClearCoatTest.gltf").string(), Position | UV);
+  EXPECT_FALSE(coat.normalTexture.empty());
+  EXPECT_TRUE(fs::exists(coat.normalTexture)) << coat.normalTexture;
+}
+
+// The deliberately broken glTF files: each is an InputError naming the file and what is wrong.
+TEST(GltfFiles, BrokenFilesAreNamedErrors) {
+  requireModels();
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"IndexOutOfRange/IndexOutOfRange.gltf", "but the primitive has"},
+      {"IndexOutOfRange/AllIndicesOutOfRange.gltf", "but the primitive has"},
+      {"SchemaFailures/sceneWrongType.gltf", "scene must be a non-negative integer, not \"hello\""},
+      {"wrongTypes/badArray.gltf", "meshes[0].primitives must be an array"},
+      {"wrongTypes/badString.gltf", "must be a string, not 42"},
+      {"wrongTypes/badUint.gltf", "index must be a non-negative integer, not -1"},
+      {"wrongTypes/badNumber.gltf", "normalTexture.scale must be a number or an array"},
+      {"wrongTypes/badObject.gltf", "pbrMetallicRoughness must be an object"},
+      {"wrongTypes/badExtension.gltf", "extensions must be an object of extension objects"},
+      {"IncorrectVertexArrays/Cube.gltf", "not a multiple of 3"},
+      {"BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb", "is not a finite number"},
+      {"BoxBadNormals-glTF-Binary/BoxBadNormals.glb", "NORMAL"},
+      {"MissingBin/BoxTextured.gltf", "not a valid glTF 2.0"},
+      {"RecursiveNodes/RecursiveNodes.gltf", "is its own ancestor"},
+      {"glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_00.gltf", "draws POINTS, not triangles"},
+      {"glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_01.gltf", "draws LINES, not triangles"},
+  };
+  for (const auto& [file, part] : cases) {
+    const std::string e = inputError([&] { loadMeshFile((kModels / "glTF2" / file).string(), Position | Normal); });
+    expectHas(e, fs::path(file).filename().string());
+    expectHas(e, part);
+  }
+}
+
+TEST(GltfFiles, TangentsNeedUvsAndStoredTangentsNeedTangents) {
+  requireModels();
+  const std::string box = (kModels / "glTF2/BoxTextured-glTF/BoxTextured.gltf").string();
+  expectHas(inputError([&] { loadMeshFile(box, kAll, TangentSource::Stored); }), "no stored tangents (TANGENT)");
+  expectHas(inputError([&] { loadMeshFile(writeFile("a.ply", ""), Position); }), "unknown mesh format '.ply'");
+  expectHas(inputError([&] { loadMeshFile(writeFile("a.obj", "v 0 0 0\n"), kAll, TangentSource::Stored); }),
+            "an OBJ stores no tangents");
+}
