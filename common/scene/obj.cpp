@@ -1,6 +1,7 @@
 #include "common/scene/obj.h"
 
 #include <array>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -56,7 +57,7 @@ class ObjChecker {
     while (std::getline(in, text)) {
       ++line_;
       if (!text.empty() && text.back() == '\r') text.pop_back();
-      std::istringstream words(text.substr(0, text.find('#')));
+      std::istringstream words(text.substr(0, commentStart(text)));
       std::string keyword;
       words >> keyword;
       std::vector<std::string> args;
@@ -69,6 +70,13 @@ class ObjChecker {
   }
 
  private:
+  // A comment starts with a # at the start of a word; one inside a word ("67#/34") is part of it.
+  static size_t commentStart(const std::string& text) {
+    for (size_t i = 0; i < text.size(); ++i)
+      if (text[i] == '#' && (i == 0 || std::isspace(static_cast<unsigned char>(text[i - 1])))) return i;
+    return text.size();
+  }
+
   [[noreturn]] void fail(const std::string& what, const std::string& fix) const {
     throw InputError("mesh '" + path_ + "' line " + std::to_string(line_) + ": " + what + "; " + fix);
   }
@@ -97,13 +105,16 @@ class ObjChecker {
       fail("a face (f) needs at least 3 corners, this one has " + std::to_string(args.size()),
            "complete the face or delete the line");
     for (const std::string& corner : args) {
-      size_t start = 0;
-      for (int list = 0; list < 3 && start <= corner.size(); ++list) {
-        const size_t slash = std::min(corner.find('/', start), corner.size());
-        const std::string index = corner.substr(start, slash - start);
-        if (!(index.empty() && list > 0)) checkIndex(index, list, corner);
-        start = slash + 1;
+      // v, v/vt, v//vn or v/vt/vn: only vt may be empty, and only between two slashes
+      std::vector<std::string> parts(1);
+      for (char ch : corner) {
+        if (ch == '/') parts.emplace_back();
+        else parts.back().push_back(ch);
       }
+      if (parts.size() > 3 || (parts.size() == 2 && parts[1].empty()) || (parts.size() == 3 && parts[2].empty()))
+        fail("face corner '" + corner + "' is not v, v/vt, v//vn or v/vt/vn", "fix the face's indices");
+      for (size_t list = 0; list < parts.size(); ++list)
+        if (!(list == 1 && parts[1].empty())) checkIndex(parts[list], int(list), corner);
     }
   }
 

@@ -98,6 +98,23 @@ TEST(ObjErrors, ShortLinesAndWordsThatAreNoNumbers) {
   expectHas(objError("f 1/x 2 3"), "line 6: face corner '1/x' has the index 'x'");
 }
 
+// Found by fuzzing (tests/fuzz): a corner "26/" passed our check but tinyobjloader read a vt index that
+// does not exist.
+TEST(ObjErrors, ACornerEndingInASlashIsNamed) {
+  for (const char* corner : {"3/", "3//", "3/1/1/1"}) {
+    const std::string file = writeFile("slash.obj", std::string("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\nf 1 2 ") + corner + "\n");
+    expectHas(inputError([&] { loadObj(file, Position); }),
+              "line 6: face corner '" + std::string(corner) + "' is not v, v/vt, v//vn or v/vt/vn");
+  }
+}
+
+// Found by fuzzing: "67#/34" was cut at the # as a comment by our check, but read whole by tinyobjloader.
+TEST(ObjErrors, AHashInsideAWordIsNoComment) {
+  expectHas(objError("f 1 2 3#/1"), "line 6: face corner '3#/1' has the index '3#'");
+  const std::string file = writeFile("comment.obj", "v 0 0 0 # origin\nv 1 0 0\nv 0 1 0\n# a face\nf 1 2 3\n");
+  EXPECT_EQ(loadObj(file, Position).indices.size(), 3u);
+}
+
 TEST(ObjErrors, RelativeIndicesCountBackFromTheLastOneRead) {
   const std::string file = writeFile("rel.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\nv 1 1 0\nf -3 -2 -1\n");
   const MeshData m = loadObj(file, Position);
