@@ -3,8 +3,8 @@
 // own frame: tangent T, bitangent B, normal N, assembled per fragment into the TBN matrix.
 // Tweak: `tangents` (the lecture's pole value, the exact linear one, per-vertex normalized, generated for
 // any mesh, a glTF file's stored ones, or none at all from screen derivatives), `space=world` (why tangent
-// space: try wall vs floor), `view` (the map, T, B, N, the tangent error against the sphere's exact frame),
-// `normal_map`, `mesh` (an OBJ or glTF file).
+// space: try wall vs floor), `view` (the map, T, B, N, the tangent error: against the sphere's exact frame,
+// or a file's stored tangents against generated ones), `normal_map`, `mesh` (an OBJ or glTF file).
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -60,6 +60,7 @@ class NormalMapping : public Step {
     prog.set("v_matrix", f.camera.view);
     prog.set("tiling", glm::vec2(p.f("tile_u"), p.f("tile_v")));
     prog.set("analyticSphere", int(obj.empty() && object == "sphere"));
+    prog.set("storedTangents", int(!obj.empty() && mode == "stored"));
     prog.set("capY", float(std::cos(glm::pi<double>() / prec)));  // y of the first ring below a pole
     // a mesh file's own normal map (glTF normalTexture) replaces the default one
     const std::string own = obj.empty() ? "" : fileInfo(obj).normalTexture;
@@ -78,6 +79,9 @@ class NormalMapping : public Step {
     std::snprintf(all, sizeof all, "%.3g°", asFloat(c[1]));
     std::snprintf(cap, sizeof cap, "%.3g°", asFloat(c[2]));
     std::snprintf(fallback, sizeof fallback, "%u of %u fragments", c[3], c[0]);
+    if (!p.str("mesh").empty() && p.choice("tangents") == "stored")
+      return {{"max stored vs generated tangent, on screen", all, asFloat(c[1]) > 0.5}, fileInfo(p.str("mesh")).stored,
+              {"zero-length tangent fallback", fallback}};
     if (!p.str("mesh").empty()) return {fileInfo(p.str("mesh")).stored, {"zero-length tangent fallback", fallback}};
     if (p.choice("object") != "sphere")
       return {{"tangent error", "exact frame known for the sphere only"}, {"zero-length tangent fallback", fallback}};

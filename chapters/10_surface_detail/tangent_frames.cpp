@@ -23,9 +23,16 @@ MeshData withTangents(MeshData m, const std::string& mode) {
 }
 
 MeshData meshFileWithTangents(const std::string& path, const std::string& mode) {
+  const unsigned all = Position | Normal | UV | Tangent;
   if (mode == "derivative") return loadMeshFile(path, Position | Normal | UV).mesh;
-  return loadMeshFile(path, Position | Normal | UV | Tangent,
-                      mode == "stored" ? TangentSource::Stored : TangentSource::Generated).mesh;
+  if (mode != "stored") return loadMeshFile(path, all).mesh;
+  // the file's tangents, each corner with the generated one beside it for view=tangent_error
+  FileMesh stored = loadMeshFile(path, all, TangentSource::Stored);
+  const FileMesh generated = loadMeshFile(path, all);
+  stored.mesh.referenceTangents.resize(stored.mesh.vertexCount());
+  for (size_t c = 0; c < stored.cornerVertex.size(); ++c)
+    stored.mesh.referenceTangents[stored.cornerVertex[c]] = generated.mesh.tangents[generated.cornerVertex[c]];
+  return std::move(stored.mesh);
 }
 
 MeshData sphereWithTangents(int prec, const std::string& mode) {

@@ -19,8 +19,9 @@ MeshData sphereWithTangents(int prec, const std::string& mode);
 // Any mesh with positions, normals and uvs: its own analytic tangents unless generated is asked for (or it
 // has none); derivative drops them; stored keeps the builder's own (the sphere's are the lecture's).
 MeshData withTangents(MeshData m, const std::string& mode);
-// A mesh file (.obj, .gltf, .glb): stored takes the file's tangents (glTF TANGENT), derivative none, every
-// other mode generates them (MikkTSpace's rules, quads and polygons as the file's faces).
+// A mesh file (.obj, .gltf, .glb): stored takes the file's tangents (glTF TANGENT) with the generated ones
+// as referenceTangents, derivative none, every other mode generates them (MikkTSpace's rules, quads and
+// polygons as the file's faces).
 MeshData meshFileWithTangents(const std::string& path, const std::string& mode);
 
 }  // namespace cglab

@@ -15,12 +15,13 @@ void attribute(GLuint vao, GLuint buffer, GLuint location, const std::vector<T>&
 
 Mesh::Mesh(const MeshData& d) {
   glCreateVertexArrays(1, &vao_);
-  glCreateBuffers(5, buffers_);
+  glCreateBuffers(6, buffers_);
   // locations as the lecture's shaders declare them
   attribute(vao_, buffers_[0], 0, d.positions);
   if (!d.normals.empty()) attribute(vao_, buffers_[1], 1, d.normals);
   if (!d.uvs.empty()) attribute(vao_, buffers_[2], 2, d.uvs);
   if (!d.tangents.empty()) attribute(vao_, buffers_[3], 3, d.tangents);
+  if (!d.referenceTangents.empty()) attribute(vao_, buffers_[5], 4, d.referenceTangents);
   glNamedBufferStorage(buffers_[4], GLsizeiptr(d.indexBytes()), d.indices.data(), 0);
   glVertexArrayElementBuffer(vao_, buffers_[4]);
   indexCount_ = GLsizei(d.indices.size());
@@ -28,7 +29,7 @@ Mesh::Mesh(const MeshData& d) {
 }
 
 Mesh::~Mesh() {
-  glDeleteBuffers(5, buffers_);
+  glDeleteBuffers(6, buffers_);
   glDeleteVertexArrays(1, &vao_);
 }
 

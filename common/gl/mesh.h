@@ -17,7 +17,7 @@ class Mesh {
   size_t vertices = 0, triangles = 0, bytes = 0;  // bytes: vertex + index buffers
 
  private:
-  GLuint vao_ = 0, buffers_[5] = {};
+  GLuint vao_ = 0, buffers_[6] = {};
   GLsizei indexCount_ = 0;
 };
 

@@ -9,7 +9,7 @@ namespace cglab {
 
 size_t MeshData::vertexBytes() const {
   return positions.size() * sizeof(glm::vec3) + normals.size() * sizeof(glm::vec3) +
-         uvs.size() * sizeof(glm::vec2) + tangents.size() * sizeof(glm::vec4);
+         uvs.size() * sizeof(glm::vec2) + (tangents.size() + referenceTangents.size()) * sizeof(glm::vec4);
 }
 
 namespace {

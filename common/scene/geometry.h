@@ -19,6 +19,9 @@ struct MeshData {
   // xyz = T = dP/du; w = sign such that B = dP/dv = w * cross(N, T), as MikkTSpace and glTF store it: an
   // unmirrored uv layout has w = +1. The lecture's shader builds B = cross(T, N), which there is -dP/dv.
   std::vector<glm::vec4> tangents;
+  // Optional, location 4 (vertReferenceTangent): other tangents to measure `tangents` against, e.g. the
+  // generated ones for a file's stored tangents. Not part of `attrs`.
+  std::vector<glm::vec4> referenceTangents;
   std::vector<uint32_t> indices;    // triangles
   size_t vertexCount() const { return positions.size(); }
   size_t triangleCount() const { return indices.size() / 3; }

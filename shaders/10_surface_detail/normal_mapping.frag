@@ -6,6 +6,7 @@ in vec3 varyingVertPos;
 in vec3 varyingNormal;
 in vec3 varyingTangent;
 in float varyingTangentSign;
+in vec4 varyingReferenceTangent;
 in vec3 originalVertex;
 in vec2 tc;
 out vec4 fragColor;
@@ -20,6 +21,7 @@ uniform int view;          // VIEW_SHADED | _NORMAL_MAP | _TANGENT | _BITANGENT 
 uniform mat4 mv_matrix;
 uniform mat4 v_matrix;     // world to camera, for space = world
 uniform bool analyticSphere;  // the object is the lecture's sphere: its exact tangent is cross(Y, P)
+uniform bool storedTangents;  // a file's own tangents, the generated ones in varyingReferenceTangent
 uniform float capY;           // |y| above which a point lies in a polar-cap triangle
 
 const int COUNT_FRAGMENTS = 0, COUNT_MAX_ERROR = 1, COUNT_MAX_CAP_ERROR = 2, COUNT_FALLBACK = 3;
@@ -35,9 +37,17 @@ vec3 worldSpaceNormal()
     return safeNormalize(mat3(v_matrix) * retrievedNormal, normalize(varyingNormal));
 }
 
-// Angle in degrees between the tangent used and the sphere's exact one; -1 where it is undefined.
+// Angle in degrees between the tangent used and the sphere's exact one, or a file's stored tangent and the
+// generated one (180° where their w differ); -1 where it is undefined.
 float tangentErrorDeg()
 {
+    if (storedTangents) {
+        if (sign(varyingReferenceTangent.w) != sign(varyingTangentSign)) return 180.0;
+        vec3 n = safeNormalize(varyingNormal, vec3(0.0, 0.0, 1.0));   // made perpendicular as calcNewNormal does
+        vec3 generated = safeNormalize(varyingReferenceTangent.xyz, usedTangent);
+        generated = safeNormalize(generated - dot(generated, n) * n, usedTangent);
+        return degrees(acos(clamp(dot(usedTangent, generated), -1.0, 1.0)));
+    }
     vec3 exact = cross(vec3(0.0, 1.0, 0.0), originalVertex);
     if (!analyticSphere || length(exact) < 1e-6) return -1.0;
     exact = normalize(mat3(mv_matrix) * exact);

@@ -2,6 +2,7 @@
 // product of the lecture's calcNewNormal evaluated from the AOVs and the map itself.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -206,4 +207,54 @@ TEST(NormalMapping, ObjAndGltfMeshesAreMappedWithGeneratedOrStoredTangents) {
     }
     EXPECT_GT(covered, r.pixels() / 20) << mode;
   }
+}
+
+namespace {
+
+// A 2×2 quad facing +z with u along +x and v along +y (glTF's v runs down: it stores 1 − v), so the
+// generated tangent is +x, w = +1; its stored tangents are `stored` at every corner.
+std::string quadWithStoredTangents(const std::string& name, const glm::vec4& stored) {
+  const std::string dir = std::string(CGLAB_TEST_TMP) + "/stored_" + std::to_string(getpid());
+  std::filesystem::create_directories(dir);
+  std::vector<float> f = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0};  // positions
+  for (int k = 0; k < 4; ++k) f.insert(f.end(), {0, 0, 1});         // normals
+  f.insert(f.end(), {0, 1, 1, 1, 1, 0, 0, 0});                       // glTF uvs
+  for (int k = 0; k < 4; ++k) f.insert(f.end(), {stored.x, stored.y, stored.z, stored.w});
+  const std::vector<uint16_t> idx = {0, 1, 2, 0, 2, 3};
+  std::ofstream bin(dir + "/" + name + ".bin", std::ios::binary);
+  bin.write(reinterpret_cast<const char*>(f.data()), std::streamsize(f.size() * sizeof(float)));
+  bin.write(reinterpret_cast<const char*>(idx.data()), std::streamsize(idx.size() * sizeof(uint16_t)));
+  bin.close();
+  std::ofstream(dir + "/" + name + ".gltf")
+      << R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],)"
+      << R"("meshes":[{"primitives":[{"attributes":{"POSITION":0,"NORMAL":1,"TEXCOORD_0":2,"TANGENT":3},"indices":4}]}],)"
+      << R"("buffers":[{"uri":")" << name << R"(.bin","byteLength":204}],"bufferViews":[)"
+      << R"({"buffer":0,"byteOffset":0,"byteLength":48},{"buffer":0,"byteOffset":48,"byteLength":48},)"
+      << R"({"buffer":0,"byteOffset":96,"byteLength":32},{"buffer":0,"byteOffset":128,"byteLength":64},)"
+      << R"({"buffer":0,"byteOffset":192,"byteLength":12}],"accessors":[)"
+      << R"({"bufferView":0,"componentType":5126,"count":4,"type":"VEC3","min":[-1,-1,0],"max":[1,1,0]},)"
+      << R"({"bufferView":1,"componentType":5126,"count":4,"type":"VEC3"},)"
+      << R"({"bufferView":2,"componentType":5126,"count":4,"type":"VEC2"},)"
+      << R"({"bufferView":3,"componentType":5126,"count":4,"type":"VEC4"},)"
+      << R"({"bufferView":4,"componentType":5123,"count":6,"type":"SCALAR"}]})";
+  return dir + "/" + name + ".gltf";
+}
+
+float maxErrorOnScreen(const std::string& gltf) {
+  const Render r = renderStep("10.2", {"mesh=" + gltf, "tangents=stored", "view=tangent_error", "cam_pitch=0"}, 96, 72);
+  float deg;
+  std::memcpy(&deg, &r.stats.counters[1], sizeof deg);
+  return deg;
+}
+
+}  // namespace
+
+// tangents=stored measures the file's tangents against the generated ones on every fragment: 0 where they
+// agree, the rotation where they are turned about the normal, 180° where w differs. The tolerance 0.05°
+// covers float interpolation and acos near 1 (about 0.02° at float precision).
+TEST(NormalMapping, StoredTangentsAreMeasuredAgainstGeneratedOnes) {
+  const float c = std::cos(glm::radians(10.0f)), s = std::sin(glm::radians(10.0f));
+  EXPECT_LT(maxErrorOnScreen(quadWithStoredTangents("same", {1, 0, 0, 1})), 0.05f);
+  EXPECT_NEAR(maxErrorOnScreen(quadWithStoredTangents("turned", {c, s, 0, 1})), 10.0f, 0.05f);
+  EXPECT_EQ(maxErrorOnScreen(quadWithStoredTangents("mirrored", {1, 0, 0, -1})), 180.0f);
 }
