@@ -12,9 +12,9 @@
 
 #include <glm/gtc/constants.hpp>
 
-#include "common/app/normalmap_cmd.h"
 #include "common/app/step.h"
 #include "common/assets/assets.h"
+#include "common/image/normalmap.h"
 #include "common/measure/silhouette.h"
 #include "common/scene/lighting.h"
 #include "tangent_frames.h"
@@ -23,8 +23,8 @@ namespace cglab {
 
 namespace {
 
-// The Moon's relief as a normal map the project derives itself, on first use, into the asset cache:
-//   cglab normalmap --from-height lunar_height -o lunar_normals_derived.png --scale 1.95 --wrap
+// The Moon's relief as a normal map the project derives itself, on first use, into the asset cache, as
+//   cglab normalmap --from-height lunar_height -o lunar_normals_derived.png --scale 1.95 --wrap would.
 // --scale is the height of full white in texel widths. Assumption: lunar_bumpmap.jpg's grey range, 5..250
 // of 255 as measured, spans the Moon's relief of about ±10 km (LOLA: −9.1 km to +10.8 km about the 1737.4 km
 // reference sphere). Full white then stands 20 km·255/245 = 20.8 km high; a texel of the 1024×512 map is
@@ -42,8 +42,8 @@ const bool derivedRegistered = registerGeneratedAsset(
     {"lunar_normals_derived", ".png",
      {{"cglab.normalmap.scale", lunarScale()}, {"cglab.normalmap.method", "central"}, {"cglab.normalmap.wrap", "u"}},
      [](const std::string& path) {
-       runNormalmapCmd({"--from-height", resolveInput("source", "lunar_height"), "-o", path, "--scale", lunarScale(),
-                        "--wrap"});
+       writeNormalMapFromHeight(resolveInput("source", "lunar_height"), path,
+                                {.scale = std::stod(lunarScale()), .wrapU = true});
      }});
 
 // The light sits this far from the moon's centre (the textbook light's |(5,2,2)| is 5.7).

@@ -32,13 +32,7 @@ constexpr double kMaxScale = 1e6;
 
 struct Options {
   std::string height, out;
-  double scale = 1;
-  SlopeMethod method = SlopeMethod::Central;
-  std::string methodName = "central";
-  int bits = 8;
-  NormalConvention convention = NormalConvention::OpenGL;
-  std::string conventionName = "gl";
-  bool wrapU = false;
+  NormalMapRecipe recipe;
 };
 
 std::string shortest(double v) {
@@ -66,23 +60,23 @@ Options parse(const std::vector<std::string>& args) {
     };
     if (a == "--from-height") o.height = value();
     else if (a == "-o" || a == "--output") o.out = value();
-    else if (a == "--scale") o.scale = parseScale(value());
+    else if (a == "--scale") o.recipe.scale = parseScale(value());
     else if (a == "--method") {
-      o.methodName = value();
-      if (o.methodName == "central") o.method = SlopeMethod::Central;
-      else if (o.methodName == "sobel") o.method = SlopeMethod::Sobel;
-      else if (o.methodName == "forward") o.method = SlopeMethod::Forward;
-      else throw InputError("--method '" + o.methodName + "': give central, sobel or forward");
+      const std::string& m = value();
+      if (m == "central") o.recipe.method = SlopeMethod::Central;
+      else if (m == "sobel") o.recipe.method = SlopeMethod::Sobel;
+      else if (m == "forward") o.recipe.method = SlopeMethod::Forward;
+      else throw InputError("--method '" + m + "': give central, sobel or forward");
     } else if (a == "--bits") {
       const std::string& b = value();
       if (b != "8" && b != "16") throw InputError("--bits '" + b + "': give 8 or 16");
-      o.bits = std::stoi(b);
+      o.recipe.bits = std::stoi(b);
     } else if (a == "--convention") {
-      o.conventionName = value();
-      if (o.conventionName == "gl") o.convention = NormalConvention::OpenGL;
-      else if (o.conventionName == "dx") o.convention = NormalConvention::DirectX;
-      else throw InputError("--convention '" + o.conventionName + "': give gl (green = +v) or dx (green = -v)");
-    } else if (a == "--wrap") o.wrapU = true;
+      const std::string& c = value();
+      if (c == "gl") o.recipe.convention = NormalConvention::OpenGL;
+      else if (c == "dx") o.recipe.convention = NormalConvention::DirectX;
+      else throw InputError("--convention '" + c + "': give gl (green = +v) or dx (green = -v)");
+    } else if (a == "--wrap") o.recipe.wrapU = true;
     else throw InputError("normalmap: unexpected '" + a + "'; see cglab normalmap --help");
   }
   if (o.height.empty()) throw InputError("normalmap needs --from-height H.png, the grey height map to convert");
@@ -97,50 +91,17 @@ Options parse(const std::vector<std::string>& args) {
   return o;
 }
 
-Image readHeight(const std::string& path) {
-  Image img;
-  try {
-    img = readImage(path);
-  } catch (const InputError& e) {
-    throw InputError(std::string("--from-height: ") + e.what());
-  }
-  for (size_t k = 0; k < img.pixels.size(); ++k)
-    if (!std::isfinite(img.pixels[k])) {
-      const size_t texel = k / img.channels;
-      throw InputError("--from-height '" + path + "' holds NaN or infinity at pixel (" +
-                       std::to_string(texel % img.width) + ", " + std::to_string(texel / img.width) +
-                       "); give finite heights");
-    }
-  return img;
-}
-
 }  // namespace
 
 int runNormalmapCmd(const std::vector<std::string>& args) {
   for (const auto& a : args)
     if (a == "-h" || a == "--help") return std::printf("%s", kUsage), 0;
   const Options o = parse(args);
-  const Image height = readHeight(o.height);
-  const std::vector<glm::vec3> normals = heightToNormals(height, o.scale, o.method, o.wrapU);
-  const std::vector<unsigned char> bytes = encodeNormalMap(normals, height.width, height.height, o.bits, o.convention);
-
-  const Metadata meta{{"cglab.normalmap.source", o.height},
-                      {"cglab.normalmap.scale", shortest(o.scale)},
-                      {"cglab.normalmap.method", o.methodName},
-                      {"cglab.normalmap.convention", o.conventionName},
-                      {"cglab.normalmap.bits", std::to_string(o.bits)},
-                      {"cglab.normalmap.wrap", o.wrapU ? "u" : "none"},
-                      {"cglab.version", CGLAB_VERSION},
-                      {"Software", std::string("CG Lab ") + CGLAB_VERSION}};
-  if (o.bits == 8) {
-    writePng(o.out, height.width, height.height, 3, bytes, meta);
-  } else {
-    std::vector<std::uint16_t> channels(bytes.size() / 2);
-    std::memcpy(channels.data(), bytes.data(), bytes.size());
-    writePng16(o.out, height.width, height.height, 3, channels, meta);
-  }
-  std::printf("wrote %s (%dx%d, RGB%d, %s, scale %s, %s convention)\n", o.out.c_str(), height.width, height.height,
-              o.bits, o.methodName.c_str(), shortest(o.scale).c_str(), o.conventionName.c_str());
+  const glm::ivec2 size = writeNormalMapFromHeight(o.height, o.out, o.recipe);
+  const char* methods[] = {"central", "sobel", "forward"};
+  std::printf("wrote %s (%dx%d, RGB%d, %s, scale %s, %s convention)\n", o.out.c_str(), size.x, size.y,
+              o.recipe.bits, methods[int(o.recipe.method)], shortest(o.recipe.scale).c_str(),
+              o.recipe.convention == NormalConvention::OpenGL ? "gl" : "dx");
   return 0;
 }
 

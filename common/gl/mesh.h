@@ -18,7 +18,7 @@ class Mesh {
   bool closed = false;
 
  private:
-  GLuint vao_ = 0, buffers_[5] = {};
+  GLuint vao_ = 0, buffers_[6] = {};
   GLsizei indexCount_ = 0;
 };
 

@@ -1,6 +1,7 @@
 #include "common/image/normalmap.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -77,6 +78,24 @@ double dequantize(unsigned code, unsigned max) { return 2.0 * code / max - 1; }
 // atan2(|a×b|, a·b) keeps its precision at the tiny angles of 16-bit encodings, where acos(a·b) loses it.
 double angleDeg(const glm::dvec3& a, const glm::dvec3& b) {
   return glm::degrees(std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)));
+}
+
+
+Image readHeight(const std::string& path) {
+  Image img;
+  try {
+    img = readImage(path);
+  } catch (const InputError& e) {
+    throw InputError(std::string("--from-height: ") + e.what());
+  }
+  for (size_t k = 0; k < img.pixels.size(); ++k)
+    if (!std::isfinite(img.pixels[k])) {
+      const size_t texel = k / img.channels;
+      throw InputError("--from-height '" + path + "' holds NaN or infinity at pixel (" +
+                       std::to_string(texel % img.width) + ", " + std::to_string(texel / img.width) +
+                       "); give finite heights");
+    }
+  return img;
 }
 
 }  // namespace
@@ -171,6 +190,30 @@ std::vector<EncodingError> measureEncodingErrors(const std::vector<glm::vec3>& n
     return e;
   };
   return {measure(rgb(255), 3, "RGB8"), measure(rgb(65535), 6, "RGB16"), measure(rg8, 2, "RG8, z rebuilt")};
+}
+
+glm::ivec2 writeNormalMapFromHeight(const std::string& heightPath, const std::string& outPath, const NormalMapRecipe& r) {
+  const Image height = readHeight(heightPath);
+  const std::vector<unsigned char> bytes =
+      encodeNormalMap(heightToNormals(height, r.scale, r.method, r.wrapU), height.width, height.height, r.bits, r.convention);
+  char scale[32];
+  const char* methods[] = {"central", "sobel", "forward"};
+  const Metadata meta{{"cglab.normalmap.source", heightPath},
+                      {"cglab.normalmap.scale", std::string(scale, std::to_chars(scale, scale + sizeof scale, r.scale).ptr)},
+                      {"cglab.normalmap.method", methods[int(r.method)]},
+                      {"cglab.normalmap.convention", r.convention == NormalConvention::OpenGL ? "gl" : "dx"},
+                      {"cglab.normalmap.bits", std::to_string(r.bits)},
+                      {"cglab.normalmap.wrap", r.wrapU ? "u" : "none"},
+                      {"cglab.version", CGLAB_VERSION},
+                      {"Software", std::string("CG Lab ") + CGLAB_VERSION}};
+  if (r.bits == 8) {
+    writePng(outPath, height.width, height.height, 3, bytes, meta);
+  } else {
+    std::vector<std::uint16_t> channels(bytes.size() / 2);
+    std::memcpy(channels.data(), bytes.data(), bytes.size());
+    writePng16(outPath, height.width, height.height, 3, channels, meta);
+  }
+  return {height.width, height.height};
 }
 
 }  // namespace cglab

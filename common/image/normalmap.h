@@ -55,6 +55,19 @@ std::vector<glm::vec3> heightToNormals(const Image& height, double scale, SlopeM
 std::vector<unsigned char> encodeNormalMap(const std::vector<glm::vec3>& normals, int width, int height, int bits,
                                            NormalConvention convention);
 
+// How a normal map is made from a height map: what `cglab normalmap` takes as options.
+struct NormalMapRecipe {
+  double scale = 1;
+  SlopeMethod method = SlopeMethod::Central;
+  int bits = 8;
+  NormalConvention convention = NormalConvention::OpenGL;
+  bool wrapU = false;
+};
+// Reads the height map `heightPath` (InputError, naming the pixel, for NaN or infinity), makes its normal map
+// and writes it to `outPath` atomically, the recipe in its PNG metadata (cglab.normalmap.*).
+// Returns the map's size.
+glm::ivec2 writeNormalMapFromHeight(const std::string& heightPath, const std::string& outPath, const NormalMapRecipe& r);
+
 // The lecture's decoding: N = normalize(2c − 1) with c the channel in [0,1] (readImage's values), green
 // negated for DirectX maps. Normalizing here equals the shader's normalize(TBN · n): TBN is a rotation.
 std::vector<glm::vec3> decodeNormalMap(const Image& map, NormalConvention convention);

@@ -16,9 +16,12 @@ struct MeshData {
   unsigned attrs = 0;
   std::vector<glm::vec3> positions, normals;
   std::vector<glm::vec2> uvs;
-  // xyz = T = dP/du; w = sign such that B = dP/dv = w * cross(T, N). The lecture's shader builds
-  // B = cross(T, N), which for a right-handed (unmirrored) uv layout is -dP/dv: there w = -1.
+  // xyz = T = dP/du; w = sign such that B = dP/dv = w * cross(N, T), as MikkTSpace and glTF store it: an
+  // unmirrored uv layout has w = +1. The lecture's shader builds B = cross(T, N), which there is -dP/dv.
   std::vector<glm::vec4> tangents;
+  // Optional, location 4 (vertReferenceTangent): other tangents to measure `tangents` against, e.g. the
+  // generated ones for a file's stored tangents. Not part of `attrs`.
+  std::vector<glm::vec4> referenceTangents;
   std::vector<uint32_t> indices;    // triangles
   // A closed surface wound counter-clockwise seen from outside: its back faces are never visible, so they
   // are culled (measured, 10.2's default sphere at 1280x720 on llvmpipe: 155 ms a frame drawn, 44 ms culled).

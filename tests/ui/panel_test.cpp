@@ -145,14 +145,15 @@ struct LoggedFrame {
 };
 
 // `cglab run 10.1 --seconds S` under Xvfb, with `during` run beside it (a shell command, on the same display,
-// started `afterS` seconds in); the frames the window drew, from its --frame-log.
+// started `afterS` seconds after the window appeared); the frames the window drew, from its --frame-log.
 std::vector<LoggedFrame> windowFrames(const std::string& name, double seconds, const std::string& during = "",
                                       double afterS = 0, const std::string& env = "") {
   const std::string log = std::string(CGLAB_TEST_TMP) + "/" + name + ".json";
   std::filesystem::remove(log);
   std::string script = env + " " CGLAB_BINARY " run 10.1 --seconds " + std::to_string(seconds) + " --frame-log " + log +
                        " > /dev/null & ";
-  if (!during.empty()) script += "sleep " + std::to_string(afterS) + "; " + during + "; ";
+  if (!during.empty())
+    script += "xdotool search --sync --name \"CG Lab\" > /dev/null; sleep " + std::to_string(afterS) + "; " + during + "; ";
   script += "wait $!";
   const std::string cmd = "xvfb-run -a -s '-screen 0 1280x720x24' sh -c '" + script + "'";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
@@ -173,11 +174,12 @@ size_t framesAfterSleeping(const std::vector<LoggedFrame>& frames) {
 // Nothing moves, nothing is typed, no file changes: after the first frames (ImGui settling, the one measured
 // frame) the window sleeps instead of redrawing.
 TEST(Window, GoesIdleWhenNothingChanges) {
-  const auto frames = windowFrames("idle", 4);
+  const auto frames = windowFrames("idle", 6);
   ASSERT_FALSE(frames.empty()) << "the window drew nothing";
   EXPECT_LE(frames.size(), 12u) << "it kept redrawing an unchanged picture";
   EXPECT_EQ(framesAfterSleeping(frames), 0u) << "it woke up with nothing changed";
-  EXPECT_LT(frames.back().at - frames.front().at, 1.0) << "it drew for longer than ImGui needs to settle";
+  // the first frames compile both programs (measured and not): seconds on a loaded llvmpipe, then nothing
+  EXPECT_LT(frames.back().at - frames.front().at, 3.0) << "it drew for longer than the first frames need";
 }
 
 // A shader saved while the window sleeps is rebuilt and drawn (the window wakes every 0.25 s to look).
@@ -186,7 +188,7 @@ TEST(Window, RedrawsWhenAShaderFileIsEdited) {
   std::filesystem::remove_all(dir);
   std::filesystem::copy(std::string(CGLAB_SOURCE_DIR) + "/shaders", dir, std::filesystem::copy_options::recursive);
   const std::string edit = "echo // edited >> " + (dir / "10_surface_detail/procedural_bump.frag").string();
-  const auto frames = windowFrames("edit", 5, edit, 3, "CGLAB_SHADER_DIR=" + dir.string());
+  const auto frames = windowFrames("edit", 9, edit, 4, "CGLAB_SHADER_DIR=" + dir.string());
   ASSERT_FALSE(frames.empty());
   EXPECT_GT(framesAfterSleeping(frames), 0u) << "no frame after the edit";
   EXPECT_LE(framesAfterSleeping(frames), 12u);
@@ -194,7 +196,7 @@ TEST(Window, RedrawsWhenAShaderFileIsEdited) {
 
 // Dragging over the scene orbits the camera: a parameter change, drawn at once.
 TEST(Window, RedrawsWhenTheMouseOrbitsTheCamera) {
-  const auto frames = windowFrames("orbit", 5, "xdotool mousemove 300 300 mousedown 1 mousemove 360 320 mouseup 1", 3);
+  const auto frames = windowFrames("orbit", 9, "xdotool mousemove 300 300 mousedown 1 mousemove 360 320 mouseup 1", 4);
   ASSERT_FALSE(frames.empty());
   EXPECT_GT(framesAfterSleeping(frames), 0u) << "no frame after the drag";
 }
