@@ -249,7 +249,10 @@ int runWindow(const WindowOptions& opt) {
       glBindFramebuffer(GL_FRAMEBUFFER, 0);
       glViewport(0, 0, fbw, fbh);
       glClearColor(0, 0, 0, 1);
+      glEnable(GL_SCISSOR_TEST);  // only the panel's columns: the scene's are blitted over (about 1 ms a frame)
+      glScissor(viewW, 0, fbw - viewW, fbh);
       glClear(GL_COLOR_BUFFER_BIT);
+      glDisable(GL_SCISSOR_TEST);
       glBlitNamedFramebuffer(fb.id(), 0, 0, 0, viewW, fbh, 0, 0, viewW, fbh, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 
       ImGui_ImplOpenGL3_NewFrame();
