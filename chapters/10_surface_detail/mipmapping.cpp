@@ -119,6 +119,7 @@ class Mipmapping : public Step {
     o.min = m == "none" ? gl::MinFilter::Linear : m == "nearest" ? gl::MinFilter::NearestMip : gl::MinFilter::Trilinear;
     o.anisotropy = m == "anisotropic" ? float(p.i("aniso")) : 1.0f;
     o.unitNormals = true;  // Toksvig reads |N| and every mode samples the same texels
+    o.normalMap = true;
     return o;
   }
 

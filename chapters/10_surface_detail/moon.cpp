@@ -122,7 +122,9 @@ class Moon : public Step {
     // equirectangular maps: u wraps around the sphere, v clamps at the poles
     const gl::TextureOptions opt{.min = p.b("mipmaps") ? gl::MinFilter::Trilinear : gl::MinFilter::Linear,
                                  .repeatV = false};
-    if (normalMap) f.gpu.texture(p, "normal_map", opt).bind(0);
+    gl::TextureOptions mapOpt = opt;
+    mapOpt.normalMap = true;
+    if (normalMap) f.gpu.texture(p, "normal_map", mapOpt).bind(0);
     if (texture) f.gpu.texture(p, "texture", opt).bind(1);
     mesh.draw();
   }

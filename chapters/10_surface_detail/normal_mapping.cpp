@@ -60,7 +60,7 @@ class NormalMapping : public Step {
     prog.set("tiling", glm::vec2(p.f("tile_u"), p.f("tile_v")));
     prog.set("analyticSphere", int(obj.empty() && object == "sphere"));
     prog.set("capY", float(std::cos(glm::pi<double>() / prec)));  // y of the first ring below a pole
-    f.gpu.texture(p, "normal_map", {}).bind(0);
+    f.gpu.texture(p, "normal_map", {.normalMap = true}).bind(0);
     mesh.draw();
   }
 

@@ -50,14 +50,14 @@ const gl::Texture& Resources::texture(const ParamSet& p, const std::string& para
   opt.flipGreen = opt.flipGreen || (asset && asset->convention == "dx");
   const std::string key = value + "|" + std::to_string(int(opt.min)) + "|" + std::to_string(opt.anisotropy) +
                           "|" + std::to_string(opt.flipGreen) + std::to_string(opt.repeatU) + std::to_string(opt.repeatV) +
-                          std::to_string(opt.unitNormals);
+                          std::to_string(opt.unitNormals) + std::to_string(opt.normalMap);
   auto it = textures_.find(key);
   if (it == textures_.end()) {
     const Image img = readImage(resolveImage(param, value));  // a DEM asset reads as its 16-bit PNG
     try {
       it = textures_.emplace(key, CachedTexture{std::make_unique<gl::Texture>(img, opt)}).first;
     } catch (const std::invalid_argument& e) {
-      throw InputError(param + "=" + value + ": " + e.what() + "; give a smaller image");
+      throw InputError(param + "=" + value + ": " + e.what());
     }
   }
   it->second.used = true;

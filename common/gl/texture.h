@@ -20,10 +20,16 @@ struct TextureOptions {
   // so that the length of a mip level's average measures the spread of the normals it averages and not the
   // file's rounding (Toksvig, step 10.4): at 8 bits a unit normal's length is off by up to 0.7 %.
   bool unitNormals = false;
+  // A tangent-space normal map. RGB maps hold c = (N+1)/2; two-channel maps (BC5-style RG) hold x and y only,
+  // and z = sqrt(1 - x² - y²) is rebuilt here, on load, so every shader still reads RGB; float maps (half or
+  // float EXR) hold N itself, signed, and are turned into c here. One channel is refused: it is a height map.
+  bool normalMap = false;
 };
 
 class Texture {
  public:
+  // Throws std::invalid_argument with the whole message (what is wrong, what to give instead) for an image
+  // larger than GL_MAX_TEXTURE_SIZE or a one-channel normal map.
   Texture(const Image& img, const TextureOptions& opt);
   ~Texture();
   Texture(const Texture&) = delete;

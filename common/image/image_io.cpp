@@ -1,6 +1,10 @@
 #include "common/image/image_io.h"
 
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <unistd.h>
 
@@ -47,6 +51,7 @@ void writePng(const std::string& path, int w, int h, int channels, const std::ve
               const Metadata& meta) {
   atomicWrite(path, [&](const std::string& tmp) {
     ImageSpec spec(w, h, channels, TypeDesc::UINT8);
+    spec.attribute("oiio:UnassociatedAlpha", 1);  // the values as given, never divided by alpha
     for (const auto& [k, v] : meta) spec.attribute(k, v);
     writeWith(tmp, spec, pixels.data());
   });
@@ -56,6 +61,7 @@ void writePng16(const std::string& path, int w, int h, int channels, const std::
                 const Metadata& meta) {
   atomicWrite(path, [&](const std::string& tmp) {
     ImageSpec spec(w, h, channels, TypeDesc::UINT16);
+    spec.attribute("oiio:UnassociatedAlpha", 1);
     for (const auto& [k, v] : meta) spec.attribute(k, v);
     writeWith(tmp, spec, pixels.data());
   });
@@ -75,12 +81,25 @@ void writeExr(const std::string& path, int w, int h, const std::vector<float>& r
 
 Image readImage(const std::string& path) {
   if (!fs::exists(path)) throw InputError("image '" + path + "' does not exist; check the path");
-  auto in = ImageInput::open(path);
+  // values as stored: OpenImageIO would otherwise multiply colour by alpha on read (a grey + alpha PNG,
+  // which is what a two-channel RG normal map is, would come back with R·G for R)
+  ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  auto in = ImageInput::open(path, &config);
   if (!in) throw InputError("image '" + path + "' cannot be read (" + geterror() + "); give a PNG, JPEG, EXR or TIFF file");
   const ImageSpec& spec = in->spec();
+  if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1)
+    throw InputError("image '" + path + "' has no pixels (" + std::to_string(spec.width) + "x" +
+                     std::to_string(spec.height) + ", " + std::to_string(spec.nchannels) + " channels); replace it");
+  if (spec.width > kMaxImageSide || spec.height > kMaxImageSide ||
+      (long long)spec.width * spec.height > kMaxImagePixels)
+    throw InputError("image '" + path + "' is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+                     " px; CG Lab reads up to " + std::to_string(kMaxImageSide) + " px a side and " +
+                     std::to_string(kMaxImagePixels >> 20) + " Mpixel: scale it down");
   Image img;
-  img.width = spec.width, img.height = spec.height, img.channels = spec.nchannels;
+  img.width = spec.width, img.height = spec.height, img.channels = std::min(spec.nchannels, 4);
   img.bits = int(spec.format.basesize()) * 8;
+  img.floating = spec.format.is_floating_point();
   img.pixels.resize(size_t(img.width) * img.height * img.channels);
   if (!in->read_image(0, 0, 0, img.channels, TypeDesc::FLOAT, img.pixels.data()))
     throw InputError("image '" + path + "' is corrupt (" + in->geterror() + "); re-create or replace it");

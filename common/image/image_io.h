@@ -27,8 +27,14 @@ struct Image {
   int bits = 8;               // bits per channel in the file (8, 16, 32 for float)
   std::vector<float> pixels;  // top row first, values as stored (8-bit scaled to [0,1])
   Metadata meta;
+  bool floating = false;      // the file stores floats (half or float, e.g. EXR): values may be signed or > 1
 };
-// Throws InputError naming the file when it is missing or not an image OpenImageIO reads.
+// The largest image read: 16384 px a side (GL_MAX_TEXTURE_SIZE on llvmpipe) and 64 Mpixel, so that the
+// float copy (16 bytes a texel for RGBA) stays at 1 GiB. Checked from the header, before any pixel memory.
+constexpr int kMaxImageSide = 16384;
+constexpr long long kMaxImagePixels = 1LL << 26;
+// Throws InputError naming the file when it is missing, not an image OpenImageIO reads, or larger than the
+// limits above. Channels beyond the fourth (an EXR's depth, say) are not read.
 Image readImage(const std::string& path);
 Metadata readMetadata(const std::string& path);
 

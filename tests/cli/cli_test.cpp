@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "common/image/image_io.h"
+#include "tests/huge_png.h"
 
 using namespace cglab;
 namespace fs = std::filesystem;
@@ -204,4 +205,26 @@ TEST(Cli, NormalmapAndTangentsToolsWorkAndRefuseBadInput) {
   const Result missing = runCglab("tangents " + dir + "/none.obj");
   EXPECT_EQ(missing.status, 2);
   EXPECT_EQ(lines(missing.err), 1u) << missing.err;
+}
+
+// Images that cannot be what the parameter needs, or are too large to read: exit 2, one line, no file.
+TEST(Cli, BadImagesExitTwoAndWriteNothing) {
+  fs::create_directories(testDir());
+  const std::string dir = testDir().string(), out = dir + "/out";
+  writePng(dir + "/grey.png", 8, 8, 1, std::vector<unsigned char>(64, 128));
+  const std::string huge = test::hugePng(30000, 30000);
+  const std::pair<std::string, std::string> cases[] = {
+      {"render 10.2 --set normal_map=" + dir + "/grey.png -o " + out, "one-channel image is not a normal map"},
+      {"render 10.2 --set normal_map=" + huge + " -o " + out, "30000x30000 px"},
+      {"render 10.5 --set heightmap=" + huge + " -o " + out, "scale it down"},
+      {"normalmap --from-height " + huge + " -o " + out + ".png", "scale it down"},
+  };
+  for (const auto& [args, mustContain] : cases) {
+    SCOPED_TRACE(args);
+    const Result r = runCglab(args);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(lines(r.err), 1u) << r.err;
+    EXPECT_NE(r.err.find(mustContain), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out + ".png"));
+  }
 }

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <OpenImageIO/imageio.h>
+
 #include "common/gl/context.h"
 #include "common/image/normalmap.h"
 #include "tests/support.h"
@@ -201,5 +203,89 @@ TEST(NormalMapping, AnObjMeshIsMappedWithGeneratedTangents) {
       ASSERT_NEAR(glm::dot(b, glm::dvec3(0, 1, 0)), 1.0, 1e-3) << mode;  // and v along +y (green = +V)
     }
     EXPECT_GT(covered, r.pixels() / 10) << mode;
+  }
+}
+
+namespace {
+
+// The smooth map's unit normals, as floats (what the 8-bit smoothMap() rounds).
+std::vector<glm::vec3> smoothNormals() {
+  const Image m = readImage(smoothMap());
+  std::vector<glm::vec3> n;
+  for (size_t t = 0; t < size_t(m.width) * m.height; ++t)
+    n.push_back(glm::normalize(glm::vec3(m.pixels[3 * t], m.pixels[3 * t + 1], m.pixels[3 * t + 2]) * 2.0f - 1.0f));
+  return n;
+}
+
+// Largest angle between the `normal` AOVs of the floor mapped with `map` and with smoothMap(), over the
+// pixels both cover; NaN propagates (a NaN normal makes the result NaN, and the test fail).
+double worstAngleAgainstRgb8(const std::string& map, size_t& covered) {
+  const std::vector<std::string> base = {"object=floor", "tile_u=1", "tile_v=1", "cam_pitch=35"};
+  std::vector<std::string> a = base, b = base;
+  a.push_back("normal_map=" + map), b.push_back("normal_map=" + smoothMap());
+  const Render ra = renderStep("10.2", a, 120, 90), rb = renderStep("10.2", b, 120, 90);
+  double worst = 0;
+  covered = 0;
+  for (size_t k = 0; k < ra.pixels(); ++k)
+    if (ra.covered(k) && rb.covered(k)) {
+      ++covered;
+      const double d = angleDeg(ra.at("normal", k), rb.at("normal", k));
+      if (!(d <= worst)) worst = d;
+    }
+  return worst;
+}
+
+}  // namespace
+
+// A two-channel (BC5-style RG) map is a normal map on purpose: z = sqrt(1 - x² - y²) is rebuilt on load.
+// What bounds 1°: both maps round x and y to 8 bits (the same bytes); the RGB map's z is rounded too, the
+// rebuilt one is not, and these normals tilt at most 17°, far from the horizon where z is ill-conditioned.
+TEST(NormalMapInput, TwoChannelMapRendersLikeTheRgbMap) {
+  const Image rgb = readImage(smoothMap());
+  std::vector<unsigned char> rg;
+  for (size_t t = 0; t < size_t(rgb.width) * rgb.height; ++t)
+    for (int c = 0; c < 2; ++c) rg.push_back((unsigned char)std::lround(rgb.pixels[3 * t + c] * 255));
+  const std::string path = std::string(CGLAB_TEST_TMP) + "/rg_normals_" + std::to_string(getpid()) + ".png";
+  writePng(path, rgb.width, rgb.height, 2, rg);
+  size_t covered = 0;
+  const double worst = worstAngleAgainstRgb8(path, covered);
+  EXPECT_GT(covered, 1000u);
+  EXPECT_LT(worst, 1.0);
+}
+
+// A half-float EXR map holds N itself, signed: it must not be clamped to [0,1] as 16-bit unsigned would.
+// What bounds 1°: the reference's 8-bit rounding, at most 0.39° (design.md §5), plus half's 1e-3 rounding.
+TEST(NormalMapInput, SignedHalfFloatMapRendersLikeTheRgbMap) {
+  const std::vector<glm::vec3> n = smoothNormals();
+  const int side = 64;
+  std::vector<float> px;
+  for (const auto& v : n) px.insert(px.end(), {v.x, v.y, v.z});
+  const std::string path = std::string(CGLAB_TEST_TMP) + "/half_normals_" + std::to_string(getpid()) + ".exr";
+  auto out = OIIO::ImageOutput::create(path);
+  ASSERT_TRUE(out);
+  ASSERT_TRUE(out->open(path, OIIO::ImageSpec(side, side, 3, OIIO::TypeDesc::HALF)));
+  ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, px.data()));
+  ASSERT_TRUE(out->close());
+  ASSERT_TRUE(readImage(path).floating);
+  size_t covered = 0;
+  const double worst = worstAngleAgainstRgb8(path, covered);
+  EXPECT_GT(covered, 1000u);
+  EXPECT_LT(worst, 1.0);
+}
+
+// One channel is a height, not a normal: refused with a message that says how to make a normal map.
+TEST(NormalMapInput, OneChannelMapIsRefused) {
+  const std::string path = std::string(CGLAB_TEST_TMP) + "/grey_" + std::to_string(getpid()) + ".png";
+  writePng(path, 8, 8, 1, std::vector<unsigned char>(64, 200));
+  const std::map<std::string, std::vector<std::string>> uses = {
+      {"10.2", {"normal_map=" + path}}, {"10.3", {"mode=normal_map", "normal_map=" + path}}, {"10.4", {"normal_map=" + path}}};
+  for (const auto& [step, sets] : uses) {
+    SCOPED_TRACE(step);
+    try {
+      renderStep(step, sets, 32, 24);
+      ADD_FAILURE() << "a one-channel normal map rendered";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("one-channel image is not a normal map"), std::string::npos) << e.what();
+    }
   }
 }
