@@ -3,8 +3,14 @@
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+
 #include "common/app/headless.h"
 #include "common/assets/assets.h"
+#include "common/gl/errors.h"
 
 namespace cglab {
 
@@ -42,6 +48,7 @@ std::vector<float> renderPanel(const FigureSpec& f, const std::vector<std::strin
   gl::Framebuffer fb(w, h);
   headless.draw(*s.step, s.params, fb);
   const std::vector<float> big = fb.readColorFloat();
+  gl::throwOnGlError("reading back figure '" + f.id + "'");
   std::vector<float> out(size_t(f.width) * f.height * 4, 0.0f);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)

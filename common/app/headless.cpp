@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "common/gl/errors.h"
+
 namespace cglab {
 
 namespace fs = std::filesystem;
@@ -44,7 +46,7 @@ Headless& Headless::get() {
   return h;
 }
 
-Headless::Headless() : renderer_(std::make_unique<Renderer>()) {}
+Headless::Headless() : renderer_(std::make_unique<Renderer>()) { gl::clearGlErrors(); }
 
 FrameStats Headless::draw(Step& step, const ParamSet& p, gl::Framebuffer& fb) {
   FrameStats s = renderer_->drawFrame(step, p, fb);
@@ -52,6 +54,8 @@ FrameStats Headless::draw(Step& step, const ParamSet& p, gl::Framebuffer& fb) {
     std::string first = s.errors.front().substr(0, s.errors.front().find('\n'));
     throw InputError("shader does not compile: " + first + "; fix the shader (cglab run shows the whole log)");
   }
+  gl::throwOnGlError("the colour pass of step " + step.info().id + " at " + std::to_string(fb.width()) + "x" +
+                     std::to_string(fb.height()));
   return s;
 }
 

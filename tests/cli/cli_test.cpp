@@ -228,3 +228,33 @@ TEST(Cli, BadImagesExitTwoAndWriteNothing) {
     EXPECT_FALSE(fs::exists(out + ".png"));
   }
 }
+
+// A GL error in a pass fails the render (exit 1, nothing written) instead of writing what the GL left. The
+// error here is one a student's shader can cause: `a` declared int while the step uploads it as a float
+// (glProgramUniform1f on an int uniform is GL_INVALID_OPERATION), which compiles and links.
+TEST(Cli, GlErrorFailsTheRenderAndWritesNothing) {
+  const fs::path shaders = testDir() / "shaders";
+  fs::remove_all(shaders);
+  fs::create_directories(testDir());
+  fs::copy(fs::path(CGLAB_SOURCE_DIR) / "shaders", shaders, fs::copy_options::recursive);
+  const fs::path frag = shaders / "10_surface_detail/procedural_bump.frag";
+  std::string src = slurp(frag);
+  const std::string decl = "uniform float a;";
+  ASSERT_NE(src.find(decl), std::string::npos);
+  src.replace(src.find(decl), decl.size(), "uniform int a;  ");
+  std::ofstream(frag) << src;
+  const std::string out = (testDir() / "glerror").string();
+  for (const std::string& args : {"render 10.1 --size 32x24 -o " + out, "render 10.1 --size 32x24 --aov normal -o " + out}) {
+    SCOPED_TRACE(args);
+    const Result r = runCglab(args, "CGLAB_SHADER_DIR=" + shaders.string());
+    EXPECT_EQ(r.status, 1);
+    // one line from cglab; a debug context (while the default paths still make one) adds its own "GL error:"
+    std::istringstream err(r.err);
+    std::vector<std::string> said;
+    for (std::string l; std::getline(err, l);) said.push_back(l);
+    ASSERT_FALSE(said.empty());
+    EXPECT_EQ(said.back().rfind("cglab: internal error: GL_INVALID_OPERATION in the colour pass of step 10.1", 0), 0u) << r.err;
+    for (size_t k = 0; k + 1 < said.size(); ++k) EXPECT_EQ(said[k].rfind("GL error: ", 0), 0u) << r.err;
+    for (const auto& e : fs::directory_iterator(testDir())) EXPECT_TRUE(e.is_directory()) << e.path() << " was written";
+  }
+}

@@ -91,4 +91,6 @@ TEST(GlDebug, KhrDebugCatchesGlErrors) {
   glEnable(GL_TEXTURE_2D);  // not a core-profile capability: GL_INVALID_ENUM
   EXPECT_EQ(gl::debugErrorCount(), before + 1);
   EXPECT_FALSE(gl::lastDebugError().empty());
+  EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));  // what renders check after each pass (common/gl/errors.h)
+  EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
 }
