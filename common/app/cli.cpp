@@ -146,17 +146,25 @@ int renderCmd(const Args& a) {
   if ((a.filmstrip || a.mp4) && job.frames < 2)
     throw InputError("--filmstrip and --mp4 need a sequence: add --frames N (N >= 2)");
   if (a.mp4 && !haveFfmpeg()) throw InputError("--mp4 needs ffmpeg: apt-get install ffmpeg (or drop --mp4)");
-  render(job);
+  if (a.filmstrip) checkFilmstrip(job.frames, job.width, job.height, FilmstripSpec{});  // before any frame exists
+  std::vector<std::string> written = render(job);
   if (job.frames > 0) {
+    try {  // a strip or film that fails takes the frames with it: a failed sequence leaves nothing
+      if (a.filmstrip) {
+        written.push_back(job.out + ".filmstrip.png");
+        writeFilmstrip(job.out, job.frames, FilmstripSpec{}, written.back());
+      }
+      if (a.mp4) {
+        written.push_back(job.out + ".mp4");
+        writeMp4(job.out, job.frames, 1 / job.dt, written.back());
+      }
+    } catch (...) {
+      removeFiles(written);
+      throw;
+    }
     std::printf("wrote %s.0000.png ... %s.%04d.png\n", job.out.c_str(), job.out.c_str(), job.frames - 1);
-    if (a.filmstrip) {
-      writeFilmstrip(job.out, job.frames, FilmstripSpec{}, job.out + ".filmstrip.png");
-      std::printf("wrote %s.filmstrip.png\n", job.out.c_str());
-    }
-    if (a.mp4) {
-      writeMp4(job.out, job.frames, 1 / job.dt, job.out + ".mp4");
-      std::printf("wrote %s.mp4\n", job.out.c_str());
-    }
+    if (a.filmstrip) std::printf("wrote %s.filmstrip.png\n", job.out.c_str());
+    if (a.mp4) std::printf("wrote %s.mp4\n", job.out.c_str());
     return 0;
   }
   std::printf("wrote %s.png", job.out.c_str());

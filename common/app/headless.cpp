@@ -59,7 +59,14 @@ FrameStats Headless::draw(Step& step, const ParamSet& p, gl::Framebuffer& fb) {
   return s;
 }
 
-void render(const RenderJob& job, const Metadata& extra) {
+void removeFiles(const std::vector<std::string>& files) {
+  for (const auto& f : files) {
+    std::error_code ec;
+    fs::remove(f, ec);
+  }
+}
+
+std::vector<std::string> render(const RenderJob& job, const Metadata& extra) {
   // everything that can be wrong with the input is checked before anything is drawn or written
   PreparedStep s = prepare(job.step, job.sets);
   checkAovs(*s.step, job.aovs);
@@ -73,26 +80,51 @@ void render(const RenderJob& job, const Metadata& extra) {
   if (job.frames > 0 && !s.params.has("time"))
     throw InputError("--frames: step " + s.step->info().id + " has no time parameter, so every frame would be the same; drop --frames");
   if (!(job.dt > 0) || !std::isfinite(job.dt)) throw InputError("--dt must be a positive number of seconds");
+  const double t0 = job.frames > 0 ? s.params.f("time") : 0;
+  auto timeOf = [&](int frame) { return t0 + frame * job.dt; };
+  if (job.frames > 0) {  // times grow with the frame: the last frame's is the one that can leave the range
+    ParamSet last = s.params;
+    try {
+      last.setValue("time", {timeOf(job.frames - 1), 0, 0});
+    } catch (const InputError& e) {
+      const ParamDecl& d = s.params.decl("time");
+      char what[160];
+      std::snprintf(what, sizeof what, "--frames %d --dt %g: the last frame's time %g s is outside time ", job.frames,
+                    job.dt, timeOf(job.frames - 1));
+      throw InputError(what + d.rangeText() + "; render fewer frames, a smaller --dt or an earlier time");
+    }
+  }
   Headless& h = Headless::get();
   gl::Framebuffer fb(job.width, job.height);
-  const double t0 = job.frames > 0 ? s.params.f("time") : 0;
-  for (int frame = 0; frame < std::max(job.frames, 1); ++frame) {
-    std::string out = job.out;
-    if (job.frames > 0) {
-      char num[16];
-      std::snprintf(num, sizeof num, ".%04d", frame);
-      out += num;
-      s.params.set("time", std::to_string(t0 + frame * job.dt));
+  std::vector<std::string> written;
+  try {
+    for (int frame = 0; frame < std::max(job.frames, 1); ++frame) {
+      std::string out = job.out;
+      if (job.frames > 0) {
+        char num[16];
+        std::snprintf(num, sizeof num, ".%04d", frame);  // sequenceFrame's numbering (common/app/sequence.h)
+        out += num;
+        s.params.setValue("time", {timeOf(frame), 0, 0});
+      }
+      h.draw(*s.step, s.params, fb);  // throws on a shader or GL error before this frame's files exist
+      const auto rgb = fb.readColor();
+      std::vector<std::pair<std::string, std::vector<float>>> aovs;
+      for (const auto& a : job.aovs) aovs.emplace_back(a, h.renderer().renderAov(*s.step, s.params, fb, a));
+      gl::throwOnGlError("the AOV passes and read-backs of step " + s.step->info().id);
+      for (const auto& [name, data] : aovs) {
+        written.push_back(out + "." + name + ".exr");
+        writeExr(written.back(), job.width, job.height, data);
+      }
+      Metadata meta = renderMetadata(*s.step, s.params, job.width, job.height);
+      meta.insert(extra.begin(), extra.end());
+      written.push_back(out + ".png");
+      writePng(written.back(), job.width, job.height, 3, rgb, meta);
     }
-    h.draw(*s.step, s.params, fb);  // throws on a shader error before any file exists
-    const auto rgb = fb.readColor();
-    std::vector<std::pair<std::string, std::vector<float>>> aovs;
-    for (const auto& a : job.aovs) aovs.emplace_back(a, h.renderer().renderAov(*s.step, s.params, fb, a));
-    for (const auto& [name, data] : aovs) writeExr(out + "." + name + ".exr", job.width, job.height, data);
-    Metadata meta = renderMetadata(*s.step, s.params, job.width, job.height);
-    meta.insert(extra.begin(), extra.end());
-    writePng(out + ".png", job.width, job.height, 3, rgb, meta);
+  } catch (...) {
+    removeFiles(written);
+    throw;
   }
+  return written;
 }
 
 }  // namespace cglab

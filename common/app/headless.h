@@ -47,8 +47,11 @@ class Headless {
   std::unique_ptr<Renderer> renderer_;
 };
 
-// Validates everything, renders, then writes OUT.png and one OUT.<aov>.exr per AOV (per frame with --frames).
-// `extra` is added to each PNG's metadata.
-void render(const RenderJob& job, const Metadata& extra = {});
+// Validates everything (a sequence's last time included), renders, then writes OUT.png and one OUT.<aov>.exr
+// per AOV (per frame with --frames). `extra` is added to each PNG's metadata. Returns the files written; when
+// it throws, the files of the frames before are removed: a failed sequence leaves nothing.
+std::vector<std::string> render(const RenderJob& job, const Metadata& extra = {});
+// Removes the files (ignoring any that are gone): what a sequence wrote when a later step fails.
+void removeFiles(const std::vector<std::string>& files);
 
 }  // namespace cglab

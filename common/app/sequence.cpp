@@ -29,10 +29,33 @@ std::string sequenceFrame(const std::string& base, int frame) {
   return base + num + ".png";
 }
 
-void writeFilmstrip(const std::string& base, int frames, const FilmstripSpec& spec, const std::string& out) {
+namespace {
+
+// The frames a strip shows, after checking the spec's own numbers.
+int shownFrames(int frames, const FilmstripSpec& spec) {
   if (spec.count < 1 || spec.every < 1 || spec.zoom < 1 || spec.zoom > 64 || spec.gap < 0)
     throw InputError("filmstrip: count, every and zoom (1..64) must be at least 1 and gap at least 0");
-  const int shown = std::min(spec.count, (frames + spec.every - 1) / spec.every);
+  return std::min(spec.count, (frames + spec.every - 1) / spec.every);
+}
+
+}  // namespace
+
+void checkFilmstrip(int frames, int fw, int fh, const FilmstripSpec& spec) {
+  const int shown = shownFrames(frames, spec);
+  if (shown < 1) throw InputError("filmstrip: no frames; render with --frames N first");
+  const int cw = spec.w > 0 ? spec.w : fw - spec.x, ch = spec.h > 0 ? spec.h : fh - spec.y;
+  if (spec.x < 0 || spec.y < 0 || cw < 1 || ch < 1 || spec.x + cw > fw || spec.y + ch > fh)
+    throw InputError("filmstrip: crop " + std::to_string(spec.x) + "," + std::to_string(spec.y) + " " +
+                     std::to_string(cw) + "x" + std::to_string(ch) + " lies outside the " + std::to_string(fw) + "x" +
+                     std::to_string(fh) + " frames; give one inside them");
+  const long long w = shown * (long long)cw * spec.zoom + (shown - 1LL) * spec.gap, h = (long long)ch * spec.zoom;
+  if (w > 16384 || h > 16384)
+    throw InputError("filmstrip: " + std::to_string(w) + "x" + std::to_string(h) +
+                     " px is too large (16384 a side); show fewer frames, crop or zoom less, or render smaller");
+}
+
+void writeFilmstrip(const std::string& base, int frames, const FilmstripSpec& spec, const std::string& out) {
+  const int shown = shownFrames(frames, spec);
   if (shown < 1) throw InputError("filmstrip: no frames; render with --frames N first");
   std::vector<Image> images;
   for (int k = 0; k < shown; ++k) {
@@ -41,14 +64,9 @@ void writeFilmstrip(const std::string& base, int frames, const FilmstripSpec& sp
       throw InputError("filmstrip: " + sequenceFrame(base, k * spec.every) + " differs in size from frame 0");
   }
   const int fw = images[0].width, fh = images[0].height;
+  checkFilmstrip(frames, fw, fh, spec);
   const int cw = spec.w > 0 ? spec.w : fw - spec.x, ch = spec.h > 0 ? spec.h : fh - spec.y;
-  if (spec.x < 0 || spec.y < 0 || cw < 1 || ch < 1 || spec.x + cw > fw || spec.y + ch > fh)
-    throw InputError("filmstrip: crop " + std::to_string(spec.x) + "," + std::to_string(spec.y) + " " +
-                     std::to_string(cw) + "x" + std::to_string(ch) + " lies outside the " + std::to_string(fw) + "x" +
-                     std::to_string(fh) + " frames; give one inside them");
   const int tile = cw * spec.zoom, w = shown * tile + (shown - 1) * spec.gap, h = ch * spec.zoom;
-  if (w > 16384 || h > 16384) throw InputError("filmstrip: " + std::to_string(w) + "x" + std::to_string(h) +
-                                               " px is too large; show fewer frames, crop or zoom less");
   std::vector<unsigned char> rgb(size_t(w) * h * 3, 255);
   for (int k = 0; k < shown; ++k) {
     const Image& img = images[size_t(k)];

@@ -19,6 +19,10 @@ struct FilmstripSpec {
   int gap = 4;                     // white pixels between frames
 };
 
+// Checks a filmstrip of `frames` frames of w×h before they are rendered: the spec's numbers, the crop inside the
+// frames and the strip's size (InputError, the same writeFilmstrip throws).
+void checkFilmstrip(int frames, int w, int h, const FilmstripSpec& spec);
+
 // The first `frames` frames of BASE as one row in `out` (PNG, with the first frame's metadata and the strip's
 // own). Throws InputError for a missing frame, frames of different sizes or a crop outside them.
 void writeFilmstrip(const std::string& base, int frames, const FilmstripSpec& spec, const std::string& out);

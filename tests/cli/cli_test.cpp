@@ -258,3 +258,31 @@ TEST(Cli, GlErrorFailsTheRenderAndWritesNothing) {
     for (const auto& e : fs::directory_iterator(testDir())) EXPECT_TRUE(e.is_directory()) << e.path() << " was written";
   }
 }
+
+// A sequence is validated before its first frame: the last frame's time, the filmstrip's size. Failing
+// anywhere, it leaves no frame behind.
+TEST(Cli, FailedSequenceLeavesNothing) {
+  fs::remove_all(testDir());
+  fs::create_directories(testDir());
+  const std::string out = (testDir() / "seq").string();
+  const std::pair<std::string, std::string> cases[] = {
+      // 10.4's time is 0..3600 s: frames 0 and 1 fit, frame 2 (4000 s) does not
+      {"render 10.4 --size 32x24 --frames 3 --dt 2000 -o " + out, "the last frame's time 4000 s is outside time [0, 3600]"},
+      {"render 10.4 --size 32x24 --frames 200 --dt 20 -o " + out, "the last frame's time 3980 s"},
+      // six 4000-px frames side by side: 24020 px, over 16384
+      {"render 10.4 --size 4000x8 --frames 6 --filmstrip -o " + out, "filmstrip: 24020x8 px is too large"},
+  };
+  for (const auto& [args, mustContain] : cases) {
+    SCOPED_TRACE(args);
+    const Result r = runCglab(args);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(lines(r.err), 1u) << r.err;
+    EXPECT_NE(r.err.find(mustContain), std::string::npos) << r.err;
+    for (const auto& e : fs::directory_iterator(testDir())) EXPECT_TRUE(e.is_directory()) << e.path() << " was left";
+  }
+  // the same frames within range are written, every one of them
+  const Result ok = runCglab("render 10.4 --size 32x24 --frames 2 --dt 2000 -o " + out);
+  ASSERT_EQ(ok.status, 0) << ok.err;
+  EXPECT_TRUE(fs::exists(out + ".0001.png"));
+  EXPECT_EQ(readMetadata(out + ".0001.png").at("cglab.param.time"), "2000");
+}
