@@ -129,7 +129,7 @@ int renderCmd(const Args& a) {
     if (a.out.empty()) throw InputError("render: no output given; add -o PATH (writes PATH.png)");
     const Metadata m = readMetadata(a.from);
     if (m.count("cglab.figure") && a.sets.empty() && a.size.empty()) {  // an exported figure, as it was made
-      renderFigure(FigureSpec::fromJson(nlohmann::json::parse(m.at("cglab.figure"))), a.out);
+      renderFigure(FigureSpec::fromJsonText(m.at("cglab.figure"), a.from), a.out);
       return std::printf("wrote %s.png\n", a.out.c_str()), 0;
     }
     job = jobFromMetadata(m);

@@ -12,9 +12,14 @@
 //   caption = "..."
 //   set = { a = 1.0 }
 // A bad entry names the manifest line and what to fix; a figure that fails does not stop the others.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <type_traits>
 
 #include <toml++/toml.h>
 
@@ -48,11 +53,34 @@ std::string valueText(const toml::node& v, const std::string& at) {
   throw InputError(at + ": a parameter value must be a number, string, boolean or array");
 }
 
+// A key's value when it has type T, nothing when the key is absent; any other type is an error naming its line
+// (a wrong type never falls back to the default). T = double takes integers too (dt = 1).
+template <class T>
+std::optional<T> typed(const toml::table& t, const char* key, const char* give, const std::string& manifest) {
+  const toml::node* n = t.get(key);
+  if (!n) return std::nullopt;
+  const std::optional<T> v = std::is_same_v<T, double> ? n->value<T>() : n->value_exact<T>();
+  if (!v) throw InputError(lineOf(manifest, *n) + ": " + key + " must be " + give);
+  return v;
+}
+
+// Every key of `t` must be one of `known`: a misspelt key is an error, not a silently ignored line.
+void onlyKeys(const toml::table& t, const std::vector<std::string>& known, const char* where, const std::string& manifest) {
+  for (const auto& [k, v] : t)
+    if (std::find(known.begin(), known.end(), std::string(k.str())) == known.end()) {
+      std::string list;
+      for (const auto& name : known) list += (list.empty() ? "" : ", ") + name;
+      throw InputError(lineOf(manifest, v) + ": unknown key '" + std::string(k.str()) + "' in " + where + "; keys: " + list);
+    }
+}
+
 // The `set` table as --set assignments, each checked against the step so an error names its own line.
 std::vector<std::string> setsOf(const toml::table& t, const std::string& step, const std::string& manifest) {
   std::vector<std::string> sets;
-  const toml::table* set = t["set"].as_table();
-  if (!set) return sets;
+  const toml::node* node = t.get("set");
+  if (!node) return sets;
+  const toml::table* set = node->as_table();
+  if (!set) throw InputError(lineOf(manifest, *node) + ": set must be a table, e.g. set = { a = 0.5 }");
   const PreparedStep s = prepare(step, {});
   ParamSet check = s.params;
   for (const auto& [k, v] : *set) {
@@ -71,35 +99,46 @@ std::vector<std::string> setsOf(const toml::table& t, const std::string& step, c
 FigureSpec figureOf(const toml::table& t, const std::string& manifest) {
   FigureSpec f;
   const std::string at = lineOf(manifest, t);
-  f.id = t["id"].value_or(std::string());
+  onlyKeys(t, {"id", "step", "size", "supersample", "set", "aov", "frames", "dt", "layout", "panel"}, "[[figure]]", manifest);
+  f.id = typed<std::string>(t, "id", "a string, e.g. id = \"bump_torus\"", manifest).value_or("");
   if (f.id.empty()) throw InputError(at + ": figure has no id; add id = \"name\"");
-  const auto step = t["step"].value<std::string>();
+  const auto step = typed<std::string>(t, "step", "a string, e.g. step = \"10.1\"", manifest);
   if (!step) throw InputError(at + ": figure '" + f.id + "' has no step; add step = \"10.1\"");
   try {
     f.step = makeStep(*step)->info().id;
   } catch (const InputError& e) {
     throw InputError(lineOf(manifest, *t.get("step")) + ": " + e.what());
   }
-  if (auto size = t["size"].value<std::string>()) {
+  if (auto size = typed<std::string>(t, "size", "a string WIDTHxHEIGHT, e.g. size = \"640x480\"", manifest)) {
     try {
       parseSize(*size, f.width, f.height);
     } catch (const InputError& e) {
       throw InputError(lineOf(manifest, *t.get("size")) + ": " + e.what());
     }
   }
-  f.supersample = int(t["supersample"].value_or(int64_t(1)));
-  f.frames = int(t["frames"].value_or(int64_t(0)));
-  f.dt = t["dt"].value_or(1.0 / 30);
-  f.layout = t["layout"].value_or(std::string("side_by_side"));
+  // range errors of these are validateFigure's, named at the entry's line
+  f.supersample = int(std::clamp<int64_t>(typed<int64_t>(t, "supersample", "an integer 1..8", manifest).value_or(1), -1, 1000));
+  f.frames = int(std::clamp<int64_t>(typed<int64_t>(t, "frames", "an integer, the frames of the sequence", manifest).value_or(0), -1,
+                                     kMaxFigureFrames + 1));
+  f.dt = typed<double>(t, "dt", "a number of seconds, e.g. dt = 0.04", manifest).value_or(1.0 / 30);
+  f.layout = typed<std::string>(t, "layout", "a string: side_by_side or split", manifest).value_or("side_by_side");
   f.sets = setsOf(t, f.step, manifest);
-  if (auto aov = t["aov"].as_array())
-    for (const auto& a : *aov) f.aovs.push_back(valueText(a, lineOf(manifest, a)));
-  if (auto panels = t["panel"].as_array())
-    for (const auto& node : *panels) {
+  if (const toml::node* aov = t.get("aov")) {
+    if (!aov->as_array()) throw InputError(lineOf(manifest, *aov) + ": aov must be an array of names, e.g. aov = [\"normal\"]");
+    for (const auto& a : *aov->as_array()) {
+      if (!a.as_string()) throw InputError(lineOf(manifest, a) + ": an aov is a name in quotes, e.g. \"normal\"");
+      f.aovs.push_back(a.as_string()->get());
+    }
+  }
+  if (const toml::node* panels = t.get("panel")) {
+    if (!panels->as_array()) throw InputError(lineOf(manifest, *panels) + ": panels are [[figure.panel]] tables");
+    for (const auto& node : *panels->as_array()) {
       const toml::table* p = node.as_table();
       if (!p) throw InputError(lineOf(manifest, node) + ": [[figure.panel]] must be a table");
-      f.panels.push_back({p->get("caption") ? (*p)["caption"].value_or(std::string()) : "", setsOf(*p, f.step, manifest)});
+      onlyKeys(*p, {"caption", "set"}, "[[figure.panel]]", manifest);
+      f.panels.push_back({typed<std::string>(*p, "caption", "a string", manifest).value_or(""), setsOf(*p, f.step, manifest)});
     }
+  }
   try {
     validateFigure(f);
   } catch (const InputError& e) {
@@ -120,10 +159,16 @@ std::vector<FigureSpec> readManifest(const std::string& manifest, std::vector<st
   const toml::array* figures = doc["figure"].as_array();
   if (!figures || figures->empty()) throw InputError(manifest + ": no [[figure]] entries");
   std::vector<FigureSpec> specs;
+  std::map<std::string, std::string> firstLine;  // id -> where it was first defined
   for (const auto& node : *figures) {
     try {
       if (!node.as_table()) throw InputError(lineOf(manifest, node) + ": [[figure]] must be a table");
-      specs.push_back(figureOf(*node.as_table(), manifest));
+      FigureSpec f = figureOf(*node.as_table(), manifest);
+      const auto [it, fresh] = firstLine.emplace(f.id, lineOf(manifest, node));
+      if (!fresh)
+        throw InputError(lineOf(manifest, node) + ": duplicate id '" + f.id + "' (first at " + it->second +
+                         "): each figure writes DIR/ID.png, so give each its own id");
+      specs.push_back(std::move(f));
     } catch (const InputError& e) {
       if (!errors) throw;
       errors->push_back(e.what());

@@ -21,14 +21,38 @@ nlohmann::json FigureSpec::toJson() const {
           {"set", sets}, {"aov", aovs}, {"panels", panelsJson}, {"layout", layout}, {"frames", frames}, {"dt", dt}};
 }
 
-FigureSpec FigureSpec::fromJson(const nlohmann::json& j) {
+FigureSpec FigureSpec::fromJson(const nlohmann::json& j, const std::string& source) {
   FigureSpec f;
-  f.id = j.at("id"), f.step = j.at("step"), f.width = j.at("width"), f.height = j.at("height");
-  f.supersample = j.at("supersample"), f.sets = j.at("set").get<std::vector<std::string>>();
-  f.aovs = j.at("aov").get<std::vector<std::string>>(), f.layout = j.at("layout");
-  f.frames = j.at("frames"), f.dt = j.at("dt");
-  for (const auto& p : j.at("panels")) f.panels.push_back({p.at("caption"), p.at("set").get<std::vector<std::string>>()});
+  // an int field: a JSON integer that fits (a float or a huge number would not convert to int defined)
+  auto integer = [&](const char* key) {
+    const nlohmann::json& v = j.at(key);
+    const bool fits = v.is_number_unsigned() ? v.get<std::uint64_t>() <= 1u << 30
+                                             : v.is_number_integer() && std::abs(v.get<std::int64_t>()) <= 1 << 30;
+    if (!fits) throw InputError(source + ": metadata cglab.figure: " + key + " is not an integer; re-export the figure");
+    return int(v.get<std::int64_t>());
+  };
+  try {
+    f.id = j.at("id"), f.step = j.at("step"), f.width = integer("width"), f.height = integer("height");
+    f.supersample = integer("supersample"), f.sets = j.at("set").get<std::vector<std::string>>();
+    f.aovs = j.at("aov").get<std::vector<std::string>>(), f.layout = j.at("layout");
+    f.frames = integer("frames"), f.dt = j.at("dt").get<double>();
+    for (const auto& p : j.at("panels")) f.panels.push_back({p.at("caption"), p.at("set").get<std::vector<std::string>>()});
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(source + ": metadata cglab.figure is not a figure (" + std::string(e.what()) +
+                     "); re-export it, or render it with --set or --size to use its parameters only");
+  }
   return f;
+}
+
+FigureSpec FigureSpec::fromJsonText(const std::string& text, const std::string& source) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(source + ": metadata cglab.figure is corrupt JSON (" + std::string(e.what()) +
+                     "); re-export it, or render it with --set or --size to use its parameters only");
+  }
+  return fromJson(j, source);
 }
 
 namespace {
@@ -70,9 +94,19 @@ constexpr int kCaptionHeight = 36;
 void validateFigure(const FigureSpec& f) {
   const std::string at = "figure '" + f.id + "'";
   if (f.id.empty()) throw InputError("a figure has no id; add id = \"name\"");
+  // the id names the file DIR/ID.png: a plain name, so that no figure writes outside DIR
+  const bool plain = f.id.size() <= 128 && f.id[0] != '.' && std::all_of(f.id.begin(), f.id.end(), [](char c) {
+    return std::isalnum((unsigned char)c) || c == '.' || c == '_' || c == '-';
+  });
+  if (!plain)
+    throw InputError(at + ": id must be a plain file name (letters, digits, . _ -, not starting with a dot, at most 128); "
+                     "it names DIR/ID.png");
   if (f.width < 1 || f.height < 1 || f.width > 8192 || f.height > 8192)
     throw InputError(at + ": size " + std::to_string(f.width) + "x" + std::to_string(f.height) + ": each side 1..8192");
   if (f.supersample < 1 || f.supersample > 8) throw InputError(at + ": supersample must be 1..8");
+  if (f.frames < 0 || f.frames > kMaxFigureFrames)
+    throw InputError(at + ": frames must be 0.." + std::to_string(kMaxFigureFrames) + " (0: a single render)");
+  if (!(f.dt > 0) || !std::isfinite(f.dt) || f.dt > 3600) throw InputError(at + ": dt must be a number of seconds in (0, 3600]");
   if (f.layout != "side_by_side" && f.layout != "split")
     throw InputError(at + ": layout '" + f.layout + "': give side_by_side or split");
   if (f.layout == "split" && f.panels.size() != 2) throw InputError(at + ": a split figure needs exactly 2 panels");

@@ -26,8 +26,13 @@ struct FigureSpec {
   int frames = 0;                   // > 0: a numbered sequence (single render only)
   double dt = 1.0 / 30;
   nlohmann::json toJson() const;
-  static FigureSpec fromJson(const nlohmann::json& j);
+  // Throws InputError naming `source` (the PNG) when the JSON is not a figure (corrupt metadata).
+  static FigureSpec fromJson(const nlohmann::json& j, const std::string& source = "the figure");
+  static FigureSpec fromJsonText(const std::string& text, const std::string& source);
 };
+
+// A figure's sequence is for a slide's filmstrip or film: 600 frames are 20 s at 30 fps.
+constexpr int kMaxFigureFrames = 600;
 
 // Checks everything that can be wrong before rendering (InputError naming the figure and what to fix).
 void validateFigure(const FigureSpec& f);

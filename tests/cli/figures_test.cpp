@@ -152,3 +152,61 @@ TEST(Deck, FindsEveryFigureAndShaderItReferences) {
             std::string::npos);
   EXPECT_NE(errorFor("<!-- code: shaders/common/ads.glsl \"no such\" \"line\" -->\n").find("fix the anchors"), std::string::npos);
 }
+
+// A wrong type, an unknown key, an unbounded sequence, an id that leaves DIR or repeats: each an error naming
+// its line (never a silent default), and `export` writes nothing outside DIR and exits 2.
+TEST(Figures, EveryDoubtfulLineIsAnError) {
+  const fs::path dir = testDir();
+  const std::string m = (dir / "m.toml").string(), head = "[[figure]]\nid = \"x\"\nstep = \"10.1\"\n";
+  const std::pair<std::string, std::string> cases[] = {
+      {head + "size = 640\n", m + ":4: size must be a string WIDTHxHEIGHT"},
+      {head + "supersample = \"2\"\n", m + ":4: supersample must be an integer"},
+      {head + "supersample = 2.5\n", m + ":4: supersample must be an integer"},
+      {head + "frames = \"3\"\n", m + ":4: frames must be an integer"},
+      {head + "dt = \"fast\"\n", m + ":4: dt must be a number"},
+      {head + "layout = 1\n", m + ":4: layout must be a string"},
+      {head + "set = 3\n", m + ":4: set must be a table"},
+      {head + "aov = \"normal\"\n", m + ":4: aov must be an array"},
+      {head + "aov = [1]\n", m + ":4: an aov is a name in quotes"},
+      {head + "sise = \"64x48\"\n", m + ":4: unknown key 'sise' in [[figure]]"},
+      {head + "[[figure.panel]]\ncaptoin = \"a\"\n", m + ":5: unknown key 'captoin' in [[figure.panel]]"},
+      {head + "[[figure.panel]]\ncaption = 7\n", m + ":5: caption must be a string"},
+      {"[[figure]]\nid = 5\nstep = \"10.1\"\n", m + ":2: id must be a string"},
+      {"[[figure]]\nid = \"x\"\nstep = 10.1\n", m + ":3: step must be a string"},
+      {"[[figure]]\nid = \"s\"\nstep = \"10.4\"\nframes = 100000000\n", m + ":1: figure 's': frames must be 0..600"},
+      {"[[figure]]\nid = \"s\"\nstep = \"10.4\"\nframes = -3\n", m + ":1: figure 's': frames must be 0..600"},
+      {"[[figure]]\nid = \"s\"\nstep = \"10.4\"\nframes = 2\ndt = 0\n", m + ":1: figure 's': dt must be"},
+      {"[[figure]]\nid = \"../x\"\nstep = \"10.1\"\n", m + ":1: figure '../x': id must be a plain file name"},
+      {"[[figure]]\nid = \"/tmp/x\"\nstep = \"10.1\"\n", m + ":1: figure '/tmp/x': id must be a plain file name"},
+      {"[[figure]]\nid = \".hidden\"\nstep = \"10.1\"\n", "id must be a plain file name"},
+      {head + head, m + ":4: duplicate id 'x' (first at " + m + ":1)"},
+  };
+  for (const auto& [text, mustContain] : cases) {
+    SCOPED_TRACE(text);
+    EXPECT_NE(errorOf(text, dir).find(mustContain), std::string::npos) << errorOf(text, dir);
+  }
+  // through the command: exit 2, the line on stderr, nothing written above DIR
+  const fs::path out = dir / "out";
+  fs::remove_all(out);
+  fs::remove(dir / "escaped.png");
+  std::ofstream(dir / "m.toml") << "[[figure]]\nid = \"../escaped\"\nstep = \"10.1\"\nsize = \"16x12\"\n";
+  EXPECT_EQ(run("export " + m + " -o " + out.string(), dir / "log"), 2);
+  EXPECT_NE(slurp(dir / "log").find(m + ":1:"), std::string::npos) << slurp(dir / "log");
+  EXPECT_FALSE(fs::exists(dir / "escaped.png"));
+}
+
+// A PNG whose cglab.figure metadata is not a figure: bad input (exit 2, one line), not an internal error.
+TEST(Figures, CorruptFigureMetadataIsABadInput) {
+  const fs::path dir = testDir();
+  for (const char* meta : {"{not json", "[1, 2]", "{\"id\": \"x\"}",
+                                 R"({"id":"x","step":"10.1","width":1e300,"height":4,"supersample":1,"set":[],"aov":[],"panels":[],"layout":"side_by_side","frames":0,"dt":0.1})",
+                                 R"({"id":"../x","step":"10.1","width":8,"height":4,"supersample":1,"set":[],"aov":[],"panels":[],"layout":"side_by_side","frames":0,"dt":0.1})"}) {
+    SCOPED_TRACE(meta);
+    writePng((dir / "f.png").string(), 1, 1, 3, {0, 0, 0}, {{"cglab.figure", meta}});
+    EXPECT_EQ(run("render --from " + (dir / "f.png").string() + " -o " + (dir / "again").string(), dir / "log"), 2)
+        << slurp(dir / "log");
+    const std::string log = slurp(dir / "log");
+    EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 1) << log;
+    EXPECT_FALSE(fs::exists(dir / "again.png"));
+  }
+}
