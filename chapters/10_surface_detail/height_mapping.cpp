@@ -84,7 +84,7 @@ class HeightMapping : public Step {
     prog.set("colourHeight", int(hf.colour));
     prog.set("lod", float(m.lod));
     prog.set("heightRange", glm::vec2(hf.minH, hf.maxH));
-    prog.set("invRelief", shown_.relief > 0 ? float(1 / shown_.relief) : 0.0f);
+    prog.set("invRelief", measurable(shown_.relief) ? float(1 / shown_.relief) : 0.0f);
     const bool textured = !p.str(colour).empty();
     prog.set("useColorMap", int(textured));
     if (textured) f.gpu.texture(p, colour, opt).bind(0);
@@ -118,7 +118,11 @@ class HeightMapping : public Step {
       std::snprintf(height, sizeof height, "%.2f px at the nearest point", px);
       n.push_back({"grid height error (CPU, at the posts)", height, px > p.f("pixel_error")});
     }
-    if (p.b("measure_error")) {
+    if (p.b("measure_error") && !measurable(shown_.relief)) {
+      std::snprintf(height, sizeof height, "not measured: the relief %.3g units is below float resolution (%.0e)",
+                    shown_.relief, kMinMeasuredRelief);
+      n.push_back({"height error vs full resolution", height});
+    } else if (p.b("measure_error")) {
       const double px = m.maxHeight * shown_.relief * shown_.pxPerUnit;  // as if at the nearest point: a bound
       std::snprintf(height, sizeof height, "RMS %.3g %%, max %.3g %% of the relief (≤ %.2g px)", 100 * m.rmsHeight,
                     100 * m.maxHeight, px);
@@ -132,6 +136,12 @@ class HeightMapping : public Step {
   }
 
  private:
+  // Below this relief (units) the displacement is within a few float ulps of a unit position: an error in
+  // units of the relief would be rounding noise divided by ~0, and 1/relief overflows float (at
+  // height_scale = 1e-40, 0 · inf = NaN). The error is then not measured (invRelief = 0), and the panel says so.
+  static constexpr double kMinMeasuredRelief = 1e-5;
+  static bool measurable(double relief) { return relief >= kMinMeasuredRelief; }
+
   struct MeshPlan {  // the mesh a frame draws: sphere prec nu, or an nu × nv terrain grid
     std::string key, label;
     int nu = 2, nv = 2;

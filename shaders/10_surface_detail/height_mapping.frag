@@ -22,7 +22,7 @@ out vec4 fragColor;
 layout (binding=0) uniform sampler2D t;   // for texture
 uniform bool useColorMap;    // else tinted by height
 uniform vec2 heightRange;    // the map's lowest and highest value
-uniform float invRelief;     // 1 / (|height_scale| · relief of the map); 0 when flat
+uniform float invRelief;     // 1 / (|height_scale| · relief of the map); 0 when too flat to measure
 uniform bool measure_error;
 uniform int view;            // VIEW_SHADED | VIEW_HEIGHT_ERROR | VIEW_NORMAL_ERROR
 

@@ -327,3 +327,23 @@ TEST_F(HeightMapping, DemIsConvertedToA16BitHeightMap) {
   EXPECT_EQ(*hi, 1.0f);
   EXPECT_NEAR(img.pixels[0], (483.0 - 236) / 840, 0.5 / 65535);  // the archive's first elevation, 483 m
 }
+
+// A tiny in-range height_scale: 1/relief would overflow float (0·inf = NaN in the error view and "nan %" in
+// the panel). The error is not measured there, the panel says so, and every pixel stays finite.
+TEST_F(HeightMapping, TinyReliefIsNotMeasuredAndNothingIsNaN) {
+  for (const char* scale : {"height_scale=1e-40", "height_scale=-1e-40", "height_scale=1e-30", "height_scale=0"}) {
+    SCOPED_TRACE(scale);
+    for (const char* view : {"view=height_error", "view=normal_error", "view=shaded"}) {
+      SCOPED_TRACE(view);
+      const Shown s = show({scale, view, "measure_error=true"}, 64, 64);
+      EXPECT_TRUE(allFinite(s.r.color));
+      for (const auto& [name, data] : s.r.aovs) EXPECT_TRUE(allFinite(data)) << name;
+      bool said = false;
+      for (const auto& n : s.notes) {
+        EXPECT_EQ(n.text.find("nan"), std::string::npos) << n.label << ": " << n.text;
+        said |= n.text.find("not measured: the relief") != std::string::npos;
+      }
+      EXPECT_TRUE(said);
+    }
+  }
+}
