@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <optional>
 #include <regex>
 #include <sstream>
 
@@ -88,18 +87,6 @@ std::string lineOf(const std::string& text, const std::string& needle) {
 
 }  // namespace
 
-// The TODO markers of a step's shaders are written by the step's owner; an assignment whose markers are not
-// there yet cannot load, and its tests skip with the loader's message (which names the file and the markers).
-std::optional<Assignment> loadUnlessAwaitingMarkers(const std::string& id, std::string& why) {
-  try {
-    return loadAssignment(id);
-  } catch (const InputError& e) {
-    why = e.what();
-    if (why.find("markers are missing") == std::string::npos) throw;
-    return std::nullopt;
-  }
-}
-
 TEST(Grade, EveryAssignmentIsFound) {
   const auto ids = assignmentIds();  // the four: steps 10.1, 10.2, 10.3, 10.5
   for (const char* id : {"bump", "normal_map", "moon", "displacement"})
@@ -113,21 +100,21 @@ class AssignmentFiles : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(AssignmentFiles, KitMutantsAndRewritesChangeOnlyTheTodoRegions) {
   const fs::path dir = testDir();
-  std::string why;
-  const auto a = loadUnlessAwaitingMarkers(GetParam(), why);
-  if (!a) GTEST_SKIP() << why;
-  EXPECT_EQ(a->maxScore(), 100);
-  writeKit(*a, dir / "kit");
+  // an assignment that does not load (its TODO markers missing from a shader, say) fails here with the
+  // loader's message, which names the file and the markers: never a skip
+  const Assignment a = loadAssignment(GetParam());
+  EXPECT_EQ(a.maxScore(), 100);
+  writeKit(a, dir / "kit");
   for (const char* script : {"run", "grade"})
     EXPECT_NE(fs::status(dir / "kit" / script).permissions() & fs::perms::owner_exec, fs::perms::none) << script;
   EXPECT_NE(slurp(dir / "kit/README.md").find("## How it is graded"), std::string::npos);
   std::vector<fs::path> folders = {dir / "kit/shaders"};  // the kit's student files keep their paths
   for (const char* kind : {"mutants", "equivalents"})
-    for (const auto& e : fs::directory_iterator(a->dir / kind)) folders.push_back(e.path());
+    for (const auto& e : fs::directory_iterator(a.dir / kind)) folders.push_back(e.path());
   for (const auto& folder : folders) {
     SCOPED_TRACE(folder.string());
     bool changed = false;
-    for (const auto& f : a->files) {
+    for (const auto& f : a.files) {
       const fs::path ref = gl::shaderRoot() / f;
       const fs::path copy = folder == dir / "kit/shaders" ? folder / f : folder / fs::path(f).filename();
       ASSERT_TRUE(fs::exists(copy));
@@ -147,10 +134,8 @@ INSTANTIATE_TEST_SUITE_P(Assignments, AssignmentFiles, ::testing::ValuesIn(assig
 class Calibration : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Calibration, SolutionAndRewritesFullMutantsBelowHalf) {
-  std::string why;
-  auto a = loadUnlessAwaitingMarkers(GetParam(), why);
-  if (!a) GTEST_SKIP() << why;
-  Grader grader(*a);
+  const Assignment a = loadAssignment(GetParam());  // throws (fails) with the loader's message
+  Grader grader(a);
   const auto rows = checkAssignment(grader);
   size_t mutants = 0, equivalents = 0;
   for (const auto& row : rows) {
