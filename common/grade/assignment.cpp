@@ -296,6 +296,9 @@ Assignment loadAssignment(const std::string& idOrPath) {
   if (const std::string size = r.str(doc, "size"); !size.empty()) parseSize(size, a.width, a.height);
   a.timeLimitS = r.num(doc, "time_limit_s", a.timeLimitS);
   if (!(a.timeLimitS > 0 && a.timeLimitS <= 600)) throw InputError(file.string() + ": time_limit_s must be in (0, 600] seconds");
+  a.submissionLimitS = r.num(doc, "submission_limit_s", a.submissionLimitS);
+  if (!(a.submissionLimitS >= a.timeLimitS && a.submissionLimitS <= 3600))
+    throw InputError(file.string() + ": submission_limit_s must be from time_limit_s to 3600 seconds");
   a.shaders = r.strings(doc, "shaders");
   a.files = r.strings(doc, "files");
   if (a.shaders.empty() || a.files.empty())
@@ -377,8 +380,16 @@ std::map<std::string, fs::path> findSubmittedFiles(const Assignment& a, const fs
   std::map<std::string, fs::path> found;
   std::map<std::string, std::vector<fs::path>> byName;  // every regular file under dir, links left out
   std::error_code ec;
+  size_t files = 0;
   for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
-    if (!it->is_symlink() && it->is_regular_file()) byName[it->path().filename().string()].push_back(it->path());
+    if (!it->is_symlink() && it->is_regular_file()) {
+      if (++files > kMaxSubmissionFiles) {
+        problems.push_back("your submission holds more than " + std::to_string(kMaxSubmissionFiles) +
+                           " files; upload only your shader files");
+        return found;
+      }
+      byName[it->path().filename().string()].push_back(it->path());
+    }
   for (const auto& f : a.files) {
     const std::string name = fs::path(f).filename().string();
     const auto& candidates = byName[name];
@@ -392,6 +403,16 @@ std::map<std::string, fs::path> findSubmittedFiles(const Assignment& a, const fs
     else
       problems.push_back("your submission holds " + std::to_string(candidates.size()) + " files named " + name +
                          "; upload only one");
+  }
+  for (auto it = found.begin(); it != found.end();) {
+    const std::uintmax_t bytes = fs::file_size(it->second, ec);
+    if (!ec && bytes <= kMaxShaderBytes) {
+      ++it;
+      continue;
+    }
+    problems.push_back(it->second.filename().string() + " is " + (ec ? "unreadable" : std::to_string(bytes / 1024) + " KiB") +
+                       "; a shader is at most " + std::to_string(kMaxShaderBytes / 1024) + " KiB: upload the shader itself");
+    it = found.erase(it);
   }
   // An #include may name only files of the shader tree: no absolute path, no way out with ..
   static const std::regex include(R"(^\s*#\s*include\s+"([^"]*)\")");

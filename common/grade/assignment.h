@@ -6,6 +6,7 @@
 //     // TODO(name) end
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -44,6 +45,7 @@ struct Assignment {
   std::string id, step, title;
   int width = 128, height = 96;            // every render's size
   double timeLimitS = 10;                  // per render (a submission's: or 5x its reference's time, if longer)
+  double submissionLimitS = 180;           // a whole submission's renders together; after it, sets are not run
   std::vector<std::string> shaders;        // the step's stages, relative to shaders/ (the kit holds these)
   std::vector<std::string> files;          // the files a student edits and submits, relative to shaders/
   std::vector<Todo> todos;
@@ -74,8 +76,13 @@ void writeKit(const Assignment& a, const std::filesystem::path& dir);
 // `cglab assignment solution`: the reference versions of the student's files, laid out as in the kit.
 void writeSolution(const Assignment& a, const std::filesystem::path& dir);
 
+// What a submission folder may hold: more is not looked at (a zip bomb, a home folder uploaded by mistake).
+constexpr size_t kMaxSubmissionFiles = 1000;
+constexpr std::uintmax_t kMaxShaderBytes = 256 * 1024;  // a submitted shader; ours are 2 to 8 KiB
+
 // The submitted file for each student file: DIR/shaders/<path> if present, else the one file of that name
-// anywhere under DIR. `problems` gets a line per file missing or submitted twice.
+// anywhere under DIR. `problems` gets a line per file missing, submitted twice or too large, and one when the
+// folder holds more than kMaxSubmissionFiles files.
 std::map<std::string, std::filesystem::path> findSubmittedFiles(const Assignment& a, const std::filesystem::path& dir,
                                                                 std::vector<std::string>& problems);
 

@@ -19,6 +19,7 @@
 
 #include "common/gl/program.h"
 #include "common/grade/compare.h"
+#include "common/image/image_io.h"
 #include "common/params/params.h"
 
 extern char** environ;
@@ -52,6 +53,13 @@ std::string format(const char* fmt, T... v) {
 }
 
 double round2(double x) { return std::round(x * 100) / 100; }
+
+// A parameter set as the key of its reference render.
+std::string setKey(const std::vector<std::string>& set) {
+  std::string key;
+  for (const auto& w : set) key += w + " ";
+  return key;
+}
 
 void replaceAll(std::string& s, const std::string& from, const std::string& to) {
   for (size_t at = s.find(from); !from.empty() && at != std::string::npos; at = s.find(from, at + to.size()))
@@ -168,11 +176,7 @@ nlohmann::json metricsJson(const Comparison& c) {
           {"non_finite", c.nonFinite},    {"non_unit", c.nonUnit},                {"bent", c.bent}};
 }
 
-void writeAtomically(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.parent_path() / ("." + path.filename().string() + ".tmp" + std::to_string(getpid()));
-  std::ofstream(tmp, std::ios::binary) << text;
-  fs::rename(tmp, path);
-}
+void writeAtomically(const fs::path& path, const std::string& text) { writeTextAtomically(path.string(), text); }
 
 fs::path besideResults(const fs::path& results, const std::string& suffix) {
   return results.parent_path() / (results.stem().string() + suffix);
@@ -184,6 +188,7 @@ fs::path besideResults(const fs::path& results, const std::string& suffix) {
 // same set where that is longer; the reference, our own code, gets this slack on time_limit_s before its
 // render counts as failed (a machine far too busy).
 constexpr double kSlowerThanReference = 5, kReferenceSlack = 3;
+constexpr size_t kParallelRenders = 2;  // reference renders at once: this machine's cores
 
 struct Grader::Outcome {
   enum Kind { Ok, CompileError, TimedOut, Failed } kind = Failed;
@@ -215,7 +220,8 @@ nlohmann::json gradescopeJson(const GradeResult& r) {
           {"visibility", "visible"},
           {"stdout_visibility", "hidden"},
           {"tests", tests},
-          {"extra_data", {{"assignment", r.assignment}, {"max_score", r.maxScore}, {"internal_error", r.internalError}}}};
+          {"extra_data", {{"assignment", r.assignment}, {"max_score", r.maxScore}, {"internal_error", r.internalError},
+                          {"binary", r.binary}}}};
 }
 
 std::string reportText(const GradeResult& r) {
@@ -235,7 +241,10 @@ Grader::~Grader() {
   fs::remove_all(work_, ec);
 }
 
-Grader::Pending Grader::start(const fs::path& shaders, const std::vector<std::string>& sets, const fs::path& base) {
+double Grader::since(const Clock::time_point& t) const { return std::chrono::duration<double>(t - made_).count(); }
+
+Grader::Pending Grader::start(const fs::path& shaders, const std::vector<std::string>& sets, const fs::path& base,
+                              const std::string& kind) {
   std::vector<std::string> argv = {o_.binary, "render", a_.step};
   for (const auto& s : sets) argv.insert(argv.end(), {"--set", s});
   argv.insert(argv.end(), {"--size", std::to_string(a_.width) + "x" + std::to_string(a_.height), "--aov", "normal",
@@ -245,11 +254,12 @@ Grader::Pending Grader::start(const fs::path& shaders, const std::vector<std::st
     if (std::strncmp(*e, "CGLAB_SHADER_DIR=", 17) != 0) env.emplace_back(*e);
   fs::create_directories(base.parent_path());
   ++renders_;
-  return {std::make_shared<Running>(spawnChild(argv, env, base.string() + ".out", base.string() + ".err")), base};
+  return {std::make_shared<Running>(spawnChild(argv, env, base.string() + ".out", base.string() + ".err")), base, kind};
 }
 
 Grader::Outcome Grader::finish(const Pending& p, double limitS) {
   const Child c = waitChild(*p.child, limitS);
+  spans_.push_back({p.kind, since(p.child->t0), since(Clock::now())});
   const std::string base = p.base.string();
   Outcome o;
   o.base = p.base, o.seconds = c.seconds;
@@ -281,7 +291,7 @@ GradeResult Grader::grade(const fs::path& submission, const fs::path& results) {
   if (!results.empty()) {
     fs::create_directories(results.parent_path().empty() ? "." : results.parent_path());
     GradeResult placeholder;
-    placeholder.assignment = a_.id, placeholder.maxScore = a_.maxScore();
+    placeholder.assignment = a_.id, placeholder.maxScore = a_.maxScore(), placeholder.binary = o_.binary;
     placeholder.output = "The grader stopped before it finished (it crashed or was stopped from outside): this is "
                          "not your score. Ask course staff.";
     writeAtomically(results, gradescopeJson(placeholder).dump(2) + "\n");
@@ -289,6 +299,7 @@ GradeResult Grader::grade(const fs::path& submission, const fs::path& results) {
   GradeResult r;
   r.assignment = a_.id;
   r.maxScore = a_.maxScore();
+  r.binary = o_.binary;
 
   std::vector<std::string> problems;
   std::map<std::string, fs::path> files;
@@ -307,7 +318,25 @@ GradeResult Grader::grade(const fs::path& submission, const fs::path& results) {
     names.map.emplace_back(shaders.string() + "/", "shaders/");
   }
 
+  // The references first, two at a time (the machine's cores), and never beside a submission's render: a
+  // student's endless loop beside it would slow the reference, and so stretch the limit scaled from its time.
+  std::vector<std::pair<std::string, std::vector<std::string>>> missing;
+  for (const GradeTest& t : a_.tests)
+    for (const auto& set : t.sets)
+      if (problems.empty() && !references_.count(setKey(set)) &&
+          std::none_of(missing.begin(), missing.end(), [&](const auto& m) { return m.first == setKey(set); }))
+        missing.emplace_back(setKey(set), set);
+  for (size_t k = 0; k < missing.size(); k += kParallelRenders) {
+    std::vector<std::pair<std::string, Pending>> batch;
+    for (size_t j = k; j < std::min(missing.size(), k + kParallelRenders); ++j)
+      batch.emplace_back(missing[j].first, start(gl::shaderRoot(), missing[j].second,
+                                                 work_ / "reference" / std::to_string(references_.size() + j - k), "reference"));
+    for (auto& [key, run] : batch) references_[key] = std::make_shared<Outcome>(finish(run, kReferenceSlack * a_.timeLimitS));
+  }
+
   std::string compileError, renderer;
+  double submissionSeconds = 0;  // the submission's renders so far, against submission_limit_s
+  bool overBudget = false;
   for (const GradeTest& t : a_.tests) {
     const auto tt = Clock::now();
     TestResult tr;
@@ -320,21 +349,24 @@ GradeResult Grader::grade(const fs::path& submission, const fs::path& results) {
       sr.set = t.setTexts[i];
       std::string line = format("set %.0f of %.0f", double(i + 1), double(t.sets.size())) +
                          (sr.set.empty() ? " (defaults)" : " (" + sr.set + ")") + ": ";
-      // the reference (unless an earlier submission rendered it) and the submission side by side
-      std::string key;
-      for (const auto& w : t.sets[i]) key += w + " ";
-      auto ref = references_.count(key) ? references_.at(key) : nullptr;
-      std::optional<Pending> refRun, subRun;
-      if (problems.empty() && !ref) refRun = start(gl::shaderRoot(), t.sets[i], work_ / "reference" / std::to_string(references_.size()));
-      if (problems.empty() && !outOfTime) subRun = start(shaders, t.sets[i], dir / (t.id + "-" + std::to_string(i)));
-      if (refRun) ref = references_[key] = std::make_shared<Outcome>(finish(*refRun, kReferenceSlack * a_.timeLimitS));
-      // a busy machine slows both renders alike: the limit grows with the reference's time
-      const Outcome sub = subRun ? finish(*subRun, std::max(a_.timeLimitS, kSlowerThanReference * ref->seconds)) : Outcome{};
+      const auto ref = problems.empty() ? references_.at(setKey(t.sets[i])) : nullptr;
+      overBudget = overBudget || submissionSeconds >= a_.submissionLimitS;
+      std::optional<Pending> subRun;
+      if (problems.empty() && !outOfTime && !overBudget && ref->kind == Outcome::Ok)
+        subRun = start(shaders, t.sets[i], dir / (t.id + "-" + std::to_string(i)), "submission");
+      // a busy machine slows both renders alike: the limit grows with the reference's time, and is cut to
+      // what is left of the submission's own limit
+      const double limit = std::min(std::max(a_.timeLimitS, kSlowerThanReference * (ref ? ref->seconds : 0)),
+                                    a_.submissionLimitS - submissionSeconds);
+      const Outcome sub = subRun ? finish(*subRun, limit) : Outcome{};
+      submissionSeconds += sub.seconds;
       if (!problems.empty()) {
         sr.output = line + "not graded: see the summary\n";
       } else if (ref->kind != Outcome::Ok) {
         r.internalError = true;
         sr.output = line + "the reference could not be rendered (" + ref->message + "); not your fault: ask course staff\n";
+      } else if (!subRun && overBudget) {
+        sr.output = line + format("not run: your renders used the whole submission's %.4g s", a_.submissionLimitS) + "\n";
       } else if (!subRun) {
         sr.output = line + "not run: an earlier set ran out of time\n";
       } else {
@@ -487,24 +519,35 @@ const char* kAssignmentUsage =
 
 }  // namespace
 
+std::string selfBinary() {
+  std::error_code ec;
+  const fs::path self = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) throw std::runtime_error("cannot find the running cglab binary (/proc/self/exe): " + ec.message());
+  return self.string();
+}
+
 int runGradeCmd(const std::vector<std::string>& args) {
-  const CmdArgs a = parse(args, "grade");
-  if (a.help) return std::printf("%s", kGradeUsage), 0;
-  if (a.out.empty()) throw InputError("grade: no output given; add -o results.json");
-  const fs::path results = a.out;
+  // -o first, by itself: every later error, a bad option's included, is written into results.json too
+  fs::path results;
+  for (size_t i = 0; i + 1 < args.size(); ++i)
+    if (args[i] == "-o" || args[i] == "--output") results = args[i + 1];
   GradeResult failed;  // what results.json says when the grade cannot even start
-  failed.assignment = a.positional.empty() ? "" : a.positional[0];
   try {
+    const CmdArgs a = parse(args, "grade");
+    if (a.help) return std::printf("%s", kGradeUsage), 0;
+    if (a.out.empty()) throw InputError("grade: no output given; add -o results.json");
+    failed.assignment = a.positional.empty() ? "" : a.positional[0];
     if (a.positional.size() != 2)
       throw InputError("grade takes an assignment and a submission folder: cglab grade bump submission/ -o results.json");
     if (!fs::is_directory(a.positional[1]))
       throw InputError("submission folder '" + a.positional[1] + "' does not exist; give the folder holding the student's files");
-    Grader grader(loadAssignment(a.positional[0]), {.timeLimitS = a.timeLimitS});
+    Grader grader(loadAssignment(a.positional[0]), {.binary = selfBinary(), .timeLimitS = a.timeLimitS});
     const GradeResult r = grader.grade(a.positional[1], results);
     std::printf("%s", reportText(r).c_str());
     std::printf("wrote %s\n", results.c_str());
     return r.internalError ? 1 : 0;
   } catch (const std::exception& e) {
+    if (results.empty()) throw;
     const bool input = dynamic_cast<const InputError*>(&e) != nullptr;
     failed.output = std::string(input ? "Not graded: " : "The grader failed (ask course staff): ") + e.what() + "\n";
     failed.internalError = !input;
@@ -540,7 +583,7 @@ int runAssignmentCmd(const std::vector<std::string>& args) {
     return std::printf("wrote %s %s\n", what == "make" ? "the starter kit into" : "the reference submission into", a.out.c_str()), 0;
   }
   if (what != "check") throw InputError("assignment: unknown action '" + what + "'; give list, make, solution or check");
-  Grader grader(as, {.timeLimitS = a.timeLimitS});
+  Grader grader(as, {.binary = selfBinary(), .timeLimitS = a.timeLimitS});
   const auto rows = checkAssignment(grader);
   std::printf("%-11s %-24s %8s", "kind", "submission", "score");
   for (const auto& t : as.tests) std::printf(" %10.10s", t.id.c_str());

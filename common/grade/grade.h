@@ -3,6 +3,7 @@
 // scored test by test into Gradescope's results.json, a report and diff images.
 #pragma once
 
+#include <chrono>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -16,7 +17,7 @@
 namespace cglab::grade {
 
 struct GradeOptions {
-  std::string binary = CGLAB_BUILD_DIR "/cglab";  // renders run `BINARY render ...`
+  std::string binary = CGLAB_BUILD_DIR "/cglab";  // renders run `BINARY render ...`; the CLI gives its own
   double timeLimitS = 0;                          // per render (see grade.cpp); 0: the assignment's time_limit_s
 };
 
@@ -42,6 +43,7 @@ struct GradeResult {
   std::string output;  // the summary: score, where it was rendered, what stopped the shader
   std::vector<TestResult> tests;
   bool internalError = false;  // the reference could not be rendered: the course's fault, not the student's
+  std::string binary;          // the cglab binary that rendered (extra_data.binary)
 };
 
 // Gradescope's results format: score, execution_time, output, tests[] (name, score, max_score, status,
@@ -50,6 +52,12 @@ nlohmann::json gradescopeJson(const GradeResult& r);
 std::string reportText(const GradeResult& r);  // the summary, then every test's output
 
 struct Running;  // a child process being waited for (grade.cpp)
+
+// When a render ran, in seconds since its Grader was made: references and submissions never overlap.
+struct RenderSpan {
+  std::string kind;  // "reference" or "submission"
+  double startS = 0, endS = 0;
+};
 
 // Grades submissions of one assignment; the reference renders are made once, on first need, and shared by
 // every submission this Grader grades (same machine, same binary, same run).
@@ -64,21 +72,26 @@ class Grader {
   GradeResult grade(const std::filesystem::path& submission, const std::filesystem::path& results = {});
   const Assignment& assignment() const { return a_; }
   int renders() const { return renders_; }  // child processes started so far
+  const std::vector<RenderSpan>& spans() const { return spans_; }
 
  private:
   struct Outcome;
   struct Pending {  // a render started: `cglab render` in a child process
     std::shared_ptr<Running> child;
     std::filesystem::path base;
+    std::string kind;
   };
   Pending start(const std::filesystem::path& shaders, const std::vector<std::string>& sets,
-                const std::filesystem::path& base);
+                const std::filesystem::path& base, const std::string& kind);
   Outcome finish(const Pending& p, double limitS);  // waits; kills it after limitS
   Assignment a_;
   GradeOptions o_;
   std::filesystem::path work_;
   std::map<std::string, std::shared_ptr<Outcome>> references_;  // by parameter set
   int renders_ = 0, graded_ = 0;
+  std::vector<RenderSpan> spans_;
+  double since(const std::chrono::steady_clock::time_point& t) const;
+  std::chrono::steady_clock::time_point made_ = std::chrono::steady_clock::now();
 };
 
 // Calibration (`cglab assignment check`): the reference solution and every assignments/<id>/equivalents/*
@@ -91,6 +104,9 @@ struct CheckRow {
   std::string verdict;
 };
 std::vector<CheckRow> checkAssignment(Grader& grader);
+
+// The running executable (/proc/self/exe): the CLI's renders run the binary that grades, not the build tree's.
+std::string selfBinary();
 
 // Command-line entry points: the arguments after `grade` / `assignment`. Exit status 0 done (whatever the
 // score), 2 bad input, 1 internal failure; `grade` writes results.json in every case where -o is given.

@@ -71,6 +71,15 @@ void writeAtomically(const std::string& path, const std::function<void(const std
   atomicWrite(path, write);
 }
 
+void writeTextAtomically(const std::string& path, const std::string& text) {
+  atomicWrite(path, [&](const std::string& tmp) {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.close();  // the last buffer is written here: a full disk fails here, not before
+    if (!out) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno) + " (disk full?)");
+  });
+}
+
 void writeExr(const std::string& path, int w, int h, const std::vector<float>& rgba) {
   atomicWrite(path, [&](const std::string& tmp) {
     ImageSpec spec(w, h, 4, TypeDesc::FLOAT);

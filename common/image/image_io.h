@@ -22,6 +22,9 @@ void writeExr(const std::string& path, int w, int h, const std::vector<float>& r
 // folder, same extension), which is then renamed over `path`, or removed when `write` throws.
 void writeAtomically(const std::string& path, const std::function<void(const std::string& tmp)>& write);
 
+// Text written atomically, the write checked (a full disk throws, and leaves neither the file nor a temporary).
+void writeTextAtomically(const std::string& path, const std::string& text);
+
 struct Image {
   int width = 0, height = 0, channels = 0;
   int bits = 8;               // bits per channel in the file (8, 16, 32 for float)

@@ -2,8 +2,8 @@
 // a compile error, an endless loop and bad submissions each end in a valid results.json; a class folder is
 // graded one submission per process. Renders are 128x96, a child process of the cglab binary each.
 //
-// `grade` and `assignment` are called through runGradeCmd / runAssignmentCmd until cli.cpp dispatches them;
-// then `CGLAB_BINARY grade ...` (and `xargs -P 2` for the class folder) says the same.
+// `grade` runs as the command (`CGLAB_BINARY grade ...`, a child process), so its exit status, its options and
+// the binary its renders use are those a user gets; the calibration uses a Grader in-process.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <sys/wait.h>
@@ -40,13 +40,19 @@ std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
-// `cglab grade ARGS`: the exit status runCli gives (InputError: 2).
-int gradeCmd(const std::vector<std::string>& args) {
-  try {
-    return runGradeCmd(args);
-  } catch (const InputError&) {
-    return 2;
+// `cglab grade ARGS` run as the command it is (a child process of the built binary): its exit status.
+// `env`: assignments put in front (VAR=value ...).
+int gradeCmd(const std::vector<std::string>& args, const std::string& env = "") {
+  std::string cmd = env + " '" CGLAB_BINARY "' grade";
+  for (const auto& a : args) {
+    std::string quoted;
+    for (char c : a) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    cmd += " '" + quoted + "'";
   }
+  const fs::path log = fs::path(CGLAB_TEST_TMP) / "grade" / "last-grade.log";
+  fs::create_directories(log.parent_path());
+  const int rc = std::system((cmd + " > '" + log.string() + "." + std::to_string(getpid()) + "' 2>&1").c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
 // A submission: the reference procedural_bump.frag with `from` replaced by `to` (which must occur).
@@ -272,4 +278,125 @@ TEST(Grade, AssignmentCommandWritesKitAndSolution) {
   EXPECT_EQ(slurp(dir / "solution/shaders/10_surface_detail/calc_new_normal.glsl"),
             slurp(gl::shaderRoot() / "10_surface_detail/calc_new_normal.glsl"));
   EXPECT_THROW(runAssignmentCmd({"make", "normal_map", "-o", (dir / "kit").string()}), InputError);  // never overwrites
+}
+
+// Option errors are bad input like any other: exit 2, and results.json says so (docs/grading.md promises a
+// results.json in every case where -o is given).
+TEST(Grade, OptionErrorsStillWriteResults) {
+  const fs::path dir = testDir();
+  fs::create_directories(dir / "sub");
+  for (const std::vector<std::string>& extra : {std::vector<std::string>{"--time-limit", "abc"},
+                                              std::vector<std::string>{"--time-limit", "0"},
+                                              std::vector<std::string>{"--frobnicate"},
+                                              std::vector<std::string>{"extra-positional"}}) {
+    SCOPED_TRACE(extra.front());
+    fs::remove(dir / "results.json");
+    std::vector<std::string> args = {"bump", (dir / "sub").string(), "-o", (dir / "results.json").string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    EXPECT_EQ(gradeCmd(args), 2);
+    ASSERT_TRUE(fs::exists(dir / "results.json"));
+    const auto j = readResults(dir / "results.json");
+    EXPECT_EQ(j["score"], 0.0);
+    EXPECT_NE(j["output"].get<std::string>().find("Not graded: "), std::string::npos) << j["output"];
+  }
+}
+
+// A write that fails (here: a file-size limit of one 512-byte block, as a full disk would) never leaves a
+// truncated results.json: the file is whole JSON or absent, the grader exits 1, and no temporary is left.
+TEST(Grade, AFailedWriteLeavesNoTruncatedResults) {
+  const fs::path dir = testDir();
+  const fs::path sub = bumpSubmission(dir / "sub", "vec3 N;", "vec3 N;");
+  const int status = gradeCmd({"bump", sub.string(), "-o", (dir / "out/results.json").string()}, "trap '' XFSZ; ulimit -f 1;");
+  EXPECT_EQ(status, 1);
+  if (fs::exists(dir / "out/results.json")) {
+    EXPECT_NO_THROW(nlohmann::json::parse(slurp(dir / "out/results.json")));
+  }
+  for (const auto& e : fs::directory_iterator(dir / "out"))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+}
+
+// The renders run the binary that grades (a hard link elsewhere here), not the build tree's.
+TEST(Grade, RendersUseTheBinaryThatGrades) {
+  const fs::path dir = testDir();
+  fs::create_directories(dir / "bin");
+  std::error_code ec;
+  fs::create_hard_link(CGLAB_BINARY, dir / "bin/cglab", ec);
+  if (ec) fs::copy_file(CGLAB_BINARY, dir / "bin/cglab");
+  const fs::path sub = fs::path(CGLAB_SOURCE_DIR) / "assignments/bump/equivalents/vector_cosine";
+  const std::string cmd = (dir / "bin/cglab").string() + " grade bump " + sub.string() + " -o " +
+                          (dir / "results.json").string() + " > " + (dir / "log").string() + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) == 0) << slurp(dir / "log");
+  const auto j = readResults(dir / "results.json");
+  EXPECT_EQ(j["extra_data"]["binary"], (dir / "bin/cglab").string());
+  EXPECT_EQ(j["score"], 100.0);
+}
+
+// A submission's render never runs beside a reference render: a student's endless loop would slow the
+// reference and so stretch the limit scaled from the reference's time.
+TEST(Grade, ReferencesNeverRenderBesideASubmission) {
+  Grader grader(loadAssignment("bump"));
+  const GradeResult r = grader.grade(fs::path(CGLAB_SOURCE_DIR) / "assignments/bump/mutants/cosine");
+  EXPECT_FALSE(r.internalError) << r.output;
+  size_t refs = 0, subs = 0;
+  for (const auto& a : grader.spans()) {
+    refs += a.kind == "reference", subs += a.kind == "submission";
+    for (const auto& b : grader.spans())
+      if (a.kind == "reference" && b.kind == "submission") {
+        EXPECT_TRUE(a.endS <= b.startS || b.endS <= a.startS)
+            << "reference " << a.startS << ".." << a.endS << " s beside submission " << b.startS << ".." << b.endS << " s";
+      }
+  }
+  EXPECT_EQ(refs, 6u);  // bump: 3 tests, 6 sets
+  EXPECT_EQ(subs, 6u);
+}
+
+// A whole submission has a cap: once its renders have used submission_limit_s, the remaining sets are not
+// run. Here every render loops forever, the limit per render is 2 s and the submission's 3 s.
+TEST(Grade, AWholeSubmissionHasATimeCap) {
+  const fs::path dir = testDir();
+  fs::copy(fs::path(CGLAB_SOURCE_DIR) / "assignments/bump/assignment.toml", dir / "assignment.toml");
+  std::string toml = slurp(dir / "assignment.toml");
+  toml.replace(toml.find("time_limit_s = 10"), 17, "time_limit_s = 2\nsubmission_limit_s = 3");
+  std::ofstream(dir / "assignment.toml") << toml;
+  const fs::path sub = bumpSubmission(dir / "sub", "N = safeNormalize(N, geoN);",
+                                      "for (float t = 0.0; a > -100.0 && t >= 0.0; t += 1.0) N += 1e-30 * sin(t * originalVertex);\n"
+                                      "    N = safeNormalize(N, geoN);");
+  Grader grader(loadAssignment(dir.string()));
+  const GradeResult r = grader.grade(sub);
+  double used = 0;
+  for (const auto& s : grader.spans())
+    if (s.kind == "submission") used += s.endS - s.startS;
+  EXPECT_LT(used, 3 + 1.5) << "3 s, plus the last render's kill and the polling";
+  EXPECT_NE(reportText(r).find("not run: your renders used the whole submission's 3 s"), std::string::npos) << reportText(r);
+  EXPECT_EQ(r.score, 0.0);
+}
+
+// Too many files, or a "shader" too large, are refused before anything is read or rendered.
+TEST(Grade, OversizedSubmissionsAreRefused) {
+  const fs::path dir = testDir();
+  const fs::path big = bumpSubmission(dir / "big", "vec3 N;", "vec3 N;");
+  std::ofstream(big / "procedural_bump.frag", std::ios::app) << std::string(300 * 1024, '/') << "\n";
+  ASSERT_EQ(gradeCmd({"bump", big.string(), "-o", (dir / "big.json").string()}), 0);
+  EXPECT_NE(readResults(dir / "big.json")["output"].get<std::string>().find("a shader is at most 256 KiB"), std::string::npos);
+  fs::create_directories(dir / "many");
+  for (int k = 0; k <= 1000; ++k) std::ofstream(dir / "many" / ("f" + std::to_string(k)));
+  ASSERT_EQ(gradeCmd({"bump", (dir / "many").string(), "-o", (dir / "many.json").string()}), 0);
+  EXPECT_NE(readResults(dir / "many.json")["output"].get<std::string>().find("more than 1000 files"), std::string::npos);
+}
+
+// scripts/run_autograder writes its own results.json when the grader cannot run: valid JSON whatever the
+// message holds (a path with a quote and a backslash here).
+TEST(Grade, RunAutograderFallbackIsValidJson) {
+  const fs::path dir = testDir();
+  fs::create_directories(dir / "ag/submission");
+  const std::string missing = (dir / "no\"such\\dir/cglab").string();
+  const std::string cmd = "AUTOGRADER='" + (dir / "ag").string() + "' CGLAB='" + missing + "' '" CGLAB_SOURCE_DIR
+                          "/scripts/run_autograder' bump > '" + (dir / "log").string() + "' 2>&1";
+  const int rc = std::system(cmd.c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 1);
+  nlohmann::json j;
+  ASSERT_NO_THROW(j = nlohmann::json::parse(slurp(dir / "ag/results/results.json"))) << slurp(dir / "ag/results/results.json");
+  EXPECT_NE(j["output"].get<std::string>().find(missing), std::string::npos) << j["output"];
+  EXPECT_EQ(j["score"], 0);
 }

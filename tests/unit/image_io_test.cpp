@@ -37,3 +37,32 @@ TEST(ImageInput, FloatFilesAreMarkedFloating) {
   writePng(png, 2, 2, 1, {0, 64, 128, 255});
   EXPECT_FALSE(readImage(png).floating);
 }
+
+// A write that fails (a file-size limit below the text, as a full disk) throws and leaves neither the file
+// nor its temporary; before, the rename went ahead and left an empty or truncated file.
+TEST(TextOutput, AFailedWriteThrowsAndLeavesNothing) {
+  const std::filesystem::path dir = std::filesystem::path(CGLAB_TEST_TMP) / "full-disk";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {  // the limit only in a child: the rest of the test process keeps writing
+    std::signal(SIGXFSZ, SIG_IGN);  // the write fails with EFBIG instead of killing the process
+    const rlimit limit{100, 100};
+    setrlimit(RLIMIT_FSIZE, &limit);
+    int code = 3;
+    try {
+      writeTextAtomically((dir / "results.json").string(), std::string(100000, 'x'));
+    } catch (const std::exception&) {
+      code = 0;
+    }
+    _exit(code);
+  }
+  int status = -1;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "the failed write must throw";
+  EXPECT_TRUE(std::filesystem::is_empty(dir)) << "neither the file nor a temporary may be left";
+  writeTextAtomically((dir / "results.json").string(), "{}\n");  // and without a limit it writes
+  EXPECT_EQ(std::filesystem::file_size(dir / "results.json"), 3u);
+}
