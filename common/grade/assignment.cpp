@@ -191,6 +191,10 @@ void requireEmpty(const fs::path& dir) {
 }
 
 const std::regex kMarker(R"(^(\s*)//\s*TODO\(([A-Za-z0-9_]+)\)\s+(begin|end)\s*$)");
+// Lines of our other shaders that would show a kit what a TODO asks for: in the kit of an assignment with
+// TODO(name), the region's lines give way to its `// kit: ` lines, uncommented.
+const std::regex kHiddenMarker(R"(^(\s*)//\s*HIDDEN\(([A-Za-z0-9_]+)\)\s+(begin|end)\s*$)");
+const std::regex kKitLine(R"(^(\s*)//\s*kit:\s?(.*)$)");
 
 }  // namespace
 
@@ -352,11 +356,41 @@ std::vector<std::string> kitShaders(const Assignment& a) {
   return {all.begin(), all.end()};
 }
 
+std::string hideAnswers(const Assignment& a, const std::string& source, const std::string& file) {
+  std::string out, open;
+  int n = 0, openedAt = 0;
+  for (const auto& line : lines(source)) {
+    ++n;
+    std::smatch m;
+    if (std::regex_match(line, m, kHiddenMarker)) {
+      const std::string where = file + ":" + std::to_string(n);
+      if (m[3] == "begin") {
+        if (!open.empty()) throw InputError(where + ": HIDDEN(" + m[2].str() + ") begins inside HIDDEN(" + open + ")");
+        open = m[2], openedAt = n;
+      } else if (m[2] != open) {
+        throw InputError(where + ": HIDDEN(" + m[2].str() + ") end without its begin");
+      } else {
+        open.clear();
+      }
+      continue;
+    }
+    const bool hides = !open.empty() && std::any_of(a.todos.begin(), a.todos.end(), [&](const Todo& t) { return t.name == open; });
+    if (!hides) {
+      out += line + "\n";
+    } else if (std::regex_match(line, m, kKitLine)) {
+      out += m[1].str() + m[2].str() + "\n";
+    }
+  }
+  if (!open.empty()) throw InputError(file + ":" + std::to_string(openedAt) + ": HIDDEN(" + open + ") begin has no end");
+  return out;
+}
+
 void writeKit(const Assignment& a, const fs::path& dir) {
   requireEmpty(dir);
   for (const auto& f : kitShaders(a)) {
     const bool student = std::find(a.files.begin(), a.files.end(), f) != a.files.end();
-    writeText(dir / "shaders" / f, student ? starterSource(a, f) : readText(gl::shaderRoot() / f));
+    writeText(dir / "shaders" / f, hideAnswers(a, student ? starterSource(a, f) : readText(gl::shaderRoot() / f),
+                                               (gl::shaderRoot() / f).string()));
   }
   writeText(dir / "README.md", readText(a.dir / "README.md") + gradingSection(a));
   writeText(dir / "run",

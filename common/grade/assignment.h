@@ -68,6 +68,15 @@ TodoSplit splitTodos(const std::string& source, const std::string& file);
 // The starter version of a reference shader: each region's lines replaced by its hint and placeholder.
 std::string starterSource(const Assignment& a, const std::string& file);
 
+// A shader as a kit shows it: regions our shaders mark with
+//     // HIDDEN(name) begin
+//     ... lines that would show what TODO(name) asks for ...
+//     // kit: the line the kit has instead
+//     // HIDDEN(name) end
+// give way to their `// kit:` lines (uncommented) when the assignment has a TODO(name); the markers go too.
+// Throws InputError (file:line) on an unpaired marker.
+std::string hideAnswers(const Assignment& a, const std::string& source, const std::string& file);
+
 // The shader files a kit needs: the stages and everything they include, relative to shaders/.
 std::vector<std::string> kitShaders(const Assignment& a);
 // `cglab assignment make`: README.md (the task and its grading), shaders/ (the step's files, the student's

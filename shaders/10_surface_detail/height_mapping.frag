@@ -64,7 +64,10 @@ void main(void)
 
     if (measure_error || view != VIEW_SHADED) {
         // the full-resolution surface at this uv: height s·h and normal from level 0
+        // HIDDEN(displace) begin
         float heightError = abs(heightAbove(originalVertex) - height_scale * heightAt(tc, 0.0)) * invRelief;
+        // kit: float heightError = 0.0;   // the reference measures the displacement TODO(displace) makes
+        // HIDDEN(displace) end
         vec3 exact = displacedNormal(surfaceAt(tc), tc, 0.0);
         vec3 used = safeNormalize(objectNormal, exact);
         float normalError = atan(length(cross(used, exact)), dot(used, exact));   // radians, exact when small

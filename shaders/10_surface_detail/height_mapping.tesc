@@ -45,7 +45,10 @@ void main(void)
     behind = false;
     for (int k = 0; k < 3; ++k) {
         Surface S = surfaceAt(vertUv[k]);
+        // HIDDEN(displace) begin
         vec4 e = mv_matrix * vec4(S.P + S.N * (heightAt(vertUv[k], 0.0) * height_scale), 1.0);
+        // kit: vec4 e = mv_matrix * vec4(S.P, 1.0);   // the reference: the displaced corner, as TODO(displace)
+        // HIDDEN(displace) end
         vec4 clip = proj_matrix * e;
         eye[k] = e.xyz;
         behind = behind || clip.w <= 0.0;

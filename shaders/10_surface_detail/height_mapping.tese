@@ -19,7 +19,10 @@ void main(void)
     Surface S = surfaceAt(uv);
     float lod = lodAt(S.P);
     float height = heightAt(uv, lod);
+    // HIDDEN(displace) begin
     vec3 p = S.P + S.N * (height * height_scale);
+    // kit: vec3 p = S.P;   // the reference displaces here as TODO(displace) in height_mapping.vert does
+    // HIDDEN(displace) end
     vec3 n = normals == NORMALS_LECTURE ? S.N : displacedNormal(S, uv, lod);
     emitDisplaced(p, n, S.N, uv, height);
     countEvent(COUNT_TES_RUNS);

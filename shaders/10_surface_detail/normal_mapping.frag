@@ -1,6 +1,6 @@
 #version 430
-// Step 10.2, normal mapping (法线贴图): the normal comes from a map, RGB = (N+1)/2, expressed in tangent
-// space and turned into camera space by the TBN matrix built per fragment (calcNewNormal, the lecture's).
+// Step 10.2, normal mapping (法线贴图): the normal comes from a map, expressed in tangent space and turned
+// into camera space per fragment (calcNewNormal, the lecture's).
 in vec3 varyingLightDir;
 in vec3 varyingVertPos;
 in vec3 varyingNormal;
@@ -31,7 +31,10 @@ vec3 worldSpaceNormal()
 {
     usedTangent = vec3(0.0);
     usedBitangent = vec3(0.0);
+    // HIDDEN(normal) begin
     vec3 retrievedNormal = texture(normMap, tc).xyz * 2.0 - 1.0;
+    // kit: vec3 retrievedNormal = vec3(0.0, 0.0, 1.0);   // the reference decodes the map as TODO(normal) does
+    // HIDDEN(normal) end
     return safeNormalize(mat3(v_matrix) * retrievedNormal, normalize(varyingNormal));
 }
 

@@ -400,3 +400,54 @@ TEST(Grade, RunAutograderFallbackIsValidJson) {
   EXPECT_NE(j["output"].get<std::string>().find(missing), std::string::npos) << j["output"];
   EXPECT_EQ(j["score"], 0);
 }
+
+namespace {
+
+std::string withoutSpace(const std::string& s) {
+  std::string o;
+  for (char c : s)
+    if (!std::isspace((unsigned char)c)) o += c;
+  return o;
+}
+
+}  // namespace
+
+// A kit's shaders, the student's and the others alike, show no line of the answers: no line of a TODO
+// region verbatim, and none of the expressions that are the answer written another way (the displacement in
+// the tessellation stages, the decode in the world-space view, the blend in the moon's header). The kit
+// still compiles and renders every variant.
+TEST_P(AssignmentFiles, KitShowsNoAnswerOutsideItsRegions) {
+  const fs::path dir = testDir();
+  const Assignment a = loadAssignment(GetParam());
+  writeKit(a, dir / "kit");
+  std::vector<std::string> answers;  // whitespace removed
+  for (const auto& f : a.files)
+    for (const auto& [name, body] : splitTodos(slurp(gl::shaderRoot() / f), f).regions)
+      for (const auto& line : body) {
+        const std::string code = withoutSpace(line.substr(0, line.find("//")));
+        if (code.size() >= 12) answers.push_back(code);  // short lines (`}`, `N = n;`) say nothing
+      }
+  const std::map<std::string, std::vector<std::string>> rewritten = {
+      {"displacement", {"*(height*height_scale)", "*height_scale),1.0)", "vertNormal·h·height_scale"}},
+      {"normal_map", {"*2.0-1.0"}},
+      {"moon", {"texel*(light.ambient"}},  // code; the hint says it in words, on purpose
+      {"bump", {}}};
+  for (const auto& r : rewritten.at(a.id)) answers.push_back(r);
+  ASSERT_FALSE(answers.empty());
+  for (const auto& e : fs::recursive_directory_iterator(dir / "kit/shaders")) {
+    if (!e.is_regular_file()) continue;
+    const std::string text = withoutSpace(slurp(e.path()));
+    for (const auto& answer : answers) EXPECT_EQ(text.find(answer), std::string::npos) << e.path() << " shows " << answer;
+    EXPECT_EQ(text.find("HIDDEN("), std::string::npos) << e.path();
+  }
+  const std::map<std::string, std::vector<std::string>> variants = {
+      {"displacement", {"variant=vertex", "variant=tessellation"}}, {"normal_map", {"space=tangent", "space=world"}},
+      {"moon", {"mode=both"}}, {"bump", {"variant=lecture"}}};
+  for (const auto& v : variants.at(a.id)) {
+    const std::string cmd = "CGLAB_SHADER_DIR='" + (dir / "kit/shaders").string() + "' '" CGLAB_BINARY "' render " +
+                            a.step + " --size 32x24 --set " + v + " -o '" + (dir / "kit-render").string() + "' > '" +
+                            (dir / "log").string() + "' 2>&1";
+    const int rc = std::system(cmd.c_str());
+    EXPECT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) == 0) << v << ": " << slurp(dir / "log");
+  }
+}

@@ -1,8 +1,7 @@
 #version 430
-// Step 10.5, height mapping (高度贴图): the lecture's vertex shader. "p" is the vertex position moved along
-// its normal by the height map, p = vertPos + vertNormal·h·height_scale; the slide's /5.0 is
-// height_scale = 0.2. (The slide adds two vec4 with w = 1, so its p has w = 2 and the perspective divide
-// halves the object about the origin; here w stays 1.)
+// Step 10.5, height mapping (高度贴图): the lecture's vertex shader. "p" is the vertex position displaced by
+// the height map; the slide's /5.0 is height_scale = 0.2. (The slide adds two vec4 with w = 1, so its p has
+// w = 2 and the perspective divide halves the object about the origin; here w stays 1.)
 layout (location=0) in vec3 vertPos;
 layout (location=1) in vec3 vertNormal;
 layout (location=2) in vec2 texCoord;

@@ -1,7 +1,6 @@
 #version 430
 // Step 10.3, the moon (月球例子): the lecture's sphere with the moon's texture, with a normal map, and with
-// both, blended as fragColor = global.ambient + texel · (light.ambient + light.diffuse·max(cosθ,0)
-// + light.specular·pow(max(cosφ,0), shininess)).
+// both, the texture blended into the lighting as the lecture's fragment shader does.
 in vec3 varyingLightDir;
 in vec3 varyingVertPos;
 in vec3 varyingNormal;
