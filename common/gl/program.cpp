@@ -36,13 +36,16 @@ GLenum stageOf(const std::string& path) {
   throw std::runtime_error(path + ": unknown shader stage (use .vert .frag .geom .tesc .tese .comp)");
 }
 
-void expand(const fs::path& file, std::vector<fs::path>& files, std::ostringstream& out, const std::string& preamble,
-            int depth) {
+// Appends `file`, its includes expanded in place, to `out`, and for every line written where it came from.
+// No #line directives: Mesa keeps a #line's source-string number for syntax errors but reports semantic
+// ones (an undeclared name) against string 0, so an error in an include named the top file. The table of
+// lines names the right file and line for both.
+void expand(const fs::path& file, std::vector<fs::path>& files, std::vector<SourceLine>& lines, std::ostringstream& out,
+            const std::string& preamble, int depth) {
   if (depth > 16) throw std::runtime_error(file.string() + ": #include nested too deep (a cycle?)");
   const int id = int(files.size());
   files.push_back(file);
   std::istringstream in(readFile(file));
-  if (depth > 0) out << "#line 1 " << id << "\n";  // the top file cannot: #version must come first
   static const std::regex inc(R"(^\s*#\s*include\s+"([^"]+)\"\s*$)");
   std::string line;
   int n = 0;
@@ -54,25 +57,36 @@ void expand(const fs::path& file, std::vector<fs::path>& files, std::ostringstre
       if (!fs::exists(target))
         throw std::runtime_error(file.string() + ":" + std::to_string(n) + ": #include \"" + m[1].str() +
                                  "\" not found under " + shaderRoot().string());
-      expand(target, files, out, "", depth + 1);
-      out << "#line " << n + 1 << " " << id << "\n";
-    } else {
-      out << line << "\n";
-      if (line.rfind("#version", 0) == 0) out << preamble << "#line " << n + 1 << " " << id << "\n";
+      expand(target, files, lines, out, "", depth + 1);
+      continue;
+    }
+    out << line << "\n";
+    lines.push_back({id, n});
+    if (line.rfind("#version", 0) == 0) {  // the generated #defines come right after it
+      out << preamble;
+      for (char c : preamble)
+        if (c == '\n') lines.push_back({-1, 0});
     }
   }
 }
 
-// Mesa reports "ID:LINE(COL): error: ..."; rewrite ID to the file's path.
-std::string mapLog(const std::string& log, const std::vector<fs::path>& files) {
+// Mesa reports "ID:LINE(COL): error: ..." with LINE counted in the expanded source: the file and line it
+// came from replace ID:LINE.
+std::string mapLog(const std::string& log, const std::vector<fs::path>& files, const std::vector<SourceLine>& lines) {
   static const std::regex loc(R"((\d+):(\d+)\((\d+)\))");
   std::string out;
   std::istringstream in(log);
   std::string line;
   while (std::getline(in, line)) {
     std::smatch m;
-    if (std::regex_search(line, m, loc) && std::stoul(m[1]) < files.size())
-      line = m.prefix().str() + files[std::stoul(m[1])].string() + ":" + m[2].str() + m.suffix().str();
+    if (std::regex_search(line, m, loc)) {
+      const size_t at = std::stoul(m[2]) - 1;
+      if (at < lines.size() && lines[at].file >= 0)
+        line = m.prefix().str() + files[size_t(lines[at].file)].string() + ":" + std::to_string(lines[at].line) +
+               m.suffix().str();
+      else if (at < lines.size())
+        line = m.prefix().str() + "(the generated #defines)" + m.suffix().str();
+    }
     out += line + "\n";
   }
   while (!out.empty() && out.back() == '\n') out.pop_back();
@@ -81,9 +95,12 @@ std::string mapLog(const std::string& log, const std::vector<fs::path>& files) {
 
 }  // namespace
 
-std::string preprocess(const fs::path& file, const std::string& preamble, std::vector<fs::path>& files) {
+std::string preprocess(const fs::path& file, const std::string& preamble, std::vector<fs::path>& files,
+                       std::vector<SourceLine>* lines) {
   std::ostringstream out;
-  expand(file, files, out, preamble, 0);
+  std::vector<SourceLine> table;
+  expand(file, files, table, out, preamble, 0);
+  if (lines) *lines = std::move(table);
   return out.str();
 }
 
@@ -105,7 +122,8 @@ bool Program::build() {
   try {
     for (const auto& rel : stages_) {
       std::vector<fs::path> files;
-      const std::string src = preprocess(shaderRoot() / rel, preamble_, files);
+      std::vector<SourceLine> lines;
+      const std::string src = preprocess(shaderRoot() / rel, preamble_, files, &lines);
       for (const auto& f : files) watched[f] = fs::last_write_time(f);
       GLuint s = glCreateShader(stageOf(rel));
       shaders.push_back(s);
@@ -119,7 +137,7 @@ bool Program::build() {
         glGetShaderiv(s, GL_INFO_LOG_LENGTH, &len);
         std::string log(size_t(std::max(len, 1)), '\0');
         glGetShaderInfoLog(s, len, nullptr, log.data());
-        throw std::runtime_error(mapLog(log.c_str(), files));
+        throw std::runtime_error(mapLog(log.c_str(), files, lines));
       }
     }
     GLuint prog = glCreateProgram();

@@ -51,9 +51,14 @@ class Program {
   std::map<std::filesystem::path, std::filesystem::file_time_type> watched_;
 };
 
-// Expands #include lines (paths relative to shaderRoot()), emitting #line so that errors name the right
-// file; `files` receives the source-string number -> path table. Throws on a missing include.
+// Where a line of a preprocessed shader came from: files[file], line `line`; file -1: the preamble.
+struct SourceLine {
+  int file = 0, line = 0;
+};
+// Expands #include lines (paths relative to shaderRoot()); `files` receives every file read (the top one
+// first), `lines` the origin of each line of the result, so that a compiler's line names the right file
+// and line. Throws on a missing include.
 std::string preprocess(const std::filesystem::path& file, const std::string& preamble,
-                       std::vector<std::filesystem::path>& files);
+                       std::vector<std::filesystem::path>& files, std::vector<SourceLine>* lines = nullptr);
 
 }  // namespace cglab::gl

@@ -58,6 +58,46 @@ TEST_F(ProgramTest, ErrorsNameTheFileAndLineEvenInsideAnInclude) {
   EXPECT_NE(p.error().find((dir / "common/colour.glsl").string() + ":2"), std::string::npos) << p.error();
 }
 
+// Semantic errors (an undeclared name) too: Mesa reports those against source string 0 whatever #line says,
+// so a #line-numbered include named the top file (procedural_bump.vert:25 for common/ads.glsl:25).
+TEST_F(ProgramTest, SemanticErrorsNameTheIncludedFileToo) {
+  write("common/colour.glsl", "vec4 colour() {\n  return vec4(undeclaredName);\n}\n");
+  gl::Program p({"t.vert", "t.frag"}, "#define A 1\n#define B 2\n");
+  EXPECT_FALSE(p.ok());
+  EXPECT_NE(p.error().find((dir / "common/colour.glsl").string() + ":2"), std::string::npos) << p.error();
+  EXPECT_EQ(p.error().find((dir / "t.frag").string() + ":"), std::string::npos) << p.error();
+  // and in the top file below the include and the generated #defines, its own line
+  write("common/colour.glsl", "vec4 colour() { return vec4(1.0); }\n");
+  write("t.frag", "#version 430\n#include \"common/colour.glsl\"\nout vec4 c;\n\nvoid main() { c = colour() * alsoUndeclared; }\n");
+  gl::Program q({"t.vert", "t.frag"}, "#define A 1\n#define B 2\n");
+  EXPECT_FALSE(q.ok());
+  EXPECT_NE(q.error().find((dir / "t.frag").string() + ":5"), std::string::npos) << q.error();
+}
+
+// The case, in the real shaders: an error on line 25 of common/ads.glsl, included by 10.1's stages.
+TEST(ShaderErrors, AnErrorInCommonAdsNamesCommonAds) {
+  Headless::get();
+  const fs::path dir = fs::path(CGLAB_TEST_TMP) / "shaders-ads";
+  fs::remove_all(dir);
+  fs::copy(fs::path(CGLAB_SOURCE_DIR) / "shaders", dir, fs::copy_options::recursive);
+  std::ifstream in(dir / "common/ads.glsl");
+  std::string text, line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (n == 25) {
+      ASSERT_NE(line.find("max(cosTheta, 0.0)"), std::string::npos) << line;
+      line.replace(line.find("max(cosTheta, 0.0)"), 18, "max(cosThetaX, 0.0)");
+    }
+    text += line + "\n";
+  }
+  in.close();
+  std::ofstream(dir / "common/ads.glsl") << text;
+  setenv("CGLAB_SHADER_DIR", dir.c_str(), 1);
+  gl::Program p({"10_surface_detail/procedural_bump.vert", "10_surface_detail/procedural_bump.frag"});
+  unsetenv("CGLAB_SHADER_DIR");
+  EXPECT_FALSE(p.ok());
+  EXPECT_EQ(p.error().rfind((dir / "common/ads.glsl").string() + ":25: error: `cosThetaX' undeclared", 0), 0u) << p.error();
+}
+
 TEST_F(ProgramTest, MissingIncludeIsReported) {
   write("t.frag", "#version 430\n#include \"common/nothere.glsl\"\nvoid main() {}\n");
   gl::Program p({"t.vert", "t.frag"});
