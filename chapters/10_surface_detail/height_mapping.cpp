@@ -25,7 +25,7 @@ class HeightMapping : public Step {
         ParamDecl::choice("object", "terrain", {"terrain", "moon"}, "the displaced surface: a terrain or the lecture's moon"),
         ParamDecl::file("heightmap", ParamType::Image, "terrain_dem",
                         "terrain heights, grey 8 or 16 bit (colour: its luminance); default: USGS DEM, 236-1076 m as 0-1"),
-        ParamDecl::file("color_map", ParamType::Image, "", "terrain colour texture; empty: tinted by height"),
+        ParamDecl::file("color_map", ParamType::Image, "", "terrain colour texture; empty: tinted by height").orNone(),
         ParamDecl::file("moon_heightmap", ParamType::Image, "lunar_height", "the moon's heights, equirectangular"),
         ParamDecl::file("moon_color", ParamType::Image, "moon_color", "the moon's colour texture"),
         ParamDecl::real("height_scale", 0.2, -1000, 1000, "units",

@@ -31,7 +31,7 @@ class NormalMapping : public Step {
         ParamDecl::choice("object", "sphere", {"sphere", "torus", "floor", "wall"},
                           "the mapped surface: the lecture's sphere, the torus, a floor facing +y, a wall facing +z")
             .cpuOnly(),
-        ParamDecl::file("mesh", ParamType::Mesh, "", "an OBJ file to map instead of `object` (needs vt)"),
+        ParamDecl::file("mesh", ParamType::Mesh, "", "an OBJ file to map instead of `object` (needs vt); empty: none").orNone(),
         ParamDecl::integer("prec", 48, 3, 1024, "", "sphere and torus resolution (textbook 48)").cpuOnly(),
         ParamDecl::real("tile_u", 4, 0.25, 64, "", "map repeats around u").cpuOnly(),
         ParamDecl::real("tile_v", 2, 0.25, 64, "", "map repeats along v").cpuOnly(),

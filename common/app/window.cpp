@@ -133,10 +133,11 @@ int runWindow(const std::string& stepName, const std::vector<std::string>& sets,
       }
 
       FrameStats stats;
+      std::string inputError;
       try {
         stats = renderer.drawFrame(step, p, fb);
-      } catch (const InputError& e) {  // a bad image path typed in the panel, say: shown, not fatal
-        stats.errors = {e.what()};
+      } catch (const InputError& e) {  // a corrupt image typed in the panel, say: shown at its top, not fatal
+        inputError = e.what();
       }
       glBindFramebuffer(GL_FRAMEBUFFER, 0);
       glViewport(0, 0, fbw, fbh);
@@ -147,7 +148,7 @@ int runWindow(const std::string& stepName, const std::vector<std::string>& sets,
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();
-      panel.draw(s.infos, current, p, stats, step.notes(p, stats.counters));
+      panel.draw(s.infos, current, p, stats, step.notes(p, stats.counters), inputError);
       ImGui::Render();
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
       glfwSetWindowTitle(win, ("CG Lab  " + s.infos[size_t(current)].id + "  " + s.infos[size_t(current)].title).c_str());

@@ -87,7 +87,9 @@ std::string ParamDecl::rangeText() const {
     return s;
   }
   if (type == ParamType::Bool) return "true|false";
-  if (isText()) return std::string("an asset name or a file path") + (type == ParamType::Mesh ? " (.obj)" : "");
+  if (isText())
+    return std::string("an asset name or a file path") + (type == ParamType::Mesh ? " (.obj)" : "") +
+           (allowNone ? ", or empty for none" : "");
   std::string r = "[" + shortest(min) + ", " + shortest(max) + "]";
   return type == ParamType::Vec3 ? "x,y,z each in " + r : r;
 }
@@ -208,7 +210,7 @@ void ParamSet::set(const std::string& name, const std::string& raw) {
     return;
   }
   const std::string text = trim(raw);
-  if (text.empty()) throw InputError("parameter '" + name + "': empty; give " + d.rangeText());
+  if (text.empty() && !d.allowNone) throw InputError("parameter '" + name + "': empty; give " + d.rangeText());
   ++revision_;
   strings_[index_.find(name)->second] = text;
 }

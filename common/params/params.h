@@ -32,6 +32,7 @@ struct ParamDecl {
   std::string defText;               // Image, Mesh: the default asset
   bool logarithmic = false;          // slider spacing (UI only)
   bool uniform = true;               // uploaded as a GLSL uniform of the same name
+  bool allowNone = false;            // Image, Mesh: empty text means "none" (the step does without)
 
   // Builders, so a declaration reads as one line in a step.
   static ParamDecl real(std::string name, double def, double min, double max, std::string unit, std::string doc);
@@ -44,6 +45,7 @@ struct ParamDecl {
   static ParamDecl file(std::string name, ParamType type, std::string defaultAsset, std::string doc);
   ParamDecl& log() { logarithmic = true; return *this; }
   ParamDecl& cpuOnly() { uniform = false; return *this; }
+  ParamDecl& orNone() { allowNone = true; return *this; }
 
   std::string typeName() const;
   bool isText() const { return type == ParamType::Image || type == ParamType::Mesh; }

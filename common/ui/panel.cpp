@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+
+#include "common/assets/assets.h"
 
 namespace cglab {
 
@@ -21,8 +24,20 @@ bool Panel::widget(const ParamDecl& d, ParamSet& p) {
     const bool changed = ImGui::InputText(name, buf, sizeof buf, ImGuiInputTextFlags_EnterReturnsTrue);
     rects_[d.name] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\n%s", d.doc.c_str(), d.rangeText().c_str());
-    if (changed && buf[0]) p.set(d.name, buf);
-    return changed;
+    if (!changed) return false;
+    // empty is "none" where the parameter allows it (ParamSet::set refuses it elsewhere); a name that is
+    // neither an asset nor an existing file is refused here, so the last good value keeps rendering
+    const std::string text = buf;
+    try {
+      if (!text.empty() && !findAsset(text) && !findGeneratedAsset(text) && !std::filesystem::exists(text))
+        throw InputError("parameter '" + d.name + "': no asset or file '" + text + "'; give " + d.rangeText());
+      p.set(d.name, text);
+      entryError_.clear();
+      return true;
+    } catch (const InputError& e) {
+      entryError_ = e.what();
+      return false;
+    }
   }
   std::array<double, 3> v = p.value(d.name);
   const ImGuiSliderFlags flags = ImGuiSliderFlags_AlwaysClamp | (d.logarithmic ? ImGuiSliderFlags_Logarithmic : 0);
@@ -68,24 +83,37 @@ bool Panel::widget(const ParamDecl& d, ParamSet& p) {
 }
 
 bool Panel::draw(const std::vector<StepInfo>& stepList, int& current, ParamSet& p, const FrameStats& s,
-                 const std::vector<Note>& notes) {
+                 const std::vector<Note>& notes, const std::string& inputError) {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
   ImGui::SetNextWindowPos(ImVec2(display.x - kWidth, 0), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(kWidth, display.y), ImGuiCond_Always);
   ImGui::Begin("CG Lab", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
   ImGui::PushItemWidth(-130);
 
-  if (ImGui::BeginCombo("step", (stepList[size_t(current)].id + "  " + stepList[size_t(current)].slug).c_str())) {
-    for (size_t k = 0; k < stepList.size(); ++k)
+  const bool switching = ImGui::BeginCombo("step", (stepList[size_t(current)].id + "  " + stepList[size_t(current)].slug).c_str());
+  rects_["(step)"] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
+  if (switching) {
+    for (size_t k = 0; k < stepList.size(); ++k) {
       if (ImGui::Selectable((stepList[k].id + "  " + stepList[k].slug).c_str(), int(k) == current)) current = int(k);
+      rects_["(step) " + stepList[k].id] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
+    }
     ImGui::EndCombo();
   }
   ImGui::TextWrapped("%s", stepList[size_t(current)].title.c_str());
+  // input errors first, where they are seen: the view is what the parameters gave before
+  if (!inputError.empty() || !entryError_.empty()) {
+    section("input error");
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.35f, 0.35f, 1));
+    if (!entryError_.empty()) ImGui::TextWrapped("%s", entryError_.c_str());
+    if (!inputError.empty()) ImGui::TextWrapped("%s", inputError.c_str());
+    ImGui::PopStyleColor();
+  }
 
   bool changed = false;
   section("parameters");
   for (const auto& d : p.decls()) changed |= widget(d, p);
   if (ImGui::Button("reset to defaults")) p.reset(), changed = true;
+  rects_["(reset)"] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
   if (p.has("time")) {
     ImGui::SameLine();
     ImGui::Checkbox("play (advance time)", &playing_);

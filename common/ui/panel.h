@@ -17,9 +17,13 @@ class Panel {
  public:
   // Draws the panel docked at the right of a display of the given size. `current` is the index of the
   // shown step in `stepList`; the switcher may change it. Returns true when a parameter changed.
+  // `inputError`: why the frame could not be drawn from the parameters (a corrupt image, say), shown at
+  // the top under "input error", with the error of an entry the panel refused (a path that does not exist).
   bool draw(const std::vector<StepInfo>& stepList, int& current, ParamSet& p, const FrameStats& stats,
-            const std::vector<Note>& notes);
-  // Screen rectangle of each parameter's widget in the last drawn frame (for tests and screenshots).
+            const std::vector<Note>& notes, const std::string& inputError = {});
+  const std::string& entryError() const { return entryError_; }  // the last refused entry's message, or ""
+  // Screen rectangle of each parameter's widget in the last drawn frame (for tests and screenshots), and of
+  // the step switcher "(step)", its open list's entries "(step) 10.2" and the button "(reset)".
   struct Rect {
     ImVec2 min, max;
   };
@@ -32,6 +36,7 @@ class Panel {
   bool widget(const ParamDecl& d, ParamSet& p);
   std::map<std::string, Rect> rects_;
   bool playing_ = false;
+  std::string entryError_;
 };
 
 }  // namespace cglab

@@ -5,6 +5,7 @@
 #include <imgui.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "common/ui/panel.h"
 #include "tests/support.h"
@@ -27,6 +28,7 @@ struct HeadlessImGui {
     ImGui_ImplOpenGL3_Shutdown();
     ImGui::DestroyContext();
   }
+  std::string inputError;  // what the window would pass: why the last frame could not be drawn
   // One UI frame with the mouse at `pos`, button down or up; draws into `fb`.
   void frame(Panel& panel, std::vector<StepInfo>& infos, int& current, ParamSet& p, ImVec2 pos, bool down,
              gl::Framebuffer& fb) {
@@ -36,7 +38,7 @@ struct HeadlessImGui {
     io.MouseDown[0] = down;
     ImGui_ImplOpenGL3_NewFrame();
     ImGui::NewFrame();
-    panel.draw(infos, current, p, FrameStats{}, {});
+    panel.draw(infos, current, p, FrameStats{}, {}, inputError);
     ImGui::Render();
     fb.bind();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
@@ -82,16 +84,115 @@ TEST(Panel, DraggingTheASliderChangesTheUniformAndTheImage) {
   EXPECT_NE(sceneFb.readColor(), before);
 }
 
+namespace {
+
+// A click at the centre of the panel's rectangle `name` (hover, press, release: three frames).
+void click(HeadlessImGui& ui, Panel& panel, std::vector<StepInfo>& infos, int& current, ParamSet& p,
+           gl::Framebuffer& fb, const std::string& name) {
+  ui.frame(panel, infos, current, p, ImVec2(0, 0), false, fb);
+  ASSERT_TRUE(panel.widgetRects().count(name)) << name;
+  const Panel::Rect r = panel.widgetRects().at(name);
+  const ImVec2 at((r.min.x + r.max.x) / 2, (r.min.y + r.max.y) / 2);
+  ui.frame(panel, infos, current, p, at, false, fb);
+  ui.frame(panel, infos, current, p, at, true, fb);
+  ui.frame(panel, infos, current, p, at, false, fb);
+}
+
+}  // namespace
+
+// The switcher: drawing changes nothing by itself; choosing 10.2 in its list makes 10.2 the current step, and
+// it stays chosen; "reset to defaults" puts every parameter back.
 TEST(Panel, StepSwitcherKeepsTheChosenStepAndParametersAreReset) {
   HeadlessImGui ui;
-  PreparedStep s = prepare("10.1", {"a=1.5"});
-  std::vector<StepInfo> infos = {s.step->info()};
+  PreparedStep s = prepare("10.1", {"a=1.5", "b=37"});
+  std::vector<StepInfo> infos = {s.step->info(), makeStep("10.2")->info()};
   int current = 0;
   Panel panel;
   gl::Framebuffer fb(1280, 720);
   ui.frame(panel, infos, current, s.params, ImVec2(0, 0), false, fb);
   EXPECT_EQ(current, 0);
   EXPECT_DOUBLE_EQ(s.params.f("a"), 1.5);  // drawing the panel changes nothing by itself
+
+  click(ui, panel, infos, current, s.params, fb, "(step)");  // opens the list
+  click(ui, panel, infos, current, s.params, fb, "(step) 10.2");
+  EXPECT_EQ(current, 1);
+  for (int k = 0; k < 3; ++k) ui.frame(panel, infos, current, s.params, ImVec2(0, 0), false, fb);
+  EXPECT_EQ(current, 1) << "the chosen step must stay chosen";
+
+  click(ui, panel, infos, current, s.params, fb, "(reset)");
+  EXPECT_DOUBLE_EQ(s.params.f("a"), 0.25);
+  EXPECT_DOUBLE_EQ(s.params.f("b"), 100.0);
+}
+
+namespace {
+
+// Keys as ImGui 1.86 reads them: through io.KeyMap into io.KeysDown (the GLFW backend's job in the window).
+enum TestKey { kEnter = 1, kBackspace, kA };
+
+// Clicks into the text field of parameter `name`, selects all, then types `text` (nothing: the field is
+// cleared) and presses Enter.
+void typeInto(HeadlessImGui& ui, Panel& panel, std::vector<StepInfo>& infos, int& current, ParamSet& p,
+              gl::Framebuffer& fb, const std::string& name, const std::string& text) {
+  ImGuiIO& io = ImGui::GetIO();
+  io.KeyMap[ImGuiKey_Enter] = kEnter, io.KeyMap[ImGuiKey_Backspace] = kBackspace, io.KeyMap[ImGuiKey_A] = kA;
+  ui.frame(panel, infos, current, p, ImVec2(0, 0), false, fb);
+  ASSERT_TRUE(panel.widgetRects().count(name)) << name;
+  const Panel::Rect r = panel.widgetRects().at(name);
+  const ImVec2 at((r.min.x + r.max.x) / 2, (r.min.y + r.max.y) / 2);
+  ui.frame(panel, infos, current, p, at, false, fb);
+  ui.frame(panel, infos, current, p, at, true, fb);   // click: the field takes the keyboard
+  ui.frame(panel, infos, current, p, at, false, fb);
+  auto press = [&](int key, bool ctrl) {
+    io.KeyCtrl = ctrl, io.KeysDown[key] = true;
+    ui.frame(panel, infos, current, p, at, false, fb);
+    io.KeyCtrl = false, io.KeysDown[key] = false;
+    ui.frame(panel, infos, current, p, at, false, fb);
+  };
+  press(kA, true);        // select all
+  press(kBackspace, false);  // and delete it
+  for (char c : text) io.AddInputCharacter((unsigned)c);
+  ui.frame(panel, infos, current, p, at, false, fb);
+  press(kEnter, false);
+}
+
+}  // namespace
+
+// An image or mesh field cleared in the panel means "none" where the parameter allows it; a name that is
+// neither an asset nor a file is refused (the last good value stays) and shown at the top, as is an error
+// of the frame itself, under "input error", above the parameters.
+TEST(Panel, EmptyFieldMeansNoneAndInputErrorsShowAtTheTop) {
+  HeadlessImGui ui;
+  const std::string obj = std::string(CGLAB_TEST_TMP) + "/panel_quad.obj";
+  std::ofstream(obj) << "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvn 0 0 1\nf 1/1/1 2/2/1 3/3/1\n";
+  PreparedStep s = prepare("10.2", {"mesh=" + obj});
+  std::vector<StepInfo> infos = {s.step->info()};
+  int current = 0;
+  Panel panel;
+  gl::Framebuffer fb(1280, 720);
+
+  typeInto(ui, panel, infos, current, s.params, fb, "mesh", "");
+  EXPECT_EQ(s.params.str("mesh"), "") << "an emptied mesh field means: no mesh, the `object` instead";
+  EXPECT_EQ(panel.entryError(), "");
+
+  typeInto(ui, panel, infos, current, s.params, fb, "normal_map", "");  // a normal map is not optional
+  EXPECT_EQ(s.params.str("normal_map"), "stone_normal");
+  EXPECT_NE(panel.entryError().find("parameter 'normal_map': empty"), std::string::npos) << panel.entryError();
+
+  typeInto(ui, panel, infos, current, s.params, fb, "normal_map", "no_such_file.png");
+  EXPECT_EQ(s.params.str("normal_map"), "stone_normal");
+  EXPECT_NE(panel.entryError().find("no asset or file 'no_such_file.png'"), std::string::npos) << panel.entryError();
+
+  // the error section sits above the parameters: with it shown they move down, without it they move back
+  ui.frame(panel, infos, current, s.params, ImVec2(0, 0), false, fb);
+  const float withError = panel.widgetRects().at("normal_map").min.y;
+  typeInto(ui, panel, infos, current, s.params, fb, "normal_map", "stone_normal");
+  EXPECT_EQ(panel.entryError(), "");
+  ui.frame(panel, infos, current, s.params, ImVec2(0, 0), false, fb);
+  const float without = panel.widgetRects().at("normal_map").min.y;
+  EXPECT_GT(withError, without + 10);
+  ui.inputError = "parameter 'normal_map': image 'x.png' is corrupt";
+  ui.frame(panel, infos, current, s.params, ImVec2(0, 0), false, fb);
+  EXPECT_GT(panel.widgetRects().at("normal_map").min.y, without + 10);
 }
 
 // The real window: GLFW on GLX under Xvfb, 30 frames, a screenshot with the panel in it.

@@ -2,6 +2,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <tuple>
+
+#include "common/app/step.h"
 #include "common/params/params.h"
 
 using namespace cglab;
@@ -135,4 +138,24 @@ TEST(Params, RevisionCountsChanges) {
 TEST(Params, DuplicateDeclarationIsAProgrammingError) {
   EXPECT_THROW(ParamSet({ParamDecl::real("a", 0, 0, 1, "", ""), ParamDecl::real("a", 0, 0, 1, "", "")}),
                std::logic_error);
+}
+
+// An image or mesh input that allows none takes empty text as "none"; one that does not refuses it.
+TEST(Params, EmptyMeansNoneWhereTheParameterAllowsIt) {
+  ParamSet p({ParamDecl::file("mesh", ParamType::Mesh, "", "an OBJ instead of the object").orNone(),
+              ParamDecl::file("normal_map", ParamType::Image, "stone_normal", "the map")});
+  p.set("mesh=quad.obj");
+  p.set("mesh=");
+  EXPECT_EQ(p.str("mesh"), "");
+  p.set("mesh", "  ");
+  EXPECT_EQ(p.str("mesh"), "");
+  EXPECT_NE(p.decl("mesh").rangeText().find("or empty for none"), std::string::npos);
+  EXPECT_THROW(p.set("normal_map="), InputError);
+  EXPECT_EQ(p.str("normal_map"), "stone_normal");
+  // the real declarations: 10.5's colour map and 10.2's mesh are optional, their normal maps are not
+  for (const auto& [step, name, optional] : {std::tuple{"10.5", "color_map", true}, std::tuple{"10.2", "mesh", true},
+                                             std::tuple{"10.2", "normal_map", false}, std::tuple{"10.5", "heightmap", false}}) {
+    ParamSet q(makeStep(step)->params());
+    EXPECT_EQ(q.decl(name).allowNone, optional) << step << " " << name;
+  }
 }
