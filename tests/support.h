@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "common/app/headless.h"
+#include "tests/nan_max.h"
 
 namespace cglab::test {
 

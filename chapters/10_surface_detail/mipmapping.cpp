@@ -75,6 +75,9 @@ class Mipmapping : public Step {
     if (divider >= f.width) return drawScene(p, f);
     ParamSet right = p;
     right.set("mip", p.choice("mip_right"));
+    struct ScissorOff {  // also when drawScene throws (a bad map): a scissor left on clips every later frame
+      ~ScissorOff() { glDisable(GL_SCISSOR_TEST); }
+    } off;
     glEnable(GL_SCISSOR_TEST);
     glScissor(0, 0, divider, f.height);
     drawScene(p, f);
@@ -83,7 +86,6 @@ class Mipmapping : public Step {
     const float white[] = {1, 1, 1, 1};
     glScissor(divider - 1, 0, 2, f.height);  // the divider line, in the colour pass only
     if (divider > 0 && f.aov == 0) glClearBufferfv(GL_COLOR, 0, white);
-    glDisable(GL_SCISSOR_TEST);
   }
 
   // Means over the frame (both sides of the divider), then with `measure` a line per mode.

@@ -82,7 +82,7 @@ Comparison compareHeight(const Render& r, F&& reference) {
   for (size_t k = 0; k < r.pixels(); ++k) {
     if (!r.covered(k)) continue;
     const double d = r.at("position", k).y - reference(glm::dvec2(r.at("uv", k)));
-    c.maxAbs = std::max(c.maxAbs, std::abs(d));
+    c.maxAbs = nanMax(c.maxAbs, std::abs(d));
     c.rms += d * d;
     ++c.covered;
   }
@@ -260,7 +260,23 @@ TEST_F(HeightMapping, DerivedGridModelsOnlyWhatTheViewNeeds) {
   EXPECT_LE(near.r.stats.vertices, texels);
   EXPECT_LT(far.r.stats.vertices, near.r.stats.vertices);
   EXPECT_EQ(flat.r.stats.vertices, 4u);
-  for (const auto& n : near.notes) std::printf("%s: %s\n", n.label.c_str(), n.text.c_str());
+  // the panel's two numbers for it: the CPU's bound at the posts within pixel_error (1 px by default), and
+  // the measured error against the full-resolution surface within about that pixel (the measured bound
+  // takes the worst fragment as if at the nearest point, so it may exceed the posts' bound: 2 px)
+  for (const Shown* s : {&near, &far}) {
+    double posts = -1, measured = -1;
+    for (const auto& n : s->notes) {
+      std::printf("%s: %s\n", n.label.c_str(), n.text.c_str());
+      if (n.label == "grid height error (CPU, at the posts)") std::sscanf(n.text.c_str(), "%lf px", &posts);
+      const size_t at = n.text.find("(≤ ");
+      if (n.label == "height error vs full resolution" && at != std::string::npos)
+        std::sscanf(n.text.c_str() + at + std::string("(≤ ").size(), "%lf px", &measured);
+    }
+    ASSERT_GE(posts, 0) << "the panel shows the grid's height error";
+    ASSERT_GE(measured, 0) << "the panel shows the measured height error";
+    EXPECT_LE(posts, 1.0);
+    EXPECT_LE(measured, 2.0);
+  }
 }
 
 // A colour image is taken as its Rec.709 luminance, and the panel says so.

@@ -74,7 +74,7 @@ TEST(Mipmapping, ToksvigFactorIsItsClosedFormAndOneForUnitLength) {
     for (size_t k = 0; k < length.pixels(); ++k) {
       if (!length.covered(k)) continue;
       const double na = std::min(double(length.color[4 * k]), 1.0), ft = factor.color[4 * k];
-      worst = std::max(worst, std::abs(ft - na / (na + s * (1 - na))));
+      worst = nanMax(worst, std::abs(ft - na / (na + s * (1 - na))));
       ++covered, spread += na < 0.95;
     }
     EXPECT_LT(worst, 1e-5);
@@ -153,4 +153,16 @@ TEST(Mipmapping, NoNaNForAnyModeDegreeOrShininess) {
       const Render r = renderStep("10.4", {std::string("view=") + view, std::string("split=") + split}, 64, 36);
       EXPECT_TRUE(allFinite(r.color)) << view;
     }
+}
+
+// A frame that throws halfway (a bad map in the split-screen's first half) leaves no GL state behind: the
+// scissor of the split once stayed on and clipped every later render of the process to its corner.
+TEST(Mipmapping, AFailedFrameLeavesNoScissorBehind) {
+  const std::string grey = std::string(CGLAB_TEST_TMP) + "/mip_grey_" + std::to_string(getpid()) + ".png";
+  writePng(grey, 8, 8, 1, std::vector<unsigned char>(64, 100));
+  EXPECT_THROW(renderStep("10.4", {"normal_map=" + grey, "split=0.5"}, 32, 24), InputError);
+  const Render r = renderStep("10.1", {}, 160, 120);
+  size_t covered = 0;
+  for (size_t k = 0; k < r.pixels(); ++k) covered += r.covered(k);
+  EXPECT_GT(covered, r.pixels() / 10);
 }

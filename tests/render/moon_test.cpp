@@ -85,7 +85,7 @@ MirrorDiff mirrorDiff(const Render& a, const Render& b, double tolerance) {
       const size_t k = size_t(y) * a.w + x, m = size_t(y) * a.w + (a.w - 1 - x);
       if (!a.covered(k) || !a.covered(m) || !b.covered(k) || !b.covered(m)) continue;
       const double e = maxAbs(rgb(a, k) - rgb(b, m));
-      ++d.pixels, d.within += e <= tolerance, d.max = std::max(d.max, e);
+      ++d.pixels, d.within += e <= tolerance, d.max = nanMax(d.max, e);
     }
   return d;
 }
@@ -146,7 +146,7 @@ TEST_F(MoonTest, NormalMapChangesTheTexturedRenderOnlyThroughTheNormal) {
     bent += bend > 1, unbent += bend < 0.01;
     if (shade(n) < 0.05) continue;
     const glm::dvec3 texel = (rgb(tex, k) - g) / shade(n);
-    worst = std::max(worst, maxAbs(rgb(both, k) - (g + texel * shade(nMap))));
+    worst = nanMax(worst, maxAbs(rgb(both, k) - (g + texel * shade(nMap))));
     ++checked;
   }
   std::printf("%zu pixels checked, worst %.2e; normal bent > 1° at %zu, < 0.01° at %zu\n", checked, worst, bent, unbent);

@@ -60,8 +60,8 @@ TangentError tangentError(const std::vector<std::string>& sets, int w = 200, int
     const glm::dvec3 p = r.at("position", k);
     if (glm::length(glm::cross(glm::dvec3(0, 1, 0), p)) < 1e-6) continue;  // the pole itself has no tangent
     const double deg = angleDeg(r.at("tangent", k), exactTangent(p, view));
-    e.maxDeg = std::max(e.maxDeg, deg);
-    if (std::abs(p.y) > capY) e.maxCapDeg = std::max(e.maxCapDeg, deg), ++e.capPixels;
+    e.maxDeg = nanMax(e.maxDeg, deg);
+    if (std::abs(p.y) > capY) e.maxCapDeg = nanMax(e.maxCapDeg, deg), ++e.capPixels;
   }
   return e;
 }
@@ -167,10 +167,14 @@ TEST(NormalMapping, WorldSpaceMapWorksOnTheWallOnly) {
 // The lecture's B = cross(T, N) is the opposite of B = w·cross(T, N) on unmirrored uvs (w = -1).
 TEST(NormalMapping, LectureHandednessFlipsTheBitangent) {
   const Render w = renderStep("10.2", {"handedness=w"}, 80, 60), l = renderStep("10.2", {"handedness=lecture"}, 80, 60);
+  size_t covered = 0;
   for (size_t k = 0; k < w.pixels(); ++k)
     if (w.covered(k)) {
+      ++covered;
+      ASSERT_TRUE(l.covered(k));
       ASSERT_NEAR(glm::dot(w.at("bitangent", k), l.at("bitangent", k)), -1.0, 1e-5);
     }
+  EXPECT_GT(covered, w.pixels() / 10) << "the sphere must fill a good part of the frame";
 }
 
 TEST(NormalMapping, ExtremesOfEveryRangeStayFinite) {

@@ -1,7 +1,11 @@
-// Step 10.1 against analytic references computed in double on the CPU from its own AOVs.
+// Step 10.1 against references computed in double on the CPU: from the mesh and the camera (a ray cast
+// through every pixel), and from the step's own AOVs where a test is about the shader's arithmetic only.
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include "common/gl/context.h"
+#include "common/scene/geometry.h"
 #include "tests/support.h"
 
 using namespace cglab;
@@ -31,33 +35,86 @@ Agreement compareNormal(const Render& r, F&& reference, double toleranceDeg) {
     const double deg = angleDeg(r.at("normal", k), reference(k));
     ++a.covered;
     a.within += deg <= toleranceDeg;
-    a.maxDeg = std::max(a.maxDeg, deg);
+    a.maxDeg = nanMax(a.maxDeg, deg);
   }
   return a;
+}
+
+// What the rasterizer sees at a pixel centre, found on the CPU: the nearest triangle of the mesh the step
+// draws hit by the ray through the centre, and there the perspective-correct interpolation of the vertex
+// position and normal (the ray's barycentrics are exactly those).
+struct Hit {
+  glm::dvec3 position, normal;  // object space; the normal interpolated, not normalized
+};
+std::optional<Hit> castRay(const MeshData& m, const glm::dvec3& from, const glm::dvec3& dir) {
+  std::optional<Hit> best;
+  double nearest = 1e300;
+  for (size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+    const uint32_t i0 = m.indices[t], i1 = m.indices[t + 1], i2 = m.indices[t + 2];
+    const glm::dvec3 p0 = m.positions[i0], e1 = glm::dvec3(m.positions[i1]) - p0, e2 = glm::dvec3(m.positions[i2]) - p0;
+    const glm::dvec3 q = glm::cross(dir, e2);
+    const double det = glm::dot(e1, q);
+    if (std::abs(det) < 1e-14) continue;  // the ray runs along the triangle's plane
+    const glm::dvec3 s = from - p0;
+    const double u = glm::dot(s, q) / det;
+    if (u < 0 || u > 1) continue;
+    const glm::dvec3 r = glm::cross(s, e1);
+    const double v = glm::dot(dir, r) / det, dist = glm::dot(e2, r) / det;
+    if (v < 0 || u + v > 1 || dist <= 0 || dist >= nearest) continue;
+    nearest = dist;
+    const double w = 1 - u - v;
+    best = Hit{from + dist * dir, w * glm::dvec3(m.normals[i0]) + u * glm::dvec3(m.normals[i1]) + v * glm::dvec3(m.normals[i2])};
+  }
+  return best;
 }
 
 }  // namespace
 
 class LectureFormula : public BumpTest, public ::testing::WithParamInterface<const char*> {};
 
-// normal = normalize(geonormal + a·sin(b·position)), within 0.5° on at least 99 % of covered pixels.
-// What bounds it: the GPU evaluates sin in float32 (llvmpipe's polynomial, ~1e-6 absolute), and b·x has
-// a phase error of |b·x|·2^-24 ≈ 4e-6 rad here; both are orders below 0.5°. The 1 % allows for pixels on
-// the silhouette where interpolants are extrapolated.
+// The lecture's bump from the mesh and the camera alone: per pixel centre a ray cast on the CPU into the
+// mesh 10.1 draws (torus(0.5, 0.2, prec) or sphere(prec)), the vertex normal interpolated and turned into
+// camera space by the view, then N = normalize(n + a·sin(b·P)) with P the hit's object-space position.
+// Nothing here comes from the shader's outputs but the normal it wrote. What bounds 0.05° on 99 %: float32
+// interpolation and sin (phase error |b·P|·2^-24 ≈ 4e-6 rad here; measured worst 0.008°); the 1 % are
+// silhouette pixels, where a pixel centre and the rasterizer's coverage rule can disagree about the hit.
 TEST_P(LectureFormula, NormalMatchesTheAnalyticBump) {
   const double a = 0.25, b = 100;
-  const Render r = renderStep("10.1", {std::string("object=") + GetParam()}, 240, 180);
-  const Agreement ag = compareNormal(
-      r,
-      [&](size_t k) {
-        const glm::dvec3 p = r.at("position", k);
-        return r.at("geonormal", k) + a * glm::dvec3(std::sin(b * p.x), std::sin(b * p.y), std::sin(b * p.z));
-      },
-      0.5);
-  ASSERT_GT(ag.covered, r.pixels() / 10) << "the object should fill a good part of the frame";
-  EXPECT_GE(double(ag.within), 0.99 * ag.covered) << "max " << ag.maxDeg << "°";
-  // normal is unit length as the contract says
-  for (size_t k = 0; k < r.pixels(); ++k)
+  const int w = 160, h = 120;
+  const std::vector<std::string> sets = {std::string("object=") + GetParam()};
+  const Render r = renderStep("10.1", sets, w, h);
+  const PreparedStep s = prepare("10.1", sets);
+  const int prec = s.params.i("prec");
+  const Camera cam = orbitCamera(s.params, float(w) / float(h));
+  const MeshData mesh = std::string(GetParam()) == "torus" ? torus(0.5f, 0.2f, prec, Position | Normal) : sphere(prec, Position | Normal);
+  const glm::dmat4 view(cam.view), invViewProj = glm::inverse(glm::dmat4(cam.proj) * view);
+  const glm::dvec3 eye(cam.eye);
+  size_t both = 0, within = 0, onlyOne = 0;
+  double worst = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const size_t k = size_t(y) * w + x;  // AOV rows run top first
+      const glm::dvec4 far = invViewProj * glm::dvec4(2 * (x + 0.5) / w - 1, 1 - 2 * (y + 0.5) / h, 1, 1);
+      const std::optional<Hit> hit = castRay(mesh, eye, glm::normalize(glm::dvec3(far) / far.w - eye));
+      if (hit.has_value() != r.covered(k)) {
+        ++onlyOne;
+        continue;
+      }
+      if (!hit) continue;
+      ++both;
+      const glm::dvec3 n = glm::dmat3(view) * hit->normal, P = hit->position;
+      const glm::dvec3 expected = n + a * glm::dvec3(std::sin(b * P.x), std::sin(b * P.y), std::sin(b * P.z));
+      const double deg = angleDeg(r.at("normal", k), expected);
+      worst = nanMax(worst, deg);
+      within += deg <= 0.05;
+    }
+  std::printf("%s: %zu pixels, %zu within 0.05°, worst %.3f°, %zu covered in one only\n", GetParam(), both, within,
+              worst, onlyOne);
+  ASSERT_GT(both, size_t(w) * h / 10) << "the object should fill a good part of the frame";
+  EXPECT_TRUE(std::isfinite(worst));
+  EXPECT_GE(double(within), 0.99 * double(both));
+  EXPECT_LT(double(onlyOne), 0.02 * double(both)) << "the outline the CPU finds is the one rendered";
+  for (size_t k = 0; k < r.pixels(); ++k)  // unit length, as the contract says
     if (r.covered(k)) {
       ASSERT_NEAR(glm::length(r.at("normal", k)), 1.0, 1e-5);
     }
@@ -101,11 +158,14 @@ TEST_F(BumpTest, FlipsOnlyWhereTheoryAllowsThem) {
 
 TEST_F(BumpTest, TheDebugViewsShowTheNormals) {
   const Render r = renderStep("10.1", {"view=normal"});
+  size_t covered = 0;
   for (size_t k = 0; k < r.pixels(); ++k) {
     if (!r.covered(k)) continue;
+    ++covered;
     const glm::dvec3 n = r.at("normal", k);
     for (int c = 0; c < 3; ++c) ASSERT_NEAR(r.color[4 * k + c], n[c] * 0.5 + 0.5, 1e-5);
   }
+  EXPECT_GT(covered, r.pixels() / 10) << "the torus must fill a good part of the frame";
 }
 
 // No NaN or inf in any pixel or AOV at either end of every parameter's range, every enum choice, and the

@@ -13,8 +13,10 @@
 #include "common/app/normalmap_cmd.h"
 #include "common/image/normalmap.h"
 #include "common/params/params.h"
+#include "tests/nan_max.h"
 
 using namespace cglab;
+using cglab::test::nanMax;
 namespace fs = std::filesystem;
 
 namespace {
@@ -74,7 +76,7 @@ double maxErrorDeg(int n, SlopeMethod m, double A, const std::function<double(do
   for (int r = 0; r < n; ++r)
     for (int i = 0; i < n; ++i) {
       const glm::dvec2 g = A * gradient(i * spacing, (n - 1 - r) * spacing);
-      worst = std::max(worst, angleDeg(normals[size_t(r) * n + i], glm::dvec3(-g.x, -g.y, 1)));
+      worst = nanMax(worst, angleDeg(normals[size_t(r) * n + i], glm::dvec3(-g.x, -g.y, 1)));
     }
   return worst;
 }
@@ -235,7 +237,7 @@ TEST(NormalMap, RoundTripErrorBounds) {
     ASSERT_EQ(bytes.size(), n.size() * 3 * (bits / 8));
     const std::vector<glm::vec3> back = decodeNormalMap(asImage(bytes, w, 1, bits), NormalConvention::OpenGL);
     double worst = 0;
-    for (size_t t = 0; t < n.size(); ++t) worst = std::max(worst, angleDeg(back[t], n[t]));
+    for (size_t t = 0; t < n.size(); ++t) worst = nanMax(worst, angleDeg(back[t], n[t]));
     EXPECT_LT(worst, bound) << bits << " bits";
   }
 }

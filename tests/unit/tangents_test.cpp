@@ -15,8 +15,10 @@
 #include "common/params/params.h"
 #include "common/scene/obj.h"
 #include "common/scene/tangents.h"
+#include "tests/nan_max.h"
 
 using namespace cglab;
+using cglab::test::nanMax;
 namespace fs = std::filesystem;
 
 namespace {
@@ -56,7 +58,7 @@ void expectMatchesBuilder(const MeshData& built, const MeshData& gen, int column
     if (onUSeam(gen.uvs[gen.indices[c]]))
       EXPECT_LT(err, 180.0 / columns + 1e-3) << what << " corner " << c;
     else
-      worst = std::max(worst, err);
+      worst = nanMax(worst, err);
   }
   EXPECT_LT(worst, maxDeg) << what;
 }
@@ -144,7 +146,7 @@ TEST(Tangents, SphereTangentsFollowTheLatitudes) {
     if (onUSeam(out.uvs[v]))
       EXPECT_LT(err, 180.0 / prec) << "vertex " << v;
     else
-      worst = std::max(worst, err);
+      worst = nanMax(worst, err);
   }
   EXPECT_LT(worst, 0.01);
 }
