@@ -43,12 +43,20 @@ std::string field(const std::string& header, const std::string& key, const std::
   return v;
 }
 
+// The largest entry read: a DEM of 8192² float64 posts.
+constexpr uint32_t kMaxEntryBytes = 512u << 20;
+
 // One entry's bytes: stored as they are (method 0) or raw deflate (method 8), checked against its CRC-32.
 std::string entryData(const std::string& zip, size_t local, uint32_t method, uint32_t packed, uint32_t size,
                       uint32_t crc, const std::string& what) {
   if (local + 30 > zip.size() || le(zip, local, 4) != 0x04034b50) throw InputError(what + ": bad local header; the zip is corrupt");
   const size_t data = local + 30 + le(zip, local + 26, 2) + le(zip, local + 28, 2);
   if (data + packed > zip.size()) throw InputError(what + ": entry runs past the end of the file; the zip is truncated");
+  // deflate expands at most 1032:1, so a larger size is a lie; the bound also keeps a 100-byte file from
+  // allocating 4 GiB before the data is looked at
+  if (size > kMaxEntryBytes || (method == 8 && size > 1032ull * packed + 1024))
+    throw InputError(what + ": claims " + std::to_string(size) + " bytes from " + std::to_string(packed) +
+                     "; the zip is corrupt (or over " + std::to_string(kMaxEntryBytes >> 20) + " MiB)");
   std::string out(size, '\0');
   if (method == 0) {
     if (packed != size) throw InputError(what + ": stored entry with two sizes; the zip is corrupt");
@@ -95,8 +103,11 @@ NpyArray parseNpy(const std::string& b, const std::string& what) {
   dims >> c;  // '('
   for (size_t n; dims >> n; dims >> c) a.shape.push_back(n);
   size_t count = 1;
-  for (size_t n : a.shape) count *= n;
-  if (start + headerLen + count * size > b.size())
+  for (size_t n : a.shape) {  // a product that would overflow cannot fit in the file either
+    if (n != 0 && count > (b.size() + 1) / n) count = b.size() + 1;
+    else count *= n;
+  }
+  if (count > b.size() || start + headerLen + count * size > b.size())
     throw InputError(what + ": " + std::to_string(count) + " elements of " + a.dtype + " do not fit in the file; it is truncated");
 
   // Fortran order stores the first index fastest; the values come out in C order either way.
@@ -120,7 +131,10 @@ NpyArray parseNpy(const std::string& b, const std::string& what) {
 std::map<std::string, NpyArray> readNpz(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("'" + path + "' cannot be opened; check the path");
-  const std::string zip((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return parseNpz(std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()), path);
+}
+
+std::map<std::string, NpyArray> parseNpz(const std::string& zip, const std::string& path) {
   // The end-of-central-directory record: the last 22 bytes, or further back past a comment of up to 64 KiB.
   size_t end = std::string::npos;
   if (zip.size() >= 22)

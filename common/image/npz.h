@@ -21,6 +21,8 @@ struct NpyArray {
 
 // The arrays of an .npz file by name, without the ".npy". Throws InputError naming the file and what is wrong.
 std::map<std::string, NpyArray> readNpz(const std::string& path);
+// The same from the archive's bytes; `path` names it in error messages.
+std::map<std::string, NpyArray> parseNpz(const std::string& bytes, const std::string& path);
 // One .npy file's bytes; `what` names it in error messages.
 NpyArray parseNpy(const std::string& bytes, const std::string& what);
 

@@ -119,3 +119,31 @@ TEST(Npz, BadArchivesNameTheFileAndTheProblem) {
             std::string::npos);
   EXPECT_NE(message("/nonexistent/x.npz").find("cannot be opened"), std::string::npos);
 }
+
+// Sizes an archive only claims: an entry that says 4 GiB (allocated before its data was looked at), a
+// deflated entry larger than deflate can expand to, and a shape whose element count overflows size_t
+// (it wrapped to a small count that passed the size check, then Fortran offsets read past the data).
+TEST(Npz, ClaimedSizesAreCheckedBeforeTheyAreUsed) {
+  auto message = [](const std::string& bytes) {
+    try {
+      parseNpz(bytes, "claims.npz");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no InputError)");
+  };
+  const std::string entry = npy("<i2", "(1,)", false, raw<int16_t>({7}));
+  std::string big = zip({{"a.npy", entry, true}});
+  // the uncompressed size in the central directory (offset 24 of its record) claims 0xfffffff0 bytes
+  const size_t central = big.find("PK\x01\x02");
+  ASSERT_NE(central, std::string::npos);
+  for (int k = 0; k < 4; ++k) big[central + 24 + k] = char(k == 0 ? 0xf0 : 0xff);
+  EXPECT_NE(message(big).find("claims 4294967280 bytes"), std::string::npos) << message(big);
+  // 2^63 × 2 elements of <i2 wrap to 0 in size_t, (2^63 + 1) × 2 to 2 (which the two elements of data
+  // "fit", and then the Fortran offset of element 1 is 2^63 + 1); 2^62 × 4 and (2^64 - 1) × 3 wrap too
+  for (const char* shape : {"(9223372036854775808, 2)", "(9223372036854775809, 2)", "(4611686018427387904, 4)",
+                            "(18446744073709551615, 3)"}) {
+    const std::string bad = zip({{"b.npy", npy("<i2", shape, true, raw<int16_t>({7, 8})), false}});
+    EXPECT_NE(message(bad).find("do not fit in the file"), std::string::npos) << shape << ": " << message(bad);
+  }
+}
