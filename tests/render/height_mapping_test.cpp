@@ -315,7 +315,11 @@ TEST_F(HeightMapping, BadMapsGiveClearMessages) {
   Headless::get();
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
   const std::string wide = writeMap("wide", maxSize + 1, 2, ramp);  // 2 rows, ~130 KB
-  EXPECT_NE(inputError({"heightmap=" + wide}).find("exceeds GL_MAX_TEXTURE_SIZE"), std::string::npos);
+  // refused from its header when it is over the reader's 16384 px a side (llvmpipe's maximum), else by
+  // the texture
+  const std::string tooWide = inputError({"heightmap=" + wide});
+  EXPECT_TRUE(tooWide.find(maxSize + 1 > kMaxImageSide ? "px a side" : "exceeds GL_MAX_TEXTURE_SIZE") != std::string::npos)
+      << tooWide;
 
   // the command line: exit status 2 and the message
   const std::string log = folder() + "/one.log";
