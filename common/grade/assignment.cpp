@@ -328,9 +328,11 @@ Assignment loadAssignment(const std::string& idOrPath) {
   for (const auto& f : a.files) {  // every declared region is marked, every marked region declared
     const fs::path path = gl::shaderRoot() / f;
     const TodoSplit split = splitTodos(readText(path), path.string());
-    for (const auto& [name, body] : split.regions)
+    for (const auto& region : split.regions) {  // (clang 14 cannot capture a structured binding)
+      const std::string& name = region.first;
       if (std::none_of(a.todos.begin(), a.todos.end(), [&](const Todo& t) { return t.name == name && t.file == f; }))
         throw InputError(path.string() + ": TODO(" + name + ") is not declared in " + file.string() + "; add a [[todo]]");
+    }
     for (const auto& t : a.todos)
       if (t.file == f && !split.regions.count(t.name))
         throw InputError(file.string() + ": TODO(" + t.name + ") markers are missing from " + path.string() +

@@ -174,7 +174,7 @@ TEST_F(HeightMapping, PositionIsHeightTimesScale) {
       const std::string map = writeMap(std::string(name) + "65", 65, 65, f);
       const Render r = renderStep(
           "10.5", topView({"heightmap=" + map, "grid=65", "height_scale=" + std::to_string(s)}), 192, 192);
-      const Comparison c = compareHeight(r, [&](glm::dvec2 uv) { return gridSurface(f, 65, 65, s, uv); });
+      const Comparison c = compareHeight(r, [&, f = f](glm::dvec2 uv) { return gridSurface(f, 65, 65, s, uv); });
       std::printf("%s s=%+.1f: max |y - ref| = %.3g over %zu pixels\n", name, s, c.maxAbs, c.covered);
       ASSERT_GT(c.covered, r.pixels() / 2);
       EXPECT_LT(c.maxAbs, 5e-5 * std::abs(s));

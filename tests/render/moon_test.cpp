@@ -229,7 +229,7 @@ SeamRows seamRows(const Render& r, double textureLevels, double normalLevels) {
     for (const auto& [row, x] : {std::pair{y, c0}, std::pair{y + 1, c1}})
       for (int channel = 0; channel < 2; ++channel) {
         const double levels = channel == 0 ? textureLevels : normalLevels;
-        auto level = [&](int xx) { return r.color[4 * (size_t(row) * r.w + xx) + channel] * levels; };
+        auto level = [&, row = row](int xx) { return r.color[4 * (size_t(row) * r.w + xx) + channel] * levels; };
         const double around = (level(x - 3) + level(x - 2) + level(x + 3) + level(x + 4)) / 4;
         s.maxExcess[parity] = std::max({s.maxExcess[parity], level(x) - around, level(x + 1) - around});
       }

@@ -379,10 +379,10 @@ TEST(TangentsCmd, JsonListsEveryCornerOfATwoTriangleQuad) {
     EXPECT_EQ(r["face"], i / 3);
     EXPECT_EQ(r["corner"], i % 3);
     const auto [x, y] = corners[i];
-    EXPECT_EQ(r["position"], nlohmann::json({x, y, 0.0}));  // uv = (x, y) on this quad
-    EXPECT_EQ(r["uv"], nlohmann::json({x, y}));
-    EXPECT_EQ(r["normal"], nlohmann::json({0.0, 0.0, 1.0}));
-    EXPECT_EQ(r["tangent"], nlohmann::json({1.0, 0.0, 0.0, -1.0}));
+    EXPECT_EQ(r["position"], nlohmann::ordered_json({x, y, 0.0}));  // uv = (x, y) on this quad
+    EXPECT_EQ(r["uv"], nlohmann::ordered_json({x, y}));
+    EXPECT_EQ(r["normal"], nlohmann::ordered_json({0.0, 0.0, 1.0}));
+    EXPECT_EQ(r["tangent"], nlohmann::ordered_json({1.0, 0.0, 0.0, -1.0}));
   }
 }
 
