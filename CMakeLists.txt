@@ -8,6 +8,22 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
+# The test suite under AddressSanitizer + UndefinedBehaviorSanitizer (`./cglab test` builds build-asan/ so,
+# with clang, and runs the suite there after the normal one). Any report fails the test that caused it.
+option(CGLAB_SANITIZE "build with -fsanitize=address,undefined" OFF)
+if(CGLAB_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# libFuzzer targets of the parsers (tests/fuzz/), label `fuzz`: needs clang (Debian's clang package).
+option(CGLAB_FUZZ "build the libFuzzer targets (clang only)" OFF)
+if(CGLAB_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "CGLAB_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+endif()
+if(CGLAB_FUZZ)  # coverage for the fuzzers in every object they link (the parsers live in cglab_common)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(DEPS REQUIRED IMPORTED_TARGET glfw3 egl OpenImageIO imgui)
 find_package(glm REQUIRED)

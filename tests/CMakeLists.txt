@@ -13,3 +13,7 @@ foreach(kind unit render cli ui)
   add_dependencies(${kind}_tests cglab)  # cli and ui tests run the binary
   gtest_discover_tests(${kind}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${kind})
 endforeach()
+
+if(CGLAB_FUZZ)
+  add_subdirectory(fuzz)
+endif()

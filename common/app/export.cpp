@@ -150,9 +150,16 @@ FigureSpec figureOf(const toml::table& t, const std::string& manifest) {
 }  // namespace
 
 std::vector<FigureSpec> readManifest(const std::string& manifest, std::vector<std::string>* errors) {
+  std::ifstream in(manifest, std::ios::binary);
+  if (!in) throw InputError("manifest '" + manifest + "' cannot be read; check the path");
+  return readManifestText(std::string(std::istreambuf_iterator<char>(in), {}), manifest, errors);
+}
+
+std::vector<FigureSpec> readManifestText(const std::string& text, const std::string& manifest,
+                                         std::vector<std::string>* errors) {
   toml::table doc;
   try {
-    doc = toml::parse_file(manifest);
+    doc = toml::parse(text, manifest);
   } catch (const toml::parse_error& e) {
     throw InputError(manifest + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
   }

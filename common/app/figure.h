@@ -39,6 +39,9 @@ void validateFigure(const FigureSpec& f);
 // The figures of a TOML manifest (common/app/export.cpp). An entry's error names the manifest line; with
 // `errors` the bad entries are collected there and the good ones returned, else the first error throws.
 std::vector<FigureSpec> readManifest(const std::string& manifest, std::vector<std::string>* errors = nullptr);
+// The same from the manifest's text; `manifest` names it in messages.
+std::vector<FigureSpec> readManifestText(const std::string& text, const std::string& manifest,
+                                         std::vector<std::string>* errors = nullptr);
 // Renders the figure to OUT.png (+ OUT.<aov>.exr, or OUT.0000.png ... for sequences).
 void renderFigure(const FigureSpec& f, const std::string& out);
 

@@ -1,0 +1,29 @@
+// The sanitizers' settings, compiled into every binary of a -DCGLAB_SANITIZE=ON build (cglab, its child
+// renders, the test binaries, their discovery runs), so no environment has to carry them: every report is
+// fatal, and the leaks that are not ours (Mesa's and LLVM's JIT state, kept until exit) are suppressed by
+// library. Without the sanitizers this file defines nothing.
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define CGLAB_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__)
+#define CGLAB_ASAN 1
+#endif
+
+#ifdef CGLAB_ASAN
+extern "C" {
+const char* __asan_default_options() { return "abort_on_error=0:halt_on_error=1:detect_stack_use_after_return=0"; }
+const char* __ubsan_default_options() { return "halt_on_error=1:print_stacktrace=1"; }
+const char* __lsan_default_suppressions() {
+  return "leak:libgallium\n"      // llvmpipe: shader variants and JIT code cached for the process
+         "leak:libLLVM\n"         // LLVM's JIT, used by llvmpipe
+         "leak:libEGL_mesa\n"     // the EGL display, kept until exit
+         "leak:libGLX_mesa\n"
+         "leak:libglapi\n"
+         "leak:libdrm\n"
+         "leak:libX11\n"          // Xvfb's client side in the window test
+         "leak:libglfw\n";
+}
+}
+#endif

@@ -1,0 +1,28 @@
+# libFuzzer targets (clang's, from Debian's clang package), one parser each, label `fuzz`.
+#   cglab_fuzz_target(NAME SOURCE)
+# builds NAME from SOURCE (which defines LLVMFuzzerTestOneInput) linked with the framework, and adds the CTest
+# test fuzz_NAME: CGLAB_FUZZ_SECONDS of fuzzing from the committed seeds in tests/fuzz/corpus/NAME/, new
+# inputs kept in the build tree (fuzz-corpus/NAME), a crash written to fuzz-artifacts/ and failing the test.
+# Every crash found becomes a test of its own in tests/unit/ (and its input a seed here).
+set(CGLAB_FUZZ_SECONDS 60 CACHE STRING "seconds each fuzz target runs in the test suite")
+
+function(cglab_fuzz_target NAME SOURCE)
+  add_executable(${NAME} ${SOURCE})
+  target_link_libraries(${NAME} PRIVATE cglab_chapters cglab_common)
+  target_compile_options(${NAME} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${NAME} PRIVATE -fsanitize=fuzzer)
+  set(seeds ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${NAME})
+  set(grown ${CMAKE_BINARY_DIR}/fuzz-corpus/${NAME})
+  set(artifacts ${CMAKE_BINARY_DIR}/fuzz-artifacts)
+  file(MAKE_DIRECTORY ${grown} ${artifacts})
+  add_test(NAME fuzz_${NAME}
+           COMMAND ${NAME} -max_total_time=${CGLAB_FUZZ_SECONDS} -rss_limit_mb=2048 -timeout=10 -print_final_stats=1
+                   -artifact_prefix=${artifacts}/${NAME}- ${grown} ${seeds})
+  set_tests_properties(fuzz_${NAME} PROPERTIES LABELS fuzz TIMEOUT 1200)
+endfunction()
+
+cglab_fuzz_target(npz npz_fuzz.cpp)
+cglab_fuzz_target(figures_toml figures_toml_fuzz.cpp)
+cglab_fuzz_target(assignment_toml assignment_toml_fuzz.cpp)
+cglab_fuzz_target(png_metadata png_metadata_fuzz.cpp)
+cglab_fuzz_target(set_values set_values_fuzz.cpp)
