@@ -26,6 +26,7 @@
 #include "common/app/cli.h"
 #include "common/app/figure.h"
 #include "common/app/headless.h"
+#include "common/app/toml_text.h"
 
 namespace cglab {
 
@@ -157,6 +158,7 @@ std::vector<FigureSpec> readManifest(const std::string& manifest, std::vector<st
 
 std::vector<FigureSpec> readManifestText(const std::string& text, const std::string& manifest,
                                          std::vector<std::string>* errors) {
+  checkTomlText(text, manifest);
   toml::table doc;
   try {
     doc = toml::parse(text, manifest);

@@ -10,6 +10,7 @@
 
 #include "common/app/cli.h"
 #include "common/app/headless.h"
+#include "common/app/toml_text.h"
 #include "common/gl/program.h"
 
 namespace cglab::grade {
@@ -277,9 +278,11 @@ Assignment loadAssignment(const std::string& idOrPath) {
     for (const auto& id : assignmentIds()) known += (known.empty() ? "" : ", ") + id;
     throw InputError("unknown assignment '" + idOrPath + "'; give an id (" + known + ") or a folder with assignment.toml");
   }
+  const std::string text = readText(file);
+  checkTomlText(text, file.string());
   toml::table doc;
   try {
-    doc = toml::parse_file(file.string());
+    doc = toml::parse(text, file.string());
   } catch (const toml::parse_error& e) {
     throw InputError(file.string() + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
   }

@@ -1,0 +1,63 @@
+// TOML text checked before toml++ parses it (common/app/toml_text.h): the inputs the fuzz targets found,
+// which made Debian's toml++ 3.3.0 reach __builtin_unreachable, are bad input with a line; our own files,
+// with non-ASCII text in strings and comments, still load.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "common/app/figure.h"
+#include "common/app/toml_text.h"
+#include "common/grade/assignment.h"
+#include "common/params/params.h"
+
+using namespace cglab;
+
+namespace {
+
+std::string messageOf(const std::string& text) {
+  try {
+    checkTomlText(text, "t.toml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+TEST(TomlText, NonAsciiWhereTomlxxAsksAboutWhitespaceIsRefusedWithItsLine) {
+  EXPECT_NE(messageOf("a = 1\n\xC2\xB7 = 2\n").find("t.toml:2: a non-ASCII character outside a string"), std::string::npos);
+  EXPECT_NE(messageOf("[figure]\n\"\xCE\xB8\" = 1\n").find("t.toml:2: a non-ASCII character in a key"), std::string::npos);
+  EXPECT_NE(messageOf("[\"\xCE\xB8\"]\n").find("in a key"), std::string::npos);
+  EXPECT_NE(messageOf("a = \"\"\"x\\\n   \xCE\xB8\"\"\"\n").find("right after a backslash"), std::string::npos);
+  EXPECT_NE(messageOf("a = \"x\\\xCE\xB8\"\n").find("right after a backslash"), std::string::npos);
+  // what TOML allows: non-ASCII in string values and comments, a BOM, escaped quotes
+  EXPECT_EQ(messageOf("\xEF\xBB\xBF# \xCE\xB8 comment\na = \"N + a\xC2\xB7sin(b\xC2\xB7P)\"\nb = 'x\xC2\xB0'\n"
+                      "c = \"\"\"two\nlines \xCE\xB8\"\"\"\nd = \"q\\\"\xCE\xB8\"\n"), "");
+}
+
+// The inputs the fuzz targets found (kept as seeds in tests/fuzz/corpus/): refused before toml++ parses.
+TEST(TomlText, TheFuzzersFindingsAreBadInput) {
+  for (const char* name : {"figures_toml", "assignment_toml"}) {
+    SCOPED_TRACE(name);
+    const std::string text = slurp(std::string(CGLAB_SOURCE_DIR) + "/tests/fuzz/corpus/" + name + "/crash-unreachable-whitespace");
+    ASSERT_FALSE(text.empty());
+    EXPECT_NE(messageOf(text).find("non-ASCII"), std::string::npos) << messageOf(text);
+  }
+  EXPECT_THROW(readManifestText(slurp(CGLAB_SOURCE_DIR "/tests/fuzz/corpus/figures_toml/crash-unreachable-whitespace"), "f.toml"),
+               InputError);
+}
+
+TEST(TomlText, OurOwnFilesPass) {
+  for (const char* f : {"/slides/figures.toml", "/assignments/bump/assignment.toml", "/assignments/moon/assignment.toml",
+                        "/assignments/normal_map/assignment.toml", "/assignments/displacement/assignment.toml"})
+    EXPECT_EQ(messageOf(slurp(std::string(CGLAB_SOURCE_DIR) + f)), "") << f;
+}
