@@ -23,7 +23,11 @@ const char* __lsan_default_suppressions() {
          "leak:libglapi\n"
          "leak:libdrm\n"
          "leak:libX11\n"          // Xvfb's client side in the window test
-         "leak:libglfw\n";
+         "leak:libglfw\n"
+         // llvmpipe's JIT-compiled code callocs two 56-byte blocks a process that are never freed; the fast
+         // unwinder stops in the JIT frames (no module, no name), so only the allocator's own frame can be
+         // matched. Our code allocates with new (it calls no calloc), so this hides no leak of ours.
+         "leak:^calloc$\n";
 }
 }
 #endif
