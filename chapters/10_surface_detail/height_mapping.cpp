@@ -23,7 +23,7 @@ class HeightMapping : public Step {
         ParamDecl::choice("object", "terrain", {"terrain", "moon"}, "the displaced surface: a terrain or the lecture's moon"),
         ParamDecl::file("heightmap", ParamType::Image, "terrain_dem",
                         "terrain heights, grey 8 or 16 bit (colour: its luminance); default: USGS DEM, 236-1076 m as 0-1"),
-        ParamDecl::file("color_map", ParamType::Image, "", "terrain colour texture; empty: tinted by height"),
+        ParamDecl::file("color_map", ParamType::Image, "", "terrain colour texture; empty: tinted by height").orNone(),
         ParamDecl::file("moon_heightmap", ParamType::Image, "lunar_height", "the moon's heights, equirectangular"),
         ParamDecl::file("moon_color", ParamType::Image, "moon_color", "the moon's colour texture"),
         ParamDecl::real("height_scale", 0.2, -1000, 1000, "units",
@@ -84,7 +84,7 @@ class HeightMapping : public Step {
     prog.set("colourHeight", int(hf.colour));
     prog.set("lod", float(m.lod));
     prog.set("heightRange", glm::vec2(hf.minH, hf.maxH));
-    prog.set("invRelief", shown_.relief > 0 ? float(1 / shown_.relief) : 0.0f);
+    prog.set("invRelief", measurable(shown_.relief) ? float(1 / shown_.relief) : 0.0f);
     const bool textured = !p.str(colour).empty();
     prog.set("useColorMap", int(textured));
     if (textured) f.gpu.texture(p, colour, opt).bind(0);
@@ -119,7 +119,11 @@ class HeightMapping : public Step {
       std::snprintf(height, sizeof height, "%.2f px on the screen, largest over the posts", mesh_.predictedPx);
       n.push_back({"grid height error (CPU, at the posts)", height, mesh_.predictedPx > p.f("pixel_error")});
     }
-    if (c.taken()) {
+    if (c.taken() && !measurable(shown_.relief)) {
+      std::snprintf(height, sizeof height, "not measured: the relief %.3g units is below float resolution (%.0e)",
+                    shown_.relief, kMinMeasuredRelief);
+      n.push_back({"height error vs full resolution", height});
+    } else if (c.taken()) {
       const double px = m.maxHeight * shown_.relief * shown_.pxPerUnit;  // as if at the nearest point: a bound
       std::snprintf(height, sizeof height, "RMS %.3g %%, max %.3g %% of the relief (≤ %.2g px)", 100 * m.rmsHeight,
                     100 * m.maxHeight, px);
@@ -133,6 +137,12 @@ class HeightMapping : public Step {
   }
 
  private:
+  // Below this relief (units) the displacement is within a few float ulps of a unit position: an error in
+  // units of the relief would be rounding noise divided by ~0, and 1/relief overflows float (at
+  // height_scale = 1e-40, 0 · inf = NaN). The error is then not measured (invRelief = 0), and the panel says so.
+  static constexpr double kMinMeasuredRelief = 1e-5;
+  static bool measurable(double relief) { return relief >= kMinMeasuredRelief; }
+
   struct MeshPlan {  // the mesh a frame draws: sphere prec nu, or an nu × nv terrain grid
     std::string key, label;
     int nu = 2, nv = 2;

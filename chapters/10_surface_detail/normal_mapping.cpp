@@ -31,7 +31,8 @@ class NormalMapping : public Step {
         ParamDecl::choice("object", "sphere", {"sphere", "torus", "floor", "wall"},
                           "the mapped surface: the lecture's sphere, the torus, a floor facing +y, a wall facing +z")
             .cpuOnly(),
-        ParamDecl::file("mesh", ParamType::Mesh, "", "an OBJ or glTF file to map instead of `object` (needs uvs)"),
+        ParamDecl::file("mesh", ParamType::Mesh, "", "an OBJ or glTF file to map instead of `object` (needs uvs); empty: none")
+            .orNone(),
         ParamDecl::integer("prec", 48, 3, 1024, "", "sphere and torus resolution (textbook 48)").cpuOnly(),
         ParamDecl::real("tile_u", 4, 0.25, 64, "", "map repeats around u").cpuOnly(),
         ParamDecl::real("tile_v", 2, 0.25, 64, "", "map repeats along v").cpuOnly(),
@@ -66,9 +67,9 @@ class NormalMapping : public Step {
     if (!own.empty() && p.str("normal_map") == p.decl("normal_map").defText) {
       ParamSet withOwn = p;
       withOwn.set("normal_map", own);
-      f.gpu.texture(withOwn, "normal_map", {}).bind(0);
+      f.gpu.texture(withOwn, "normal_map", {.normalMap = true}).bind(0);
     } else {
-      f.gpu.texture(p, "normal_map", {}).bind(0);
+      f.gpu.texture(p, "normal_map", {.normalMap = true}).bind(0);
     }
     mesh.draw();
   }

@@ -98,14 +98,14 @@ const gl::Texture& Resources::texture(const ParamSet& p, const std::string& para
   opt.flipGreen = opt.flipGreen || (asset && asset->convention == "dx");
   const std::string key = value + "|" + std::to_string(int(opt.min)) + "|" + std::to_string(opt.anisotropy) +
                           "|" + std::to_string(opt.flipGreen) + std::to_string(opt.repeatU) + std::to_string(opt.repeatV) +
-                          std::to_string(opt.unitNormals);
+                          std::to_string(opt.unitNormals) + std::to_string(opt.normalMap);
   auto it = textures_.find(key);
   if (it == textures_.end()) {
     const Image img = readImage(resolveImage(param, value));  // a DEM asset reads as its 16-bit PNG
     try {
       it = textures_.emplace(key, CachedTexture{std::make_unique<gl::Texture>(img, opt)}).first;
     } catch (const std::invalid_argument& e) {
-      throw InputError(param + "=" + value + ": " + e.what() + "; give a smaller image");
+      throw InputError(param + "=" + value + ": " + e.what());
     }
   }
   it->second.used = true;
@@ -170,6 +170,9 @@ void Frame::use(gl::Program& prog, const ParamSet& p, const glm::mat4& model) co
 void Frame::split(int divider, const std::function<void()>& left, const std::function<void()>& right) const {
   if (divider >= width) return left();
   if (divider <= 0) return right();
+  struct ScissorOff {  // also when a side throws (a bad map): a scissor left on clips every later frame
+    ~ScissorOff() { glDisable(GL_SCISSOR_TEST); }
+  } off;
   glEnable(GL_SCISSOR_TEST);
   glScissor(0, 0, divider, height);
   left();
@@ -178,7 +181,6 @@ void Frame::split(int divider, const std::function<void()>& left, const std::fun
   const float white[] = {1, 1, 1, 1};
   glScissor(divider - 1, 0, 2, height);
   if (aov == 0) glClearBufferfv(GL_COLOR, 0, white);
-  glDisable(GL_SCISSOR_TEST);
 }
 
 std::vector<float> Frame::subPass(const ParamSet& p, int w, int h, const std::function<void(Frame&)>& draw) const {

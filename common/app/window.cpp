@@ -240,11 +240,12 @@ int runWindow(const WindowOptions& opt) {
       }
 
       FrameStats stats;
+      std::string inputError;
       try {
         stats = renderer.drawFrame(step, p, fb, measureNow ? Measure::Later : Measure::None);
         if (measureNow) sampledAt = now, measuredVersion = version;
-      } catch (const InputError& e) {  // a bad image path typed in the panel, say: shown, not fatal
-        stats.errors = {e.what()};
+      } catch (const InputError& e) {  // a corrupt image typed in the panel, say: shown at its top, not fatal
+        inputError = e.what();
       }
       glBindFramebuffer(GL_FRAMEBUFFER, 0);
       glViewport(0, 0, fbw, fbh);
@@ -262,7 +263,8 @@ int runWindow(const WindowOptions& opt) {
       if (measured) status.measuredAgoS = now - sampledAt, status.gpuMs = measured->gpuMs;
       const int before = current;
       const auto notes = measured ? step.notes(measured->params, measured->counters) : step.notes(p, Measured());
-      if (panel.draw(s.infos, current, p, stats, status, notes) || current != before) ++version, s.clock.input();
+      if (panel.draw(s.infos, current, p, stats, status, notes, inputError) || current != before)
+        ++version, s.clock.input();
       ImGui::Render();
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
       if (opt.frames > 0 && frame >= opt.frames) {

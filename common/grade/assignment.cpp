@@ -10,6 +10,7 @@
 
 #include "common/app/cli.h"
 #include "common/app/headless.h"
+#include "common/app/toml_text.h"
 #include "common/gl/program.h"
 
 namespace cglab::grade {
@@ -191,6 +192,10 @@ void requireEmpty(const fs::path& dir) {
 }
 
 const std::regex kMarker(R"(^(\s*)//\s*TODO\(([A-Za-z0-9_]+)\)\s+(begin|end)\s*$)");
+// Lines of our other shaders that would show a kit what a TODO asks for: in the kit of an assignment with
+// TODO(name), the region's lines give way to its `// kit: ` lines, uncommented.
+const std::regex kHiddenMarker(R"(^(\s*)//\s*HIDDEN\(([A-Za-z0-9_]+)\)\s+(begin|end)\s*$)");
+const std::regex kKitLine(R"(^(\s*)//\s*kit:\s?(.*)$)");
 
 }  // namespace
 
@@ -273,9 +278,11 @@ Assignment loadAssignment(const std::string& idOrPath) {
     for (const auto& id : assignmentIds()) known += (known.empty() ? "" : ", ") + id;
     throw InputError("unknown assignment '" + idOrPath + "'; give an id (" + known + ") or a folder with assignment.toml");
   }
+  const std::string text = readText(file);
+  checkTomlText(text, file.string());
   toml::table doc;
   try {
-    doc = toml::parse_file(file.string());
+    doc = toml::parse(text, file.string());
   } catch (const toml::parse_error& e) {
     throw InputError(file.string() + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
   }
@@ -296,6 +303,9 @@ Assignment loadAssignment(const std::string& idOrPath) {
   if (const std::string size = r.str(doc, "size"); !size.empty()) parseSize(size, a.width, a.height);
   a.timeLimitS = r.num(doc, "time_limit_s", a.timeLimitS);
   if (!(a.timeLimitS > 0 && a.timeLimitS <= 600)) throw InputError(file.string() + ": time_limit_s must be in (0, 600] seconds");
+  a.submissionLimitS = r.num(doc, "submission_limit_s", a.submissionLimitS);
+  if (!(a.submissionLimitS >= a.timeLimitS && a.submissionLimitS <= 3600))
+    throw InputError(file.string() + ": submission_limit_s must be from time_limit_s to 3600 seconds");
   a.shaders = r.strings(doc, "shaders");
   a.files = r.strings(doc, "files");
   if (a.shaders.empty() || a.files.empty())
@@ -321,9 +331,11 @@ Assignment loadAssignment(const std::string& idOrPath) {
   for (const auto& f : a.files) {  // every declared region is marked, every marked region declared
     const fs::path path = gl::shaderRoot() / f;
     const TodoSplit split = splitTodos(readText(path), path.string());
-    for (const auto& [name, body] : split.regions)
+    for (const auto& region : split.regions) {  // (clang 14 cannot capture a structured binding)
+      const std::string& name = region.first;
       if (std::none_of(a.todos.begin(), a.todos.end(), [&](const Todo& t) { return t.name == name && t.file == f; }))
         throw InputError(path.string() + ": TODO(" + name + ") is not declared in " + file.string() + "; add a [[todo]]");
+    }
     for (const auto& t : a.todos)
       if (t.file == f && !split.regions.count(t.name))
         throw InputError(file.string() + ": TODO(" + t.name + ") markers are missing from " + path.string() +
@@ -349,11 +361,41 @@ std::vector<std::string> kitShaders(const Assignment& a) {
   return {all.begin(), all.end()};
 }
 
+std::string hideAnswers(const Assignment& a, const std::string& source, const std::string& file) {
+  std::string out, open;
+  int n = 0, openedAt = 0;
+  for (const auto& line : lines(source)) {
+    ++n;
+    std::smatch m;
+    if (std::regex_match(line, m, kHiddenMarker)) {
+      const std::string where = file + ":" + std::to_string(n);
+      if (m[3] == "begin") {
+        if (!open.empty()) throw InputError(where + ": HIDDEN(" + m[2].str() + ") begins inside HIDDEN(" + open + ")");
+        open = m[2], openedAt = n;
+      } else if (m[2] != open) {
+        throw InputError(where + ": HIDDEN(" + m[2].str() + ") end without its begin");
+      } else {
+        open.clear();
+      }
+      continue;
+    }
+    const bool hides = !open.empty() && std::any_of(a.todos.begin(), a.todos.end(), [&](const Todo& t) { return t.name == open; });
+    if (!hides) {
+      out += line + "\n";
+    } else if (std::regex_match(line, m, kKitLine)) {
+      out += m[1].str() + m[2].str() + "\n";
+    }
+  }
+  if (!open.empty()) throw InputError(file + ":" + std::to_string(openedAt) + ": HIDDEN(" + open + ") begin has no end");
+  return out;
+}
+
 void writeKit(const Assignment& a, const fs::path& dir) {
   requireEmpty(dir);
   for (const auto& f : kitShaders(a)) {
     const bool student = std::find(a.files.begin(), a.files.end(), f) != a.files.end();
-    writeText(dir / "shaders" / f, student ? starterSource(a, f) : readText(gl::shaderRoot() / f));
+    writeText(dir / "shaders" / f, hideAnswers(a, student ? starterSource(a, f) : readText(gl::shaderRoot() / f),
+                                               (gl::shaderRoot() / f).string()));
   }
   writeText(dir / "README.md", readText(a.dir / "README.md") + gradingSection(a));
   writeText(dir / "run",
@@ -377,8 +419,16 @@ std::map<std::string, fs::path> findSubmittedFiles(const Assignment& a, const fs
   std::map<std::string, fs::path> found;
   std::map<std::string, std::vector<fs::path>> byName;  // every regular file under dir, links left out
   std::error_code ec;
+  size_t files = 0;
   for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
-    if (!it->is_symlink() && it->is_regular_file()) byName[it->path().filename().string()].push_back(it->path());
+    if (!it->is_symlink() && it->is_regular_file()) {
+      if (++files > kMaxSubmissionFiles) {
+        problems.push_back("your submission holds more than " + std::to_string(kMaxSubmissionFiles) +
+                           " files; upload only your shader files");
+        return found;
+      }
+      byName[it->path().filename().string()].push_back(it->path());
+    }
   for (const auto& f : a.files) {
     const std::string name = fs::path(f).filename().string();
     const auto& candidates = byName[name];
@@ -392,6 +442,16 @@ std::map<std::string, fs::path> findSubmittedFiles(const Assignment& a, const fs
     else
       problems.push_back("your submission holds " + std::to_string(candidates.size()) + " files named " + name +
                          "; upload only one");
+  }
+  for (auto it = found.begin(); it != found.end();) {
+    const std::uintmax_t bytes = fs::file_size(it->second, ec);
+    if (!ec && bytes <= kMaxShaderBytes) {
+      ++it;
+      continue;
+    }
+    problems.push_back(it->second.filename().string() + " is " + (ec ? "unreadable" : std::to_string(bytes / 1024) + " KiB") +
+                       "; a shader is at most " + std::to_string(kMaxShaderBytes / 1024) + " KiB: upload the shader itself");
+    it = found.erase(it);
   }
   // An #include may name only files of the shader tree: no absolute path, no way out with ..
   static const std::regex include(R"(^\s*#\s*include\s+"([^"]*)\")");

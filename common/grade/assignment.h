@@ -6,6 +6,7 @@
 //     // TODO(name) end
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -44,6 +45,7 @@ struct Assignment {
   std::string id, step, title;
   int width = 128, height = 96;            // every render's size
   double timeLimitS = 10;                  // per render (a submission's: or 5x its reference's time, if longer)
+  double submissionLimitS = 180;           // a whole submission's renders together; after it, sets are not run
   std::vector<std::string> shaders;        // the step's stages, relative to shaders/ (the kit holds these)
   std::vector<std::string> files;          // the files a student edits and submits, relative to shaders/
   std::vector<Todo> todos;
@@ -66,6 +68,15 @@ TodoSplit splitTodos(const std::string& source, const std::string& file);
 // The starter version of a reference shader: each region's lines replaced by its hint and placeholder.
 std::string starterSource(const Assignment& a, const std::string& file);
 
+// A shader as a kit shows it: regions our shaders mark with
+//     // HIDDEN(name) begin
+//     ... lines that would show what TODO(name) asks for ...
+//     // kit: the line the kit has instead
+//     // HIDDEN(name) end
+// give way to their `// kit:` lines (uncommented) when the assignment has a TODO(name); the markers go too.
+// Throws InputError (file:line) on an unpaired marker.
+std::string hideAnswers(const Assignment& a, const std::string& source, const std::string& file);
+
 // The shader files a kit needs: the stages and everything they include, relative to shaders/.
 std::vector<std::string> kitShaders(const Assignment& a);
 // `cglab assignment make`: README.md (the task and its grading), shaders/ (the step's files, the student's
@@ -74,8 +85,13 @@ void writeKit(const Assignment& a, const std::filesystem::path& dir);
 // `cglab assignment solution`: the reference versions of the student's files, laid out as in the kit.
 void writeSolution(const Assignment& a, const std::filesystem::path& dir);
 
+// What a submission folder may hold: more is not looked at (a zip bomb, a home folder uploaded by mistake).
+constexpr size_t kMaxSubmissionFiles = 1000;
+constexpr std::uintmax_t kMaxShaderBytes = 256 * 1024;  // a submitted shader; ours are 2 to 8 KiB
+
 // The submitted file for each student file: DIR/shaders/<path> if present, else the one file of that name
-// anywhere under DIR. `problems` gets a line per file missing or submitted twice.
+// anywhere under DIR. `problems` gets a line per file missing, submitted twice or too large, and one when the
+// folder holds more than kMaxSubmissionFiles files.
 std::map<std::string, std::filesystem::path> findSubmittedFiles(const Assignment& a, const std::filesystem::path& dir,
                                                                 std::vector<std::string>& problems);
 

@@ -24,12 +24,16 @@ class Panel {
  public:
   // Draws the panel docked at the right of a display of the given size. `current` is the index of the
   // shown step in `stepList`; the switcher may change it. Returns true when a parameter changed.
+  // `inputError`: why the frame could not be drawn from the parameters (a corrupt image, say), shown at
+  // the top under "input error", with the error of an entry the panel refused (a path that does not exist).
   bool draw(const std::vector<StepInfo>& stepList, int& current, ParamSet& p, const FrameStats& stats,
-            const PanelStatus& status, const std::vector<Note>& notes);
+            const PanelStatus& status, const std::vector<Note>& notes, const std::string& inputError = {});
   // Whether the "measured" section is open: the window measures frames only while it is.
   bool measuredOpen() const { return measuredOpen_; }
   static constexpr double kSampleS = 0.5;  // the window measures a frame at most this often
-  // Screen rectangle of each parameter's widget in the last drawn frame (for tests and screenshots).
+  const std::string& entryError() const { return entryError_; }  // the last refused entry's message, or ""
+  // Screen rectangle of each parameter's widget in the last drawn frame (for tests and screenshots), and of
+  // the step switcher "(step)", its open list's entries "(step) 10.2" and the button "(reset)".
   struct Rect {
     ImVec2 min, max;
   };
@@ -42,6 +46,7 @@ class Panel {
   bool widget(const ParamDecl& d, ParamSet& p);
   std::map<std::string, Rect> rects_;
   bool playing_ = false, measuredOpen_ = true;
+  std::string entryError_;
 };
 
 }  // namespace cglab

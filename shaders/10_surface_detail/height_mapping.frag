@@ -22,7 +22,7 @@ out vec4 fragColor;
 layout (binding=0) uniform sampler2D t;   // for texture
 uniform bool useColorMap;    // else tinted by height
 uniform vec2 heightRange;    // the map's lowest and highest value
-uniform float invRelief;     // 1 / (|height_scale| · relief of the map); 0 when flat
+uniform float invRelief;     // 1 / (|height_scale| · relief of the map); 0 when too flat to measure
 uniform int view;            // VIEW_SHADED | VIEW_HEIGHT_ERROR | VIEW_NORMAL_ERROR
 
 // Hypsometric tint: green lowland, brown slopes, snow on the highest tenth.
@@ -50,7 +50,10 @@ void main(void)
 
     if (MEASURING || view != VIEW_SHADED) {
         // the full-resolution surface at this uv: height s·h and normal from level 0
+        // HIDDEN(displace) begin
         float heightError = abs(heightAbove(originalVertex) - height_scale * heightAt(tc, 0.0)) * invRelief;
+        // kit: float heightError = 0.0;   // the reference measures the displacement TODO(displace) makes
+        // HIDDEN(displace) end
         vec3 exact = displacedNormal(surfaceAt(tc), tc, 0.0);
         vec3 used = safeNormalize(objectNormal, exact);
         float normalError = atan(length(cross(used, exact)), dot(used, exact));   // radians, exact when small

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "common/image/image_io.h"
+#include "tests/huge_png.h"
 
 using namespace cglab;
 namespace fs = std::filesystem;
@@ -204,6 +205,86 @@ TEST(Cli, NormalmapAndTangentsToolsWorkAndRefuseBadInput) {
   const Result missing = runCglab("tangents " + dir + "/none.obj");
   EXPECT_EQ(missing.status, 2);
   EXPECT_EQ(lines(missing.err), 1u) << missing.err;
+}
+
+// Images that cannot be what the parameter needs, or are too large to read: exit 2, one line, no file.
+TEST(Cli, BadImagesExitTwoAndWriteNothing) {
+  fs::create_directories(testDir());
+  const std::string dir = testDir().string(), out = dir + "/out";
+  writePng(dir + "/grey.png", 8, 8, 1, std::vector<unsigned char>(64, 128));
+  const std::string huge = test::hugePng(30000, 30000);
+  const std::pair<std::string, std::string> cases[] = {
+      {"render 10.2 --set normal_map=" + dir + "/grey.png -o " + out, "one-channel image is not a normal map"},
+      {"render 10.2 --set normal_map=" + huge + " -o " + out, "30000x30000 px"},
+      {"render 10.5 --set heightmap=" + huge + " -o " + out, "scale it down"},
+      {"normalmap --from-height " + huge + " -o " + out + ".png", "scale it down"},
+  };
+  for (const auto& [args, mustContain] : cases) {
+    SCOPED_TRACE(args);
+    const Result r = runCglab(args);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(lines(r.err), 1u) << r.err;
+    EXPECT_NE(r.err.find(mustContain), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out + ".png"));
+  }
+}
+
+// A GL error in a pass fails the render (exit 1, nothing written) instead of writing what the GL left. The
+// error here is one a student's shader can cause: `a` declared int while the step uploads it as a float
+// (glProgramUniform1f on an int uniform is GL_INVALID_OPERATION), which compiles and links.
+TEST(Cli, GlErrorFailsTheRenderAndWritesNothing) {
+  const fs::path shaders = testDir() / "shaders";
+  fs::remove_all(shaders);
+  fs::create_directories(testDir());
+  fs::copy(fs::path(CGLAB_SOURCE_DIR) / "shaders", shaders, fs::copy_options::recursive);
+  const fs::path frag = shaders / "10_surface_detail/procedural_bump.frag";
+  std::string src = slurp(frag);
+  const std::string decl = "uniform float a;";
+  ASSERT_NE(src.find(decl), std::string::npos);
+  src.replace(src.find(decl), decl.size(), "uniform int a;  ");
+  std::ofstream(frag) << src;
+  const std::string out = (testDir() / "glerror").string();
+  for (const std::string& args : {"render 10.1 --size 32x24 -o " + out, "render 10.1 --size 32x24 --aov normal -o " + out}) {
+    SCOPED_TRACE(args);
+    const Result r = runCglab(args, "CGLAB_SHADER_DIR=" + shaders.string());
+    EXPECT_EQ(r.status, 1);
+    // one line from cglab; a debug context (while the default paths still make one) adds its own "GL error:"
+    std::istringstream err(r.err);
+    std::vector<std::string> said;
+    for (std::string l; std::getline(err, l);) said.push_back(l);
+    ASSERT_FALSE(said.empty());
+    EXPECT_EQ(said.back().rfind("cglab: internal error: GL_INVALID_OPERATION in the colour pass of step 10.1", 0), 0u) << r.err;
+    for (size_t k = 0; k + 1 < said.size(); ++k) EXPECT_EQ(said[k].rfind("GL error: ", 0), 0u) << r.err;
+    for (const auto& e : fs::directory_iterator(testDir())) EXPECT_TRUE(e.is_directory()) << e.path() << " was written";
+  }
+}
+
+// A sequence is validated before its first frame: the last frame's time, the filmstrip's size. Failing
+// anywhere, it leaves no frame behind.
+TEST(Cli, FailedSequenceLeavesNothing) {
+  fs::remove_all(testDir());
+  fs::create_directories(testDir());
+  const std::string out = (testDir() / "seq").string();
+  const std::pair<std::string, std::string> cases[] = {
+      // 10.4's time is 0..3600 s: frames 0 and 1 fit, frame 2 (4000 s) does not
+      {"render 10.4 --size 32x24 --frames 3 --dt 2000 -o " + out, "the last frame's time 4000 s is outside time [0, 3600]"},
+      {"render 10.4 --size 32x24 --frames 200 --dt 20 -o " + out, "the last frame's time 3980 s"},
+      // six 4000-px frames side by side: 24020 px, over 16384
+      {"render 10.4 --size 4000x8 --frames 6 --filmstrip -o " + out, "filmstrip: 24020x8 px is too large"},
+  };
+  for (const auto& [args, mustContain] : cases) {
+    SCOPED_TRACE(args);
+    const Result r = runCglab(args);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(lines(r.err), 1u) << r.err;
+    EXPECT_NE(r.err.find(mustContain), std::string::npos) << r.err;
+    for (const auto& e : fs::directory_iterator(testDir())) EXPECT_TRUE(e.is_directory()) << e.path() << " was left";
+  }
+  // the same frames within range are written, every one of them
+  const Result ok = runCglab("render 10.4 --size 32x24 --frames 2 --dt 2000 -o " + out);
+  ASSERT_EQ(ok.status, 0) << ok.err;
+  EXPECT_TRUE(fs::exists(out + ".0001.png"));
+  EXPECT_EQ(readMetadata(out + ".0001.png").at("cglab.param.time"), "2000");
 }
 
 // glTF files, from Debian's assimp-testmodels: a real one lists every corner, broken ones are exit 2.

@@ -2,8 +2,8 @@
 // a compile error, an endless loop and bad submissions each end in a valid results.json; a class folder is
 // graded one submission per process. Renders are 128x96, a child process of the cglab binary each.
 //
-// `grade` and `assignment` are called through runGradeCmd / runAssignmentCmd until cli.cpp dispatches them;
-// then `CGLAB_BINARY grade ...` (and `xargs -P 2` for the class folder) says the same.
+// `grade` runs as the command (`CGLAB_BINARY grade ...`, a child process), so its exit status, its options and
+// the binary its renders use are those a user gets; the calibration uses a Grader in-process.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <sys/wait.h>
@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <optional>
 #include <regex>
 #include <sstream>
 
@@ -41,13 +40,19 @@ std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
-// `cglab grade ARGS`: the exit status runCli gives (InputError: 2).
-int gradeCmd(const std::vector<std::string>& args) {
-  try {
-    return runGradeCmd(args);
-  } catch (const InputError&) {
-    return 2;
+// `cglab grade ARGS` run as the command it is (a child process of the built binary): its exit status.
+// `env`: assignments put in front (VAR=value ...).
+int gradeCmd(const std::vector<std::string>& args, const std::string& env = "") {
+  std::string cmd = env + " '" CGLAB_BINARY "' grade";
+  for (const auto& a : args) {
+    std::string quoted;
+    for (char c : a) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    cmd += " '" + quoted + "'";
   }
+  const fs::path log = fs::path(CGLAB_TEST_TMP) / "grade" / "last-grade.log";
+  fs::create_directories(log.parent_path());
+  const int rc = std::system((cmd + " > '" + log.string() + "." + std::to_string(getpid()) + "' 2>&1").c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
 // A submission: the reference procedural_bump.frag with `from` replaced by `to` (which must occur).
@@ -88,18 +93,6 @@ std::string lineOf(const std::string& text, const std::string& needle) {
 
 }  // namespace
 
-// The TODO markers of a step's shaders are written by the step's owner; an assignment whose markers are not
-// there yet cannot load, and its tests skip with the loader's message (which names the file and the markers).
-std::optional<Assignment> loadUnlessAwaitingMarkers(const std::string& id, std::string& why) {
-  try {
-    return loadAssignment(id);
-  } catch (const InputError& e) {
-    why = e.what();
-    if (why.find("markers are missing") == std::string::npos) throw;
-    return std::nullopt;
-  }
-}
-
 TEST(Grade, EveryAssignmentIsFound) {
   const auto ids = assignmentIds();  // the issue's four: steps 10.1, 10.2, 10.3, 10.5
   for (const char* id : {"bump", "normal_map", "moon", "displacement"})
@@ -113,21 +106,21 @@ class AssignmentFiles : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(AssignmentFiles, KitMutantsAndRewritesChangeOnlyTheTodoRegions) {
   const fs::path dir = testDir();
-  std::string why;
-  const auto a = loadUnlessAwaitingMarkers(GetParam(), why);
-  if (!a) GTEST_SKIP() << why;
-  EXPECT_EQ(a->maxScore(), 100);
-  writeKit(*a, dir / "kit");
+  // an assignment that does not load (its TODO markers missing from a shader, say) fails here with the
+  // loader's message, which names the file and the markers: never a skip
+  const Assignment a = loadAssignment(GetParam());
+  EXPECT_EQ(a.maxScore(), 100);
+  writeKit(a, dir / "kit");
   for (const char* script : {"run", "grade"})
     EXPECT_NE(fs::status(dir / "kit" / script).permissions() & fs::perms::owner_exec, fs::perms::none) << script;
   EXPECT_NE(slurp(dir / "kit/README.md").find("## How it is graded"), std::string::npos);
   std::vector<fs::path> folders = {dir / "kit/shaders"};  // the kit's student files keep their paths
   for (const char* kind : {"mutants", "equivalents"})
-    for (const auto& e : fs::directory_iterator(a->dir / kind)) folders.push_back(e.path());
+    for (const auto& e : fs::directory_iterator(a.dir / kind)) folders.push_back(e.path());
   for (const auto& folder : folders) {
     SCOPED_TRACE(folder.string());
     bool changed = false;
-    for (const auto& f : a->files) {
+    for (const auto& f : a.files) {
       const fs::path ref = gl::shaderRoot() / f;
       const fs::path copy = folder == dir / "kit/shaders" ? folder / f : folder / fs::path(f).filename();
       ASSERT_TRUE(fs::exists(copy));
@@ -147,10 +140,8 @@ INSTANTIATE_TEST_SUITE_P(Assignments, AssignmentFiles, ::testing::ValuesIn(assig
 class Calibration : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Calibration, SolutionAndRewritesFullMutantsBelowHalf) {
-  std::string why;
-  auto a = loadUnlessAwaitingMarkers(GetParam(), why);
-  if (!a) GTEST_SKIP() << why;
-  Grader grader(*a);
+  const Assignment a = loadAssignment(GetParam());  // throws (fails) with the loader's message
+  Grader grader(a);
   const auto rows = checkAssignment(grader);
   size_t mutants = 0, equivalents = 0;
   for (const auto& row : rows) {
@@ -287,4 +278,176 @@ TEST(Grade, AssignmentCommandWritesKitAndSolution) {
   EXPECT_EQ(slurp(dir / "solution/shaders/10_surface_detail/calc_new_normal.glsl"),
             slurp(gl::shaderRoot() / "10_surface_detail/calc_new_normal.glsl"));
   EXPECT_THROW(runAssignmentCmd({"make", "normal_map", "-o", (dir / "kit").string()}), InputError);  // never overwrites
+}
+
+// Option errors are bad input like any other: exit 2, and results.json says so (docs/grading.md promises a
+// results.json in every case where -o is given).
+TEST(Grade, OptionErrorsStillWriteResults) {
+  const fs::path dir = testDir();
+  fs::create_directories(dir / "sub");
+  for (const std::vector<std::string>& extra : {std::vector<std::string>{"--time-limit", "abc"},
+                                              std::vector<std::string>{"--time-limit", "0"},
+                                              std::vector<std::string>{"--frobnicate"},
+                                              std::vector<std::string>{"extra-positional"}}) {
+    SCOPED_TRACE(extra.front());
+    fs::remove(dir / "results.json");
+    std::vector<std::string> args = {"bump", (dir / "sub").string(), "-o", (dir / "results.json").string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    EXPECT_EQ(gradeCmd(args), 2);
+    ASSERT_TRUE(fs::exists(dir / "results.json"));
+    const auto j = readResults(dir / "results.json");
+    EXPECT_EQ(j["score"], 0.0);
+    EXPECT_NE(j["output"].get<std::string>().find("Not graded: "), std::string::npos) << j["output"];
+  }
+}
+
+// A write that fails (here: a file-size limit of one 512-byte block, as a full disk would) never leaves a
+// truncated results.json: the file is whole JSON or absent, the grader exits 1, and no temporary is left.
+TEST(Grade, AFailedWriteLeavesNoTruncatedResults) {
+  const fs::path dir = testDir();
+  const fs::path sub = bumpSubmission(dir / "sub", "vec3 N;", "vec3 N;");
+  const int status = gradeCmd({"bump", sub.string(), "-o", (dir / "out/results.json").string()}, "trap '' XFSZ; ulimit -f 1;");
+  EXPECT_EQ(status, 1);
+  if (fs::exists(dir / "out/results.json")) {
+    EXPECT_NO_THROW(nlohmann::json::parse(slurp(dir / "out/results.json")));
+  }
+  for (const auto& e : fs::directory_iterator(dir / "out"))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+}
+
+// The renders run the binary that grades (a hard link elsewhere here), not the build tree's.
+TEST(Grade, RendersUseTheBinaryThatGrades) {
+  const fs::path dir = testDir();
+  fs::create_directories(dir / "bin");
+  std::error_code ec;
+  fs::create_hard_link(CGLAB_BINARY, dir / "bin/cglab", ec);
+  if (ec) fs::copy_file(CGLAB_BINARY, dir / "bin/cglab");
+  const fs::path sub = fs::path(CGLAB_SOURCE_DIR) / "assignments/bump/equivalents/vector_cosine";
+  const std::string cmd = (dir / "bin/cglab").string() + " grade bump " + sub.string() + " -o " +
+                          (dir / "results.json").string() + " > " + (dir / "log").string() + " 2>&1";
+  const int rc = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) == 0) << slurp(dir / "log");
+  const auto j = readResults(dir / "results.json");
+  EXPECT_EQ(j["extra_data"]["binary"], (dir / "bin/cglab").string());
+  EXPECT_EQ(j["score"], 100.0);
+}
+
+// A submission's render never runs beside a reference render: a student's endless loop would slow the
+// reference and so stretch the limit scaled from the reference's time.
+TEST(Grade, ReferencesNeverRenderBesideASubmission) {
+  Grader grader(loadAssignment("bump"));
+  const GradeResult r = grader.grade(fs::path(CGLAB_SOURCE_DIR) / "assignments/bump/mutants/cosine");
+  EXPECT_FALSE(r.internalError) << r.output;
+  size_t refs = 0, subs = 0;
+  for (const auto& a : grader.spans()) {
+    refs += a.kind == "reference", subs += a.kind == "submission";
+    for (const auto& b : grader.spans())
+      if (a.kind == "reference" && b.kind == "submission") {
+        EXPECT_TRUE(a.endS <= b.startS || b.endS <= a.startS)
+            << "reference " << a.startS << ".." << a.endS << " s beside submission " << b.startS << ".." << b.endS << " s";
+      }
+  }
+  EXPECT_EQ(refs, 6u);  // bump: 3 tests, 6 sets
+  EXPECT_EQ(subs, 6u);
+}
+
+// A whole submission has a cap: once its renders have used submission_limit_s, the remaining sets are not
+// run. Here every render loops forever, the limit per render is 2 s and the submission's 3 s.
+TEST(Grade, AWholeSubmissionHasATimeCap) {
+  const fs::path dir = testDir();
+  fs::copy(fs::path(CGLAB_SOURCE_DIR) / "assignments/bump/assignment.toml", dir / "assignment.toml");
+  std::string toml = slurp(dir / "assignment.toml");
+  toml.replace(toml.find("time_limit_s = 10"), 17, "time_limit_s = 2\nsubmission_limit_s = 3");
+  std::ofstream(dir / "assignment.toml") << toml;
+  const fs::path sub = bumpSubmission(dir / "sub", "N = safeNormalize(N, geoN);",
+                                      "for (float t = 0.0; a > -100.0 && t >= 0.0; t += 1.0) N += 1e-30 * sin(t * originalVertex);\n"
+                                      "    N = safeNormalize(N, geoN);");
+  Grader grader(loadAssignment(dir.string()));
+  const GradeResult r = grader.grade(sub);
+  double used = 0;
+  for (const auto& s : grader.spans())
+    if (s.kind == "submission") used += s.endS - s.startS;
+  EXPECT_LT(used, 3 + 1.5) << "3 s, plus the last render's kill and the polling";
+  EXPECT_NE(reportText(r).find("not run: your renders used the whole submission's 3 s"), std::string::npos) << reportText(r);
+  EXPECT_EQ(r.score, 0.0);
+}
+
+// Too many files, or a "shader" too large, are refused before anything is read or rendered.
+TEST(Grade, OversizedSubmissionsAreRefused) {
+  const fs::path dir = testDir();
+  const fs::path big = bumpSubmission(dir / "big", "vec3 N;", "vec3 N;");
+  std::ofstream(big / "procedural_bump.frag", std::ios::app) << std::string(300 * 1024, '/') << "\n";
+  ASSERT_EQ(gradeCmd({"bump", big.string(), "-o", (dir / "big.json").string()}), 0);
+  EXPECT_NE(readResults(dir / "big.json")["output"].get<std::string>().find("a shader is at most 256 KiB"), std::string::npos);
+  fs::create_directories(dir / "many");
+  for (int k = 0; k <= 1000; ++k) std::ofstream(dir / "many" / ("f" + std::to_string(k)));
+  ASSERT_EQ(gradeCmd({"bump", (dir / "many").string(), "-o", (dir / "many.json").string()}), 0);
+  EXPECT_NE(readResults(dir / "many.json")["output"].get<std::string>().find("more than 1000 files"), std::string::npos);
+}
+
+// scripts/run_autograder writes its own results.json when the grader cannot run: valid JSON whatever the
+// message holds (a path with a quote and a backslash here).
+TEST(Grade, RunAutograderFallbackIsValidJson) {
+  const fs::path dir = testDir();
+  fs::create_directories(dir / "ag/submission");
+  const std::string missing = (dir / "no\"such\\dir/cglab").string();
+  const std::string cmd = "AUTOGRADER='" + (dir / "ag").string() + "' CGLAB='" + missing + "' '" CGLAB_SOURCE_DIR
+                          "/scripts/run_autograder' bump > '" + (dir / "log").string() + "' 2>&1";
+  const int rc = std::system(cmd.c_str());
+  EXPECT_EQ(WEXITSTATUS(rc), 1);
+  nlohmann::json j;
+  ASSERT_NO_THROW(j = nlohmann::json::parse(slurp(dir / "ag/results/results.json"))) << slurp(dir / "ag/results/results.json");
+  EXPECT_NE(j["output"].get<std::string>().find(missing), std::string::npos) << j["output"];
+  EXPECT_EQ(j["score"], 0);
+}
+
+namespace {
+
+std::string withoutSpace(const std::string& s) {
+  std::string o;
+  for (char c : s)
+    if (!std::isspace((unsigned char)c)) o += c;
+  return o;
+}
+
+}  // namespace
+
+// A kit's shaders, the student's and the others alike, show no line of the answers: no line of a TODO
+// region verbatim, and none of the expressions that are the answer written another way (the displacement in
+// the tessellation stages, the decode in the world-space view, the blend in the moon's header). The kit
+// still compiles and renders every variant.
+TEST_P(AssignmentFiles, KitShowsNoAnswerOutsideItsRegions) {
+  const fs::path dir = testDir();
+  const Assignment a = loadAssignment(GetParam());
+  writeKit(a, dir / "kit");
+  std::vector<std::string> answers;  // whitespace removed
+  for (const auto& f : a.files)
+    for (const auto& [name, body] : splitTodos(slurp(gl::shaderRoot() / f), f).regions)
+      for (const auto& line : body) {
+        const std::string code = withoutSpace(line.substr(0, line.find("//")));
+        if (code.size() >= 12) answers.push_back(code);  // short lines (`}`, `N = n;`) say nothing
+      }
+  const std::map<std::string, std::vector<std::string>> rewritten = {
+      {"displacement", {"*(height*height_scale)", "*height_scale),1.0)", "vertNormal·h·height_scale"}},
+      {"normal_map", {"*2.0-1.0"}},
+      {"moon", {"texel*(light.ambient"}},  // code; the hint says it in words, on purpose
+      {"bump", {}}};
+  for (const auto& r : rewritten.at(a.id)) answers.push_back(r);
+  ASSERT_FALSE(answers.empty());
+  for (const auto& e : fs::recursive_directory_iterator(dir / "kit/shaders")) {
+    if (!e.is_regular_file()) continue;
+    const std::string text = withoutSpace(slurp(e.path()));
+    for (const auto& answer : answers) EXPECT_EQ(text.find(answer), std::string::npos) << e.path() << " shows " << answer;
+    EXPECT_EQ(text.find("HIDDEN("), std::string::npos) << e.path();
+  }
+  const std::map<std::string, std::vector<std::string>> variants = {
+      {"displacement", {"variant=vertex", "variant=tessellation"}}, {"normal_map", {"space=tangent", "space=world"}},
+      {"moon", {"mode=both"}}, {"bump", {"variant=lecture"}}};
+  for (const auto& v : variants.at(a.id)) {
+    const std::string cmd = "CGLAB_SHADER_DIR='" + (dir / "kit/shaders").string() + "' '" CGLAB_BINARY "' render " +
+                            a.step + " --size 32x24 --set " + v + " -o '" + (dir / "kit-render").string() + "' > '" +
+                            (dir / "log").string() + "' 2>&1";
+    const int rc = std::system(cmd.c_str());
+    EXPECT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) == 0) << v << ": " << slurp(dir / "log");
+  }
 }

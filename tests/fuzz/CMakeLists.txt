@@ -1,24 +1,37 @@
-# The fuzz targets, built with clang's libFuzzer, AddressSanitizer and UBSan. A project of its own because
-# the main build uses g++: tests/CMakeLists.txt builds it as an external project and runs the targets.
-cmake_minimum_required(VERSION 3.25)
-project(cglab_fuzz LANGUAGES CXX)
-set(CMAKE_CXX_STANDARD 20)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CGLAB_SOURCE_DIR "" CACHE PATH "the repository root")
-find_package(glm REQUIRED)
-find_package(nlohmann_json REQUIRED)
+# libFuzzer targets (clang's, from Debian's clang package), one parser each, label `fuzz`.
+#   cglab_fuzz_target(NAME SOURCE [CORPUS folders...])
+# builds NAME from SOURCE (which defines LLVMFuzzerTestOneInput) linked with the framework, and adds the CTest
+# test fuzz_NAME: CGLAB_FUZZ_SECONDS of fuzzing from the committed seeds in tests/fuzz/corpus/NAME/ and the
+# CORPUS folders (files no one here wrote), new inputs kept in the build tree (fuzz-corpus/NAME), a crash
+# written to fuzz-artifacts/ and failing the test.
+# Every crash found becomes a test of its own in tests/unit/ (and its input a seed here).
+set(CGLAB_FUZZ_SECONDS 30 CACHE STRING "seconds each fuzz target runs in the test suite")
 
-set(SANITIZE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-function(cglab_fuzz_target name source)
-  cmake_parse_arguments(ARG "" "" "SOURCES;CORPUS" ${ARGN})
-  list(TRANSFORM ARG_SOURCES PREPEND ${CGLAB_SOURCE_DIR}/)
-  add_executable(${name} ${source} ${ARG_SOURCES})
-  target_include_directories(${name} PRIVATE ${CGLAB_SOURCE_DIR})
-  # tinygltf's class declarations depend on these: every file of the target sees them (mesh_parsers_impl.cpp)
-  target_compile_definitions(${name} PRIVATE GLM_FORCE_CXX17 TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE)
-  target_compile_options(${name} PRIVATE ${SANITIZE})
-  target_link_options(${name} PRIVATE ${SANITIZE})
-  target_link_libraries(${name} PRIVATE glm::glm nlohmann_json::nlohmann_json)
+function(cglab_fuzz_target NAME SOURCE)
+  cmake_parse_arguments(ARG "" "" "CORPUS" ${ARGN})
+  foreach(dir ${ARG_CORPUS})
+    if(NOT IS_DIRECTORY ${dir})
+      message(FATAL_ERROR "fuzz corpus ${dir} is missing: install its Debian package (./cglab does: assimp-testmodels)")
+    endif()
+  endforeach()
+  add_executable(${NAME} ${SOURCE})
+  target_link_libraries(${NAME} PRIVATE cglab_chapters cglab_common)
+  target_compile_options(${NAME} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${NAME} PRIVATE -fsanitize=fuzzer)
+  set(seeds ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${NAME})
+  set(grown ${CMAKE_BINARY_DIR}/fuzz-corpus/${NAME})
+  set(artifacts ${CMAKE_BINARY_DIR}/fuzz-artifacts)
+  file(MAKE_DIRECTORY ${grown} ${artifacts})
+  add_test(NAME fuzz_${NAME}
+           COMMAND ${NAME} -max_total_time=${CGLAB_FUZZ_SECONDS} -rss_limit_mb=2048 -timeout=10 -print_final_stats=1
+                   -artifact_prefix=${artifacts}/${NAME}- ${grown} ${seeds} ${ARG_CORPUS})
+  set_tests_properties(fuzz_${NAME} PROPERTIES LABELS fuzz TIMEOUT 1200)
 endfunction()
 
-include(targets.cmake)
+cglab_fuzz_target(npz npz_fuzz.cpp)
+cglab_fuzz_target(figures_toml figures_toml_fuzz.cpp)
+cglab_fuzz_target(assignment_toml assignment_toml_fuzz.cpp)
+cglab_fuzz_target(png_metadata png_metadata_fuzz.cpp)
+cglab_fuzz_target(set_values set_values_fuzz.cpp)
+cglab_fuzz_target(obj obj_fuzz.cpp CORPUS /usr/share/assimp/models/OBJ /usr/share/assimp/models/invalid)
+cglab_fuzz_target(gltf gltf_fuzz.cpp CORPUS /usr/share/assimp/models/glTF2)

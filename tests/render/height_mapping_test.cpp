@@ -82,7 +82,7 @@ Comparison compareHeight(const Render& r, F&& reference) {
   for (size_t k = 0; k < r.pixels(); ++k) {
     if (!r.covered(k)) continue;
     const double d = r.at("position", k).y - reference(glm::dvec2(r.at("uv", k)));
-    c.maxAbs = std::max(c.maxAbs, std::abs(d));
+    c.maxAbs = nanMax(c.maxAbs, std::abs(d));
     c.rms += d * d;
     ++c.covered;
   }
@@ -174,7 +174,7 @@ TEST_F(HeightMapping, PositionIsHeightTimesScale) {
       const std::string map = writeMap(std::string(name) + "65", 65, 65, f);
       const Render r = renderStep(
           "10.5", topView({"heightmap=" + map, "grid=65", "height_scale=" + std::to_string(s)}), 192, 192);
-      const Comparison c = compareHeight(r, [&](glm::dvec2 uv) { return gridSurface(f, 65, 65, s, uv); });
+      const Comparison c = compareHeight(r, [&, f = f](glm::dvec2 uv) { return gridSurface(f, 65, 65, s, uv); });
       std::printf("%s s=%+.1f: max |y - ref| = %.3g over %zu pixels\n", name, s, c.maxAbs, c.covered);
       ASSERT_GT(c.covered, r.pixels() / 2);
       EXPECT_LT(c.maxAbs, 5e-5 * std::abs(s));
@@ -260,7 +260,23 @@ TEST_F(HeightMapping, DerivedGridModelsOnlyWhatTheViewNeeds) {
   EXPECT_LE(near.r.stats.vertices, texels);
   EXPECT_LT(far.r.stats.vertices, near.r.stats.vertices);
   EXPECT_EQ(flat.r.stats.vertices, 4u);
-  for (const auto& n : near.notes) std::printf("%s: %s\n", n.label.c_str(), n.text.c_str());
+  // the panel's two numbers for it: the CPU's bound at the posts within pixel_error (1 px by default), and
+  // the measured error against the full-resolution surface within about that pixel (the measured bound
+  // takes the worst fragment as if at the nearest point, so it may exceed the posts' bound: 2 px)
+  for (const Shown* s : {&near, &far}) {
+    double posts = -1, measured = -1;
+    for (const auto& n : s->notes) {
+      std::printf("%s: %s\n", n.label.c_str(), n.text.c_str());
+      if (n.label == "grid height error (CPU, at the posts)") std::sscanf(n.text.c_str(), "%lf px", &posts);
+      const size_t at = n.text.find("(≤ ");
+      if (n.label == "height error vs full resolution" && at != std::string::npos)
+        std::sscanf(n.text.c_str() + at + std::string("(≤ ").size(), "%lf px", &measured);
+    }
+    ASSERT_GE(posts, 0) << "the panel shows the grid's height error";
+    ASSERT_GE(measured, 0) << "the panel shows the measured height error";
+    EXPECT_LE(posts, 1.0);
+    EXPECT_LE(measured, 2.0);
+  }
 }
 
 // A colour image is taken as its Rec.709 luminance, and the panel says so.
@@ -299,7 +315,11 @@ TEST_F(HeightMapping, BadMapsGiveClearMessages) {
   Headless::get();
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
   const std::string wide = writeMap("wide", maxSize + 1, 2, ramp);  // 2 rows, ~130 KB
-  EXPECT_NE(inputError({"heightmap=" + wide}).find("exceeds GL_MAX_TEXTURE_SIZE"), std::string::npos);
+  // refused from its header when it is over the reader's 16384 px a side (llvmpipe's maximum), else by
+  // the texture
+  const std::string tooWide = inputError({"heightmap=" + wide});
+  EXPECT_TRUE(tooWide.find(maxSize + 1 > kMaxImageSide ? "px a side" : "exceeds GL_MAX_TEXTURE_SIZE") != std::string::npos)
+      << tooWide;
 
   // the command line: exit status 2 and the message
   const std::string log = folder() + "/one.log";
@@ -326,4 +346,24 @@ TEST_F(HeightMapping, DemIsConvertedToA16BitHeightMap) {
   EXPECT_EQ(*lo, 0.0f);
   EXPECT_EQ(*hi, 1.0f);
   EXPECT_NEAR(img.pixels[0], (483.0 - 236) / 840, 0.5 / 65535);  // the archive's first elevation, 483 m
+}
+
+// A tiny in-range height_scale: 1/relief would overflow float (0·inf = NaN in the error view and "nan %" in
+// the panel). The error is not measured there, the panel says so, and every pixel stays finite.
+TEST_F(HeightMapping, TinyReliefIsNotMeasuredAndNothingIsNaN) {
+  for (const char* scale : {"height_scale=1e-40", "height_scale=-1e-40", "height_scale=1e-30", "height_scale=0"}) {
+    SCOPED_TRACE(scale);
+    for (const char* view : {"view=height_error", "view=normal_error", "view=shaded"}) {
+      SCOPED_TRACE(view);
+      const Shown s = show({scale, view}, 64, 64);  // show() measures the frame
+      EXPECT_TRUE(allFinite(s.r.color));
+      for (const auto& [name, data] : s.r.aovs) EXPECT_TRUE(allFinite(data)) << name;
+      bool said = false;
+      for (const auto& n : s.notes) {
+        EXPECT_EQ(n.text.find("nan"), std::string::npos) << n.label << ": " << n.text;
+        said |= n.text.find("not measured: the relief") != std::string::npos;
+      }
+      EXPECT_TRUE(said);
+    }
+  }
 }

@@ -85,7 +85,7 @@ MirrorDiff mirrorDiff(const Render& a, const Render& b, double tolerance) {
       const size_t k = size_t(y) * a.w + x, m = size_t(y) * a.w + (a.w - 1 - x);
       if (!a.covered(k) || !a.covered(m) || !b.covered(k) || !b.covered(m)) continue;
       const double e = maxAbs(rgb(a, k) - rgb(b, m));
-      ++d.pixels, d.within += e <= tolerance, d.max = std::max(d.max, e);
+      ++d.pixels, d.within += e <= tolerance, d.max = nanMax(d.max, e);
     }
   return d;
 }
@@ -146,7 +146,7 @@ TEST_F(MoonTest, NormalMapChangesTheTexturedRenderOnlyThroughTheNormal) {
     bent += bend > 1, unbent += bend < 0.01;
     if (shade(n) < 0.05) continue;
     const glm::dvec3 texel = (rgb(tex, k) - g) / shade(n);
-    worst = std::max(worst, maxAbs(rgb(both, k) - (g + texel * shade(nMap))));
+    worst = nanMax(worst, maxAbs(rgb(both, k) - (g + texel * shade(nMap))));
     ++checked;
   }
   std::printf("%zu pixels checked, worst %.2e; normal bent > 1° at %zu, < 0.01° at %zu\n", checked, worst, bent, unbent);
@@ -230,7 +230,7 @@ SeamRows seamRows(const Render& r, double textureLevels, double normalLevels) {
     for (const auto& [row, x] : {std::pair{y, c0}, std::pair{y + 1, c1}})
       for (int channel = 0; channel < 2; ++channel) {
         const double levels = channel == 0 ? textureLevels : normalLevels;
-        auto level = [&](int xx) { return r.color[4 * (size_t(row) * r.w + xx) + channel] * levels; };
+        auto level = [&, row = row](int xx) { return r.color[4 * (size_t(row) * r.w + xx) + channel] * levels; };
         const double around = (level(x - 3) + level(x - 2) + level(x + 3) + level(x + 4)) / 4;
         s.maxExcess[parity] = std::max({s.maxExcess[parity], level(x) - around, level(x + 1) - around});
       }

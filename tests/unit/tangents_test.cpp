@@ -15,8 +15,10 @@
 #include "common/params/params.h"
 #include "common/scene/obj.h"
 #include "common/scene/tangents.h"
+#include "tests/nan_max.h"
 
 using namespace cglab;
+using cglab::test::nanMax;
 namespace fs = std::filesystem;
 
 namespace {
@@ -62,7 +64,7 @@ void expectMatchesBuilder(const MeshData& built, const MeshData& gen, int column
     if (onUSeam(gen.uvs[gen.indices[c]]))
       EXPECT_LT(err, 180.0 / columns + 1e-3) << what << " corner " << c;
     else
-      worst = std::max(worst, err);
+      worst = nanMax(worst, err);
   }
   EXPECT_LT(worst, maxDeg) << what;
 }
@@ -150,7 +152,7 @@ TEST(Tangents, SphereTangentsFollowTheLatitudes) {
     if (onUSeam(out.uvs[v]))
       EXPECT_LT(err, 180.0 / prec) << "vertex " << v;
     else
-      worst = std::max(worst, err);
+      worst = nanMax(worst, err);
   }
   EXPECT_LT(worst, 0.01);
 }
@@ -391,10 +393,10 @@ TEST(TangentsCmd, JsonListsEveryCornerOfATwoTriangleQuad) {
     EXPECT_EQ(r["face"], i / 3);
     EXPECT_EQ(r["corner"], i % 3);
     const auto [x, y] = corners[i];
-    EXPECT_EQ(r["position"], nlohmann::json({x, y, 0.0}));  // uv = (x, y) on this quad
-    EXPECT_EQ(r["uv"], nlohmann::json({x, y}));
-    EXPECT_EQ(r["normal"], nlohmann::json({0.0, 0.0, 1.0}));
-    EXPECT_EQ(r["tangent"], nlohmann::json({1.0, 0.0, 0.0, 1.0}));
+    EXPECT_EQ(r["position"], nlohmann::ordered_json({x, y, 0.0}));  // uv = (x, y) on this quad
+    EXPECT_EQ(r["uv"], nlohmann::ordered_json({x, y}));
+    EXPECT_EQ(r["normal"], nlohmann::ordered_json({0.0, 0.0, 1.0}));
+    EXPECT_EQ(r["tangent"], nlohmann::ordered_json({1.0, 0.0, 0.0, 1.0}));
   }
 }
 
