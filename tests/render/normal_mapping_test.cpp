@@ -196,7 +196,7 @@ TEST(NormalMapping, ObjAndGltfMeshesAreMappedWithGeneratedOrStoredTangents) {
   const std::string obj = std::string(CGLAB_TEST_TMP) + "/quad_" + std::to_string(getpid()) + ".obj";
   std::ofstream(obj) << "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\n"
                         "f 1/1/1 2/2/1 3/3/1 4/4/1\n";
-  const std::string gltf = std::string(CGLAB_SOURCE_DIR) + "/tests/fuzz/corpus/gltf_fuzz/quad_tangents.glb";
+  const std::string gltf = std::string(CGLAB_SOURCE_DIR) + "/tests/fuzz/corpus/gltf/quad_tangents.glb";
   for (const std::string& mode : {"mesh=" + obj + " tangents=generated", "mesh=" + obj + " tangents=derivative",
                                   "mesh=" + obj + " tangents=lecture", "mesh=" + gltf + " tangents=generated",
                                   "mesh=" + gltf + " tangents=stored"}) {

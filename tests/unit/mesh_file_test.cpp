@@ -160,7 +160,7 @@ TEST(ObjFiles, TheSpiderGetsValidTangents) {
 // downward v is turned to ours.
 TEST(GltfFiles, StoredTangentsOfTheQuadMatchGeneratedOnes) {
   for (const char* name : {"quad_tangents.gltf", "quad_tangents.glb"}) {
-    const std::string file = std::string(CGLAB_SOURCE_DIR) + "/tests/fuzz/corpus/gltf_fuzz/" + name;
+    const std::string file = std::string(CGLAB_SOURCE_DIR) + "/tests/fuzz/corpus/gltf/" + name;
     const FileMesh gen = loadMeshFile(file, kAll), stored = loadMeshFile(file, kAll, TangentSource::Stored);
     ASSERT_EQ(gen.faceSizes, (std::vector<uint32_t>{3, 3})) << name;
     ASSERT_EQ(gen.storedTangents.size(), 6u) << name;
@@ -217,7 +217,8 @@ TEST(GltfFiles, BrokenFilesAreNamedErrors) {
       {"glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_00.gltf", "draws POINTS, not triangles"},
       {"glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_01.gltf", "draws LINES, not triangles"},
   };
-  for (const auto& [file, part] : cases) {
+  for (const auto& [name, part] : cases) {
+    const std::string file = name;  // clang 14 (the sanitizer build) captures no structured binding
     const std::string e = inputError([&] { loadMeshFile((kModels / "glTF2" / file).string(), Position | Normal); });
     expectHas(e, fs::path(file).filename().string());
     expectHas(e, part);
