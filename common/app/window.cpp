@@ -209,9 +209,12 @@ int runWindow(const WindowOptions& opt) {
         lastFileCheck = now;
         if (renderer.resources().reloadChanged()) s.clock.input(), ++version;
       }
-      if (auto m = renderer.poll()) measured = std::move(m);
+      std::optional<Measurement> arrived = renderer.poll();
+      const bool fresh = arrived.has_value();  // a measurement just read back: drawn into the panel this frame
+      if (fresh) measured = std::move(arrived);
       const bool measureNow = due && now - sampledAt >= Panel::kSampleS && !renderer.measurementPending();
-      if (!(opt.frames > 0 || animating || s.clock.settling() || measureNow || renderer.measurementPending())) continue;
+      if (!(opt.frames > 0 || animating || s.clock.settling() || measureNow || renderer.measurementPending() || fresh))
+        continue;
 
       fb.resize(viewW, fbh);
       Step& step = *s.steps[size_t(current)];
