@@ -2,6 +2,8 @@
 #pragma once
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <string>
 #include <vector>
@@ -13,6 +15,21 @@
 #include "tests/nan_max.h"
 
 namespace cglab::test {
+
+// A scratch folder of this test's own, CGLAB_TEST_TMP/<area>/<test name>: ctest runs tests in parallel.
+inline std::filesystem::path scratchDir(const std::string& area) {
+  const std::filesystem::path dir = std::filesystem::path(CGLAB_TEST_TMP) / area /
+                                    ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+// `text` written to scratchDir(area)/name; returns the path.
+inline std::string writeScratchFile(const std::string& area, const std::string& name, const std::string& text) {
+  const std::filesystem::path file = scratchDir(area) / name;
+  std::ofstream(file) << text;
+  return file.string();
+}
 
 struct Render {
   int w = 0, h = 0;

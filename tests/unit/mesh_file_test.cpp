@@ -11,6 +11,8 @@
 #include "common/scene/mesh_file.h"
 #include "common/scene/obj.h"
 
+#include "tests/support.h"
+
 using namespace cglab;
 namespace fs = std::filesystem;
 
@@ -19,17 +21,9 @@ namespace {
 constexpr unsigned kAll = Position | Normal | UV | Tangent;
 const fs::path kModels = "/usr/share/assimp/models";
 
-fs::path scratch() {
-  const fs::path dir = fs::path(CGLAB_TEST_TMP) / "mesh_file" /
-                       ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  fs::create_directories(dir);
-  return dir;
-}
-
+fs::path scratch() { return test::scratchDir("mesh_file"); }
 std::string writeFile(const std::string& name, const std::string& text) {
-  const fs::path file = scratch() / name;
-  std::ofstream(file) << text;
-  return file.string();
+  return test::writeScratchFile("mesh_file", name, text);
 }
 
 std::string inputError(const std::function<void()>& f) {

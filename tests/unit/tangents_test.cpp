@@ -17,6 +17,8 @@
 #include "common/scene/tangents.h"
 #include "tests/nan_max.h"
 
+#include "tests/support.h"
+
 using namespace cglab;
 using cglab::test::nanMax;
 namespace fs = std::filesystem;
@@ -104,18 +106,9 @@ MeshData cylinder(int n, bool sharedSeam) {
   return m;
 }
 
-// A scratch folder of this test's own: ctest runs tests in parallel.
-fs::path scratch() {
-  const fs::path dir = fs::path(CGLAB_TEST_TMP) / "tangents" /
-                       ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  fs::create_directories(dir);
-  return dir;
-}
-
+fs::path scratch() { return test::scratchDir("tangents"); }
 std::string writeFile(const std::string& name, const std::string& text) {
-  const fs::path file = scratch() / name;
-  std::ofstream(file) << text;
-  return file.string();
+  return test::writeScratchFile("tangents", name, text);
 }
 
 // A unit quad in the xy plane facing +z, uv = (x, y), as two triangles: T = +x, B = +y, w = +1.
