@@ -72,8 +72,9 @@ fs::path makeTempDir(const std::string& prefix) {
   return t;
 }
 
-// A render in a child process, killed when it outlives its time limit: llvmpipe runs an endless shader loop
-// forever, so the limit is the only way out of one. The child dies with the grader too (PR_SET_PDEATHSIG):
+// A render in a child process, killed when it outlives its time limit: a shader loop that never exits hangs
+// a GPU, and takes minutes on llvmpipe (which ends a loop after 65535 iterations), so the limit is the only
+// way out of one. The child dies with the grader too (PR_SET_PDEATHSIG):
 // an endless loop must not outlive a grader that was stopped or crashed.
 struct Child {
   enum Ending { NotStarted, Exited, Signalled, TimedOut } ending = NotStarted;

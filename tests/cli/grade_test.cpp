@@ -176,13 +176,26 @@ TEST(Grade, CompileErrorScoresZeroQuotingTheStudentsFileAndLine) {
   }
 }
 
+// A bump shader that loops wherever `condition` holds, for a long time. llvmpipe ends every loop after 65535
+// iterations, all the loops of one shader invocation together (LP_MAX_TGSI_LOOP_ITERATIONS in Mesa's gallivm),
+// so a loop that never exits is, there, a slow shader: with a one-sine body a 128x96 torus took 2.0 s here and
+// ended within the 3 s limit on the CI machine. This body is 32 dependent sines: 16 sines took 19 s here, so
+// a machine 5x faster is still far over the limit, while the sets that never enter the loop render in 0.8 s
+// (compiling it included). The exit depends on a window coordinate, which no compiler knows is never
+// negative: no loop analysis gives it a trip count.
+fs::path endlessLoopSubmission(const fs::path& dir, const std::string& condition) {
+  return bumpSubmission(dir, "N = safeNormalize(N, geoN);",
+                        "#define S4 N = N + 1e-30 * sin(t * N); N = N + 1e-30 * sin(t * N); "
+                        "N = N + 1e-30 * sin(t * N); N = N + 1e-30 * sin(t * N);\n"
+                        "    for (float t = 0.0; " + condition + " && gl_FragCoord.x >= 0.0; t += 1.0) "
+                        "{ S4 S4 S4 S4 S4 S4 S4 S4 }\n"
+                        "    N = safeNormalize(N, geoN);");
+}
+
 // The loop runs only where a < 0, which one set of one test has: that set scores 0, the rest are graded.
 TEST(Grade, EndlessLoopCostsItsTestNotTheGrader) {
   const fs::path dir = testDir();
-  const fs::path sub = bumpSubmission(dir / "sub", "N = safeNormalize(N, geoN);",
-                                      "// t stops growing at 2^24, where t + 1 == t, and stays >= 0\n"
-                                      "    for (float t = 0.0; a < 0.0 && t >= 0.0; t += 1.0) N += 1e-30 * sin(t * originalVertex);\n"
-                                      "    N = safeNormalize(N, geoN);");
+  const fs::path sub = endlessLoopSubmission(dir / "sub", "a < 0.0");
   const auto t0 = std::chrono::steady_clock::now();
   ASSERT_EQ(gradeCmd({"bump", sub.string(), "-o", (dir / "results.json").string(), "--time-limit", "3"}), 0);
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 60);
@@ -359,9 +372,7 @@ TEST(Grade, AWholeSubmissionHasATimeCap) {
   std::string toml = slurp(dir / "assignment.toml");
   toml.replace(toml.find("time_limit_s = 10"), 17, "time_limit_s = 2\nsubmission_limit_s = 3");
   std::ofstream(dir / "assignment.toml") << toml;
-  const fs::path sub = bumpSubmission(dir / "sub", "N = safeNormalize(N, geoN);",
-                                      "for (float t = 0.0; a > -100.0 && t >= 0.0; t += 1.0) N += 1e-30 * sin(t * originalVertex);\n"
-                                      "    N = safeNormalize(N, geoN);");
+  const fs::path sub = endlessLoopSubmission(dir / "sub", "a > -100.0");
   Grader grader(loadAssignment(dir.string()));
   const GradeResult r = grader.grade(sub);
   double used = 0;
@@ -369,9 +380,8 @@ TEST(Grade, AWholeSubmissionHasATimeCap) {
     if (s.kind == "submission") used += s.endS - s.startS;
   EXPECT_LT(used, 3 + 1.5) << "3 s, plus the last render's kill and the polling";
   EXPECT_NE(reportText(r).find("not run: your renders used the whole submission's 3 s"), std::string::npos) << reportText(r);
-  // the sets that were not run earn nothing; which sets ran before the cap depends on the machine's speed (on
-  // a quiet one the first set of a test can finish before the loop's render is stopped)
-  EXPECT_LT(r.score, r.maxScore);
+  // every render loops forever: the ones that ran were stopped, the rest were not run
+  EXPECT_EQ(r.score, 0.0) << reportText(r);
 }
 
 // Too many files, or a "shader" too large, are refused before anything is read or rendered.
