@@ -196,16 +196,19 @@ fs::path endlessLoopSubmission(const fs::path& dir, const std::string& condition
 TEST(Grade, EndlessLoopCostsItsTestNotTheGrader) {
   const fs::path dir = testDir();
   const fs::path sub = endlessLoopSubmission(dir / "sub", "a < 0.0");
-  const auto t0 = std::chrono::steady_clock::now();
   ASSERT_EQ(gradeCmd({"bump", sub.string(), "-o", (dir / "results.json").string(), "--time-limit", "3"}), 0);
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 60);
   const auto j = readResults(dir / "results.json");
   for (const auto& t : j["tests"]) {
     const std::string out = t["output"];
     if (t["extra_data"]["id"] == "sphere") {  // its second set has a = -0.45
       EXPECT_NEAR(t["score"].get<double>(), t["max_score"].get<double>() / 2, 1e-9);
-      EXPECT_NE(out.find("did not finish within"), std::string::npos) << out;
+      const std::string stopped = "did not finish within ";
+      const size_t at = out.find(stopped);
+      ASSERT_NE(at, std::string::npos) << out;
       EXPECT_NE(out.find("(an endless loop?)"), std::string::npos) << out;
+      // the loop cost its limit (3 s, or 5x the reference's time on a busy machine) and the kill, not more
+      const double limit = std::stod(out.substr(at + stopped.size()));
+      EXPECT_LT(t["extra_data"]["sets"][1]["seconds_submission"].get<double>(), limit + 1.5) << out;
     } else {
       EXPECT_EQ(t["status"], "passed") << out;
     }
