@@ -67,6 +67,24 @@ file(GLOB_RECURSE CHAPTER_SOURCES CONFIGURE_DEPENDS chapters/*.cpp)
 add_library(cglab_chapters OBJECT ${CHAPTER_SOURCES})
 target_link_libraries(cglab_chapters PUBLIC cglab_common)
 
+# The text catalogues (docs/architecture.md, "Languages"), compiled in: each folder's text.toml becomes a
+# registration in the library of that folder.
+function(cglab_embed_texts target tree)
+  file(GLOB_RECURSE catalogues CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${tree}/*/text.toml)
+  foreach(file ${catalogues})
+    file(RELATIVE_PATH rel ${CMAKE_SOURCE_DIR} ${file})
+    get_filename_component(folder ${rel} DIRECTORY)
+    string(MAKE_C_IDENTIFIER ${folder} id)
+    set(out ${CMAKE_BINARY_DIR}/texts/${id}.cpp)
+    add_custom_command(OUTPUT ${out}
+      COMMAND ${CMAKE_COMMAND} -DIN=${file} -DOUT=${out} -DNAME=${folder} -P ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake
+      DEPENDS ${file} ${CMAKE_SOURCE_DIR}/cmake/embed_text.cmake VERBATIM)
+    target_sources(${target} PRIVATE ${out})
+  endforeach()
+endfunction()
+cglab_embed_texts(cglab_common common)
+cglab_embed_texts(cglab_chapters chapters)
+
 add_executable(cglab common/app/main.cpp)
 target_link_libraries(cglab PRIVATE cglab_chapters cglab_common)
 

@@ -11,8 +11,10 @@ foreach(kind unit render cli ui)
   target_link_libraries(${kind}_tests PRIVATE cglab_chapters cglab_common GTest::gtest_main)
   target_compile_definitions(${kind}_tests PRIVATE ${TEST_DEFS})
   add_dependencies(${kind}_tests cglab)  # cli and ui tests run the binary
-  # every test runs with a debug context, so that GL errors are counted (debugErrorCount)
-  gtest_discover_tests(${kind}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${kind} ENVIRONMENT CGLAB_GL_DEBUG=1)
+  # every test runs with a debug context, so that GL errors are counted (debugErrorCount), and in English
+  # whatever the locale (the tests that check Chinese choose it)
+  gtest_discover_tests(${kind}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${kind} ENVIRONMENT CGLAB_GL_DEBUG=1
+                       ENVIRONMENT_MODIFICATION CGLAB_LANG=set:en)
 endforeach()
 
 if(CGLAB_FUZZ)

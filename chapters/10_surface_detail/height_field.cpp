@@ -184,11 +184,18 @@ const HeightField& HeightMapCache::field(const gl::Texture& t, const std::string
                      " map has no relief between texels; give an image of at least 2x2 texels");
   key_ = key, field_ = std::move(f), table_.reset(), viewKey_.clear();
   const Metadata meta = readMetadata(resolveImage(param, value));
-  label_ = std::to_string(t.width) + "×" + std::to_string(t.height) + " texels";
-  if (meta.count("cglab.height.min"))  // a converted DEM
-    label_ += ", " + meta.at("cglab.height.min") + "–" + meta.at("cglab.height.max") + " " +
-              meta.at("cglab.height.unit") + " as 0–1";
+  size_ = {t.width, t.height};
+  range_ = meta.count("cglab.height.min")  // a converted DEM
+               ? std::array<std::string, 3>{meta.at("cglab.height.min"), meta.at("cglab.height.max"),
+                                            meta.at("cglab.height.unit")}
+               : std::array<std::string, 3>{};
   return field_;
+}
+
+std::string HeightMapCache::label() const {
+  std::string s = trf("%d×%d texels", size_[0], size_[1]);
+  if (!range_[0].empty()) s += trf(", %s–%s %s as 0–1", range_[0].c_str(), range_[1].c_str(), range_[2].c_str());
+  return s;
 }
 
 const ErrorTable& HeightMapCache::table() {

@@ -7,6 +7,7 @@
 // error estimates see the heights the GPU draws.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <string>
@@ -85,7 +86,7 @@ class HeightMapCache {
  public:
   const HeightField& field(const gl::Texture& t, const std::string& param, const std::string& value, bool moon);
   const ErrorTable& table();
-  const std::string& label() const { return label_; }
+  std::string label() const;  // "403×344 texels, 236–1076 m as 0–1", in the panel's language
   struct ViewGrid {
     int grid = 0;
     double px = 0;  // its height error on the screen
@@ -94,7 +95,9 @@ class HeightMapCache {
   const ViewGrid& viewGrid(const std::string& key, const std::function<ViewGrid()>& find);
 
  private:
-  std::string key_, label_, viewKey_;
+  std::string key_, viewKey_;
+  std::array<int, 2> size_{};
+  std::array<std::string, 3> range_;  // a converted DEM's min, max, unit; empty otherwise
   HeightField field_;
   std::unique_ptr<ErrorTable> table_;
   ViewGrid view_;

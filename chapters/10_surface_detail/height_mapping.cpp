@@ -106,33 +106,30 @@ class HeightMapping : public Step {
   std::vector<CounterDecl> counters() const override { return heightCounters(); }
 
   std::vector<Note> notes(const ParamSet& p, const Measured& c) const override {
-    char mesh[160], height[160], normal[96];
-    if (shown_.tess)
-      std::snprintf(mesh, sizeof mesh, "%s patches, up to level %d, mip level by distance", mesh_.label.c_str(),
-                    p.i("max_tess_level"));
-    else
-      std::snprintf(mesh, sizeof mesh, "%s vertices, mip level %.2f", mesh_.label.c_str(), mesh_.lod);
+    const std::string mesh =
+        shown_.tess ? trf("%s patches, up to level %d, mip level by distance", mesh_.label.c_str(), p.i("max_tess_level"))
+                    : trf("%s vertices, mip level %.2f", mesh_.label.c_str(), mesh_.lod);
     std::vector<Note> n = {{"mesh", mesh}, {"height map", map_.label()}};
     const MeasuredError m = measuredError(c);
-    if (shown_.tess) n.push_back({"tessellated vertices", std::to_string(m.tesRuns) + " evaluation-shader runs"});
-    if (mesh_.predictedPx >= 0) {
-      std::snprintf(height, sizeof height, "%.2f px on the screen, largest over the posts", mesh_.predictedPx);
-      n.push_back({"grid height error (CPU, at the posts)", height, mesh_.predictedPx > p.f("pixel_error")});
-    }
+    if (shown_.tess) n.push_back({"tessellated vertices", trf("%u evaluation-shader runs", m.tesRuns)});
+    if (mesh_.predictedPx >= 0)
+      n.push_back({"grid height error (CPU, at the posts)",
+                   trf("%.2f px on the screen, largest over the posts", mesh_.predictedPx),
+                   mesh_.predictedPx > p.f("pixel_error")});
     if (c.taken() && !measurable(shown_.relief)) {
-      std::snprintf(height, sizeof height, "not measured: the relief %.3g units is below float resolution (%.0e)",
-                    shown_.relief, kMinMeasuredRelief);
-      n.push_back({"height error vs full resolution", height});
+      n.push_back({"height error vs full resolution",
+                   trf("not measured: the relief %.3g units is below float resolution (%.0e)", shown_.relief,
+                       kMinMeasuredRelief)});
     } else if (c.taken()) {
       const double px = m.maxHeight * shown_.relief * shown_.pxPerUnit;  // as if at the nearest point: a bound
-      std::snprintf(height, sizeof height, "RMS %.3g %%, max %.3g %% of the relief (≤ %.2g px)", 100 * m.rmsHeight,
-                    100 * m.maxHeight, px);
-      std::snprintf(normal, sizeof normal, "RMS %.2f°, max %.1f°", m.rmsNormalDeg, m.maxNormalDeg);
-      n.push_back({"height error vs full resolution", height, px > p.f("pixel_error")});
-      n.push_back({"normal error vs full resolution", normal, p.choice("normals") == "lecture"});
+      n.push_back({"height error vs full resolution",
+                   trf("RMS %.3g %%, max %.3g %% of the relief (≤ %.2g px)", 100 * m.rmsHeight, 100 * m.maxHeight, px),
+                   px > p.f("pixel_error")});
+      n.push_back({"normal error vs full resolution", trf("RMS %.2f°, max %.1f°", m.rmsNormalDeg, m.maxNormalDeg),
+                   p.choice("normals") == "lecture"});
     }
     if (shown_.colour)
-      n.push_back({"colour height map", "height = Rec.709 luminance 0.2126 R + 0.7152 G + 0.0722 B", true});
+      n.push_back({"colour height map", tr("height = Rec.709 luminance 0.2126 R + 0.7152 G + 0.0722 B"), true});
     return n;
   }
 
@@ -165,7 +162,7 @@ class HeightMapping : public Step {
   MeshPlan moonMesh(const ParamSet& p, const HeightField& hf) {
     const int prec = p.i("prec");
     const double lod = std::max(0.0, std::log2(double(std::max(hf.width(), hf.height())) / prec));
-    return mesh_ = {"moon " + std::to_string(prec), "sphere prec " + std::to_string(prec), prec, prec, lod};
+    return mesh_ = {"moon " + std::to_string(prec), trf("sphere prec %d", prec), prec, prec, lod};
   }
 
   // The terrain grid: `grid`, or derived: for the vertex variant the coarsest grid whose height error stays
@@ -193,7 +190,7 @@ class HeightMapping : public Step {
     }
     const GridSize n = gridSize(hf, grid);
     const std::string size = std::to_string(n.nu) + " × " + std::to_string(n.nv);
-    mesh_ = {"terrain " + size, size + (derived ? " derived" : ""), n.nu, n.nv, gridLod(hf, n), px};
+    mesh_ = {"terrain " + size, size + (derived ? tr(" derived") : ""), n.nu, n.nv, gridLod(hf, n), px};
     return mesh_;
   }
 

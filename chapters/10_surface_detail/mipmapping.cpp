@@ -85,24 +85,19 @@ class Mipmapping : public Step {
   }
 
   std::vector<Note> notes(const ParamSet& p, const Measured& m) const override {
-    char level[64], length[64], factor[64], fallback[64];
-    std::snprintf(level, sizeof level, "%.2f (mean over %u fragments)", m.mean("level", "fragments"),
-                  m.events("fragments"));
-    std::snprintf(length, sizeof length, "%.3f (mean; 1 = no spread)", m.mean("length", "fragments"));
-    std::snprintf(factor, sizeof factor, "%.3f (mean over %u fragments)", m.mean("factor", "toksvig"),
-                  m.events("toksvig"));
-    std::snprintf(fallback, sizeof fallback, "%u fragments", m.events("fallback"));
+    const std::string level = trf("%.2f (mean over %u fragments)", m.mean("level", "fragments"), m.events("fragments"));
+    const std::string length = trf("%.3f (mean; 1 = no spread)", m.mean("length", "fragments"));
+    const std::string factor = trf("%.3f (mean over %u fragments)", m.mean("factor", "toksvig"), m.events("toksvig"));
+    const std::string fallback = trf("%u fragments", m.events("fallback"));
     std::vector<Note> n = {{"mip level read", level}, {"|N| before normalizing", length}};
     if (m.events("toksvig")) n.push_back({"Toksvig factor ft", factor});
     n.push_back({"zero-length tangent fallback", fallback, m.events("fallback") > 0});
     if (!p.b("measure")) return n;
     for (const auto& r : measured_) {
-      char flicker[32], line[160];
-      std::snprintf(flicker, sizeof flicker, r.error.referenceFlicker > 0 ? "%.2f× ref" : "- (no motion)",
-                    r.error.flickerRatio());
-      std::snprintf(line, sizeof line, "flicker %s, PSNR %.1f dB, bias %+.1f %%, %.2f ms, %zu KiB", flicker,
-                    r.error.psnrMean, r.error.biasPercent, r.msPerFrame, bytes_.at(r.value) / 1024);
-      n.push_back({r.value, line});
+      const std::string flicker =
+          r.error.referenceFlicker > 0 ? trf("%.2f× ref", r.error.flickerRatio()) : tr("- (no motion)");
+      n.push_back({r.value, trf("flicker %s, PSNR %.1f dB, bias %+.1f %%, %.2f ms, %zu KiB", flicker.c_str(),
+                                r.error.psnrMean, r.error.biasPercent, r.msPerFrame, bytes_.at(r.value) / 1024)});
     }
     return n;
   }

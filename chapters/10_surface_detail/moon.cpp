@@ -134,13 +134,10 @@ class Moon : public Step {
   }
 
   std::vector<Note> notes(const ParamSet& p, const Measured& m) const override {
-    char silhouette[96], bend[64];
     const double px = sphereSilhouetteErrorPx(p.i("prec"), p.f("cam_distance"), viewHeight_, kFovDeg);
-    if (px < 0)
-      std::snprintf(silhouette, sizeof silhouette, "none: the camera is inside the sphere");
-    else
-      std::snprintf(silhouette, sizeof silhouette, "%.2f px at %d px tall", px, viewHeight_);
-    std::snprintf(bend, sizeof bend, "mean %.2f°, max %.1f°", m.mean("bend", "fragments"), m.max("max_bend"));
+    const std::string silhouette =
+        px < 0 ? tr("none: the camera is inside the sphere") : trf("%.2f px at %d px tall", px, viewHeight_);
+    const std::string bend = trf("mean %.2f°, max %.1f°", m.mean("bend", "fragments"), m.max("max_bend"));
     return {{"silhouette error", silhouette, px >= 0.5}, {"normal bent by the map", bend}};
   }
 

@@ -82,16 +82,14 @@ class NormalMapping : public Step {
   }
 
   std::vector<Note> notes(const ParamSet& p, const Measured& m) const override {
-    char all[64], cap[64], fallback[64];
-    std::snprintf(all, sizeof all, "%.3g°", m.max("max_error"));
-    std::snprintf(cap, sizeof cap, "%.3g°", m.max("max_cap_error"));
-    std::snprintf(fallback, sizeof fallback, "%u of %u fragments", m.events("fallback"), m.events("fragments"));
+    const std::string all = trf("%.3g°", m.max("max_error")), cap = trf("%.3g°", m.max("max_cap_error"));
+    const std::string fallback = trf("%u of %u fragments", m.events("fallback"), m.events("fragments"));
     if (!p.str("mesh").empty() && p.choice("tangents") == "stored")
       return {{"max stored vs generated tangent, on screen", all, !(m.max("max_error") <= 0.5)},
               fileInfo(p.str("mesh")).stored, {"zero-length tangent fallback", fallback}};
     if (!p.str("mesh").empty()) return {fileInfo(p.str("mesh")).stored, {"zero-length tangent fallback", fallback}};
     if (p.choice("object") != "sphere")
-      return {{"tangent error", "exact frame known for the sphere only"}, {"zero-length tangent fallback", fallback}};
+      return {{"tangent error", tr("exact frame known for the sphere only")}, {"zero-length tangent fallback", fallback}};
     return {{"max tangent error", all, !(m.max("max_error") <= 1)},
             {"max tangent error, polar caps", cap, !(m.max("max_cap_error") <= 1)},
             {"zero-length tangent fallback", fallback}};

@@ -58,15 +58,14 @@ class ProceduralBump : public Step {
   }
 
   std::vector<Note> notes(const ParamSet& p, const Measured& m) const override {
-    char share[64], fallback[64], phase[96];
     const unsigned fragments = m.events("fragments"), flipped = m.events("flipped");
-    std::snprintf(share, sizeof share, "%.2f %% of %u fragments", fragments ? 100.0 * flipped / fragments : 0.0,
-                  fragments);
-    std::snprintf(fallback, sizeof fallback, "%u fragments", m.events("fallback"));
+    const std::string share =
+        trf("%.2f %% of %u fragments", fragments ? 100.0 * flipped / fragments : 0.0, fragments);
+    const std::string fallback = trf("%u fragments", m.events("fallback"));
     // sin(b·x) in float32: b·x carries a relative error of 2^-24, an absolute phase error of |b·x|·2^-24
     const double maxCoord = p.choice("object") == "torus" ? 0.7 : 1.0;
     const double phaseErr = p.f("b") * maxCoord * std::ldexp(1.0, -24);
-    std::snprintf(phase, sizeof phase, "%.2g rad at |b·P| = %.3g", phaseErr, p.f("b") * maxCoord);
+    const std::string phase = trf("%.2g rad at |b·P| = %.3g", phaseErr, p.f("b") * maxCoord);
     return {{"normals facing away", share, flipped > 0},
             {"zero-length fallback", fallback, m.events("fallback") > 0},
             {"float32 phase error", phase, phaseErr > 1e-2}};

@@ -15,6 +15,7 @@
 #include "common/app/slides.h"
 #include "common/app/tangents_cmd.h"
 #include "common/grade/grade.h"
+#include "common/i18n/text.h"
 
 namespace cglab {
 
@@ -36,7 +37,8 @@ const char* kUsage =
     "  tangents FILE [--json]          generated tangents of every face corner (.obj, .gltf, .glb)\n"
     "  grade ASSIGNMENT SUBMISSION_DIR -o results.json [--time-limit S]   a student's shaders scored\n"
     "  assignment list | make ID -o DIR | solution ID -o DIR | check ID   assignments, for staff\n"
-    "  test                            the whole test suite\n";
+    "  test                            the whole test suite\n"
+    "Any command takes --lang zh|en: the language of the panel, its notes and messages (default: the locale's).\n";
 
 // The arguments after the subcommand: options with values, and positionals.
 struct Args {
@@ -117,15 +119,28 @@ int list() {
   return 0;
 }
 
+// The declarations, with each parameter's and choice's display name and meaning in both languages
+// (common/i18n/text.h): "label": {"en", "zh"}, "doc_zh", "choice_text": [{"name": {..}, "meaning": {..}}].
 int params(const Args& a) {
   PreparedStep s = prepare(oneStep(a, "params"), {});
+  const std::string step = s.step->info().id;
   if (a.json) {
-    std::cout << s.params.json().dump(2) << "\n";
+    nlohmann::json j = s.params.json();
+    auto both = [](const Bilingual& b) { return nlohmann::json{{"en", b.en}, {"zh", b.zh}}; };
+    for (size_t k = 0; k < s.params.decls().size(); ++k) {
+      const ParamDecl& d = s.params.decls()[k];
+      if (const auto l = paramLabel(step, d.name)) j[k]["label"] = both(*l);
+      if (const auto zh = chinese(d.doc)) j[k]["doc_zh"] = *zh;
+      for (const auto& c : d.choices)
+        if (const auto t = choiceText(step, d.name, c))
+          j[k]["choice_text"].push_back({{"choice", c}, {"name", both(t->name)}, {"meaning", both(t->meaning)}});
+    }
+    std::cout << j.dump(2) << "\n";
     return 0;
   }
   for (const auto& d : s.params.decls())
-    std::printf("%-16s %-5s %-12s %-28s %-9s %s\n", d.name.c_str(), d.typeName().c_str(), d.defaultText().c_str(),
-                d.rangeText().c_str(), d.unit.c_str(), d.doc.c_str());
+    std::printf("%-16s %-20s %-5s %-12s %-28s %-9s %s\n", d.name.c_str(), shownLabel(step, d).c_str(),
+                d.typeName().c_str(), d.defaultText().c_str(), d.rangeText().c_str(), d.unit.c_str(), tr(d.doc).c_str());
   return 0;
 }
 
@@ -204,8 +219,18 @@ void parseSize(const std::string& text, int& w, int& h) {
   w = a, h = b;
 }
 
-int runCli(const std::vector<std::string>& argv) {
+int runCli(const std::vector<std::string>& args) {
   try {
+    // --lang zh|en, anywhere: the language of the panel, the notes and the messages (else the locale's)
+    std::vector<std::string> argv;
+    for (size_t k = 0; k < args.size(); ++k) {
+      if (args[k] != "--lang") {
+        argv.push_back(args[k]);
+        continue;
+      }
+      if (k + 1 == args.size()) throw InputError("--lang needs a value: zh (中文) or en (English)");
+      setLanguage(parseLanguage(args[++k]));
+    }
     if (argv.empty()) {
       if (haveDisplay()) return runWindow({});
       std::vector<std::string> exportArgs = {"export", CGLAB_SOURCE_DIR "/slides/figures.toml", "-o", "figures"};

@@ -12,6 +12,7 @@
 #include "common/gl/mesh.h"
 #include "common/gl/program.h"
 #include "common/gl/texture.h"
+#include "common/i18n/text.h"
 #include "common/params/params.h"
 #include "common/scene/camera.h"
 

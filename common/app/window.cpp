@@ -15,6 +15,8 @@
 #include "common/app/headless.h"
 #include "common/gl/context.h"
 #include "common/gl/gl.h"
+#include "common/i18n/text.h"
+#include "common/ui/font.h"
 #include "common/ui/panel.h"
 
 namespace cglab {
@@ -62,31 +64,48 @@ struct Session {  // every step of the chapter, each with its own parameter valu
   std::vector<ParamSet> params;
   std::vector<StepInfo> infos;
   double scroll = 0, lastSwap = 0;
+  bool toggleHelp = false;
   FrameClock clock;
 };
 
+// The smallest window that shows a picture beside the panel; a smaller one says so instead.
+constexpr int kMinWidth = int(Panel::kWidth) + 160, kMinHeight = 360;
 
-// The CJK UI font (asset cjk_font) with just the glyphs the steps' texts use, so the atlas stays small.
-// Without the asset the panel falls back to ImGui's own font and says why on stderr.
-ImVector<ImWchar> loadUiFont(const Session& s) {
-  ImVector<ImWchar> ranges;
-  std::string file;
-  try {
-    file = resolveInput("cjk_font", "cjk_font");
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "cglab: %s; the panel shows Chinese as '?'\n", e.what());
-    return ranges;
-  }
-  ImFontGlyphRangesBuilder builder;
-  builder.AddRanges(ImGui::GetIO().Fonts->GetGlyphRangesDefault());
-  for (size_t k = 0; k < s.steps.size(); ++k) {
-    builder.AddText(s.infos[k].title.c_str());
-    for (const auto& d : s.params[k].decls()) builder.AddText(d.doc.c_str());
-  }
-  builder.BuildRanges(&ranges);
-  ImGui::GetIO().Fonts->AddFontFromFileTTF(file.c_str(), 16.0f, nullptr, ranges.Data);
-  return ranges;  // must outlive the font atlas build
+// Keys the panel does not take while a text field is being edited: Esc or Ctrl+Q quits, ? or F1 toggles
+// the help line.
+void onKey(GLFWwindow* w, int key, int, int action, int mods) {
+  auto* s = static_cast<Session*>(glfwGetWindowUserPointer(w));
+  s->clock.input();
+  if (action != GLFW_PRESS || ImGui::GetCurrentContext() == nullptr || ImGui::GetIO().WantTextInput) return;
+  if (key == GLFW_KEY_ESCAPE || (key == GLFW_KEY_Q && (mods & GLFW_MOD_CONTROL))) glfwSetWindowShouldClose(w, 1);
+  if (key == GLFW_KEY_F1) s->toggleHelp = true;
 }
+
+void onChar(GLFWwindow* w, unsigned codepoint) {
+  auto* s = static_cast<Session*>(glfwGetWindowUserPointer(w));
+  s->clock.input();
+  if (codepoint == '?' && ImGui::GetCurrentContext() && !ImGui::GetIO().WantTextInput) s->toggleHelp = true;
+}
+
+// Too small a window for the picture: the reason, where the picture would be.
+void drawTooSmall(int w, int h) {
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, w, h);
+  glClearColor(0, 0, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+  ImGui::SetNextWindowPos(ImVec2(0, 0));
+  ImGui::SetNextWindowSize(ImGui::GetIO().DisplaySize);
+  ImGui::Begin("##too small", nullptr, ImGuiWindowFlags_NoDecoration);
+  ImGui::TextWrapped("%s", trf("The window is too small for the picture and the panel: make it at least %dx%d.",
+                               kMinWidth, kMinHeight).c_str());
+  ImGui::End();
+  ImGui::Render();
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
 
 void onScroll(GLFWwindow* w, double, double dy) {
   auto* s = static_cast<Session*>(glfwGetWindowUserPointer(w));
@@ -154,6 +173,7 @@ int runWindow(const WindowOptions& opt) {
     glfwTerminate();
     throw std::runtime_error("GLFW could not open an OpenGL 4.5 core window");
   }
+  glfwSetWindowSizeLimits(win, kMinWidth, kMinHeight, GLFW_DONT_CARE, GLFW_DONT_CARE);
   glfwMakeContextCurrent(win);
   glfwSwapInterval(opt.frames > 0 ? 0 : 1);
   gladLoadGL(reinterpret_cast<GLADloadfunc>(glfwGetProcAddress));
@@ -163,15 +183,17 @@ int runWindow(const WindowOptions& opt) {
   glfwSetScrollCallback(win, onScroll);
   glfwSetCursorPosCallback(win, [](GLFWwindow* w, double, double) { onInput(w); });
   glfwSetMouseButtonCallback(win, [](GLFWwindow* w, int, int, int) { onInput(w); });
-  glfwSetKeyCallback(win, [](GLFWwindow* w, int, int, int, int) { onInput(w); });
-  glfwSetCharCallback(win, [](GLFWwindow* w, unsigned) { onInput(w); });
+  glfwSetKeyCallback(win, onKey);
+  glfwSetCharCallback(win, onChar);
   glfwSetWindowSizeCallback(win, [](GLFWwindow* w, int, int) { onInput(w); });
   glfwSetWindowRefreshCallback(win, onInput);
   glfwSetWindowFocusCallback(win, [](GLFWwindow* w, int) { onInput(w); });
 
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini litter in the user's folder
-  ImVector<ImWchar> glyphs = loadUiFont(s);
+  UiFont font;
+  if (const std::string why = font.load(panelTexts()); !why.empty())
+    std::fprintf(stderr, "cglab: %s; the panel shows Chinese as '?'\n", why.c_str());
   ImGui_ImplGlfw_InitForOpenGL(win, true);
   ImGui_ImplOpenGL3_Init("#version 450");
   {
@@ -199,7 +221,14 @@ int runWindow(const WindowOptions& opt) {
       }
       glfwGetFramebufferSize(win, &fbw, &fbh);
       const int viewW = fbw - int(Panel::kWidth);  // the scene left of the panel, same pixels as headless
-      if (glfwGetWindowAttrib(win, GLFW_ICONIFIED) || viewW < 1 || fbh < 1) {  // nothing to draw into
+      if (glfwGetWindowAttrib(win, GLFW_ICONIFIED) || fbw < 1 || fbh < 1) {  // nothing to draw into
+        s.clock.idle();
+        glfwWaitEvents();
+        continue;
+      }
+      if (fbw < kMinWidth || fbh < kMinHeight) {  // a window manager that ignores the size limits
+        drawTooSmall(fbw, fbh);
+        glfwSwapBuffers(win);
         s.clock.idle();
         glfwWaitEvents();
         continue;
@@ -264,12 +293,18 @@ int runWindow(const WindowOptions& opt) {
       ImGui::NewFrame();
       PanelStatus status = s.clock.status();
       if (measured) status.measuredAgoS = now - sampledAt, status.gpuMs = measured->gpuMs;
+      if (s.toggleHelp) panel.toggleHelp(), s.toggleHelp = false;
       const int before = current;
       const auto notes = measured ? step.notes(measured->params, measured->counters) : step.notes(p, Measured());
       if (panel.draw(s.infos, current, p, stats, status, notes, inputError) || current != before)
         ++version, s.clock.input();
       ImGui::Render();
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      if (font.add(panel.takeMissingGlyphs())) {  // drawn as '?' this frame, in the next one as themselves
+        ImGui_ImplOpenGL3_DestroyFontsTexture();
+        ImGui_ImplOpenGL3_CreateFontsTexture();
+        s.clock.input();
+      }
       if (opt.frames > 0 && frame >= opt.frames) {
         if (!opt.screenshot.empty()) screenshot(opt.screenshot, fbw, fbh);
         break;

@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/i18n/text.h"
+
 namespace cglab {
 
 namespace {
@@ -82,16 +84,16 @@ std::string ParamDecl::typeName() const {
 
 std::string ParamDecl::rangeText() const {
   if (type == ParamType::Enum) {
-    std::string s = "one of ";
+    std::string s = tr("one of ");
     for (size_t k = 0; k < choices.size(); ++k) s += (k ? "|" : "") + choices[k];
     return s;
   }
   if (type == ParamType::Bool) return "true|false";
   if (isText())
-    return std::string("an asset name or a file path") + (type == ParamType::Mesh ? " (.obj, .gltf, .glb)" : "") +
-           (allowNone ? ", or empty for none" : "");
+    return tr("an asset name or a file path") + (type == ParamType::Mesh ? " (.obj, .gltf, .glb)" : "") +
+           (allowNone ? tr(", or empty for none") : "");
   std::string r = "[" + shortest(min) + ", " + shortest(max) + "]";
-  return type == ParamType::Vec3 ? "x,y,z each in " + r : r;
+  return type == ParamType::Vec3 ? tr("x,y,z each in ") + r : r;
 }
 
 std::string ParamDecl::format(const std::array<double, 3>& v) const {
@@ -108,8 +110,8 @@ std::string ParamDecl::format(const std::array<double, 3>& v) const {
 std::array<double, 3> ParamDecl::parse(const std::string& raw) const {
   const std::string text = trim(raw);
   auto fail = [&](const std::string& why) -> InputError {
-    return InputError("parameter '" + name + "': " + why + " '" + raw + "'; give " + typeName() + " " +
-                      rangeText() + (unit.empty() ? "" : " (" + unit + ")"));
+    return InputError(trf("parameter '%s': %s '%s'; give %s %s", name.c_str(), tr(why).c_str(), raw.c_str(),
+                          typeName().c_str(), rangeText().c_str()) + (unit.empty() ? "" : " (" + unit + ")"));
   };
   if (type == ParamType::Enum) {
     for (size_t k = 0; k < choices.size(); ++k)
@@ -176,7 +178,7 @@ const ParamDecl& ParamSet::decl(const std::string& name) const {
   if (it == index_.end()) {
     std::string known;
     for (const auto& d : decls_) known += (known.empty() ? "" : ", ") + d.name;
-    throw InputError("unknown parameter '" + name + "'; this step has: " + known);
+    throw InputError(trf("unknown parameter '%s'; this step has: %s", name.c_str(), known.c_str()));
   }
   return decls_[it->second];
 }
@@ -210,7 +212,8 @@ void ParamSet::set(const std::string& name, const std::string& raw) {
     return;
   }
   const std::string text = trim(raw);
-  if (text.empty() && !d.allowNone) throw InputError("parameter '" + name + "': empty; give " + d.rangeText());
+  if (text.empty() && !d.allowNone)
+    throw InputError(trf("parameter '%s': empty; give %s", name.c_str(), d.rangeText().c_str()));
   ++revision_;
   strings_[index_.find(name)->second] = text;
 }
@@ -218,7 +221,7 @@ void ParamSet::set(const std::string& name, const std::string& raw) {
 void ParamSet::set(const std::string& assignment) {
   size_t eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw InputError("--set '" + assignment + "': expected name=value, e.g. --set a=0.5");
+    throw InputError(trf("--set '%s': expected name=value, e.g. --set a=0.5", assignment.c_str()));
   const std::string name = trim(assignment.substr(0, eq));
   decl(name);  // unknown names fail before the value is looked at
   set(name, assignment.substr(eq + 1));

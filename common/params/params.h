@@ -33,6 +33,7 @@ struct ParamDecl {
   bool logarithmic = false;          // slider spacing (UI only)
   bool uniform = true;               // uploaded as a GLSL uniform of the same name
   bool allowNone = false;            // Image, Mesh: empty text means "none" (the step does without)
+  std::string group;                 // "": the step's own; else a shared group the panel folds ("light", "camera")
 
   // Builders, so a declaration reads as one line in a step.
   static ParamDecl real(std::string name, double def, double min, double max, std::string unit, std::string doc);
@@ -46,6 +47,7 @@ struct ParamDecl {
   ParamDecl& log() { logarithmic = true; return *this; }
   ParamDecl& cpuOnly() { uniform = false; return *this; }
   ParamDecl& orNone() { allowNone = true; return *this; }
+  ParamDecl& inGroup(std::string g) { group = std::move(g); return *this; }
 
   std::string typeName() const;
   bool isText() const { return type == ParamType::Image || type == ParamType::Mesh; }

@@ -8,11 +8,12 @@
 namespace cglab {
 
 std::vector<ParamDecl> cameraParams(double yawDeg, double pitchDeg, double distance) {
-  return {ParamDecl::real("cam_yaw", yawDeg, -180, 180, "deg", "camera orbit angle about the y axis").cpuOnly(),
-          ParamDecl::real("cam_pitch", pitchDeg, -89, 89, "deg", "camera elevation above the xz plane").cpuOnly(),
+  return {ParamDecl::real("cam_yaw", yawDeg, -180, 180, "deg", "camera orbit angle about the y axis").cpuOnly().inGroup("camera"),
+          ParamDecl::real("cam_pitch", pitchDeg, -89, 89, "deg", "camera elevation above the xz plane").cpuOnly().inGroup("camera"),
           ParamDecl::real("cam_distance", distance, 0.2, 100, "units", "camera distance from the origin")
               .log()
-              .cpuOnly()};
+              .cpuOnly()
+              .inGroup("camera")};
 }
 
 Camera orbitCamera(const ParamSet& p, float aspect) {

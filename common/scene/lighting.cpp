@@ -17,10 +17,11 @@ const Material kMaterials[] = {
 
 std::vector<ParamDecl> adsParams() {
   return {
-      ParamDecl::choice("material", "gold", {"gold", "silver", "bronze"}, "the textbook's ADS material").cpuOnly(),
+      ParamDecl::choice("material", "gold", {"gold", "silver", "bronze"}, "the textbook's ADS material").cpuOnly().inGroup("light"),
       ParamDecl::vec3("light_pos", {5, 2, 2}, -50, 50, "units", "positional light, world space (textbook: 5,2,2)")
-          .cpuOnly(),
-      ParamDecl::real("global_ambient", 0.7, 0, 1, "", "global ambient intensity (textbook: 0.7)").cpuOnly(),
+          .cpuOnly()
+          .inGroup("light"),
+      ParamDecl::real("global_ambient", 0.7, 0, 1, "", "global ambient intensity (textbook: 0.7)").cpuOnly().inGroup("light"),
   };
 }
 

@@ -1,9 +1,11 @@
-// The ImGui panel: a widget per parameter (from its declaration), the step switcher, the frame's cost
-// and the step's measured notes, and shader errors. ImGui only: no window system, so tests drive it
-// headless.
+// The ImGui panel, in English or Chinese (common/i18n/text.h): the step switcher and the language, any error
+// and the frame rate first, a row per parameter of the step (display name, the lecture's name, widget), the
+// shared light and camera parameters folded, the step's measured notes. ImGui only: no window system, so
+// tests drive it headless.
 #pragma once
 
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -26,6 +28,7 @@ class Panel {
   // shown step in `stepList`; the switcher may change it. Returns true when a parameter changed.
   // `inputError`: why the frame could not be drawn from the parameters (a corrupt image, say), shown at
   // the top under "input error", with the error of an entry the panel refused (a path that does not exist).
+  // Errors and the frame rate come before the parameters, so they are seen without scrolling.
   bool draw(const std::vector<StepInfo>& stepList, int& current, ParamSet& p, const FrameStats& stats,
             const PanelStatus& status, const std::vector<Note>& notes, const std::string& inputError = {});
   // Whether the "measured" section is open: the window measures frames only while it is.
@@ -33,7 +36,8 @@ class Panel {
   static constexpr double kSampleS = 0.5;  // the window measures a frame at most this often
   const std::string& entryError() const { return entryError_; }  // the last refused entry's message, or ""
   // Screen rectangle of each parameter's widget in the last drawn frame (for tests and screenshots), and of
-  // the step switcher "(step)", its open list's entries "(step) 10.2" and the button "(reset)".
+  // the step switcher "(step)", its open list's entries "(step) 10.2", the button "(reset)", the language
+  // switch "(language)", the frame-rate line "(cost)" and the errors "(errors)".
   struct Rect {
     ImVec2 min, max;
   };
@@ -41,12 +45,20 @@ class Panel {
   // For a step with a `time` parameter: whether the window should advance it every frame.
   bool playing() const { return playing_; }
   static constexpr float kWidth = 380;  // panel width in pixels
+  void toggleHelp() { helpShown_ = !helpShown_; }
+  // Characters the panel drew that the font atlas lacks (a typed or pasted path, say): the window adds them
+  // to the atlas (UiFont::add). Cleared by the call.
+  std::set<ImWchar> takeMissingGlyphs() { return std::move(missing_); }
 
  private:
-  bool widget(const ParamDecl& d, ParamSet& p);
+  bool widget(const std::string& step, const ParamDecl& d, ParamSet& p);
+  bool table(const std::string& step, const std::string& group, ParamSet& p);
+  const char* seen(const std::string& text);  // notes the glyphs the atlas lacks; returns text
+  void wrapped(const std::string& text, const ImVec4* colour = nullptr);
   std::map<std::string, Rect> rects_;
-  bool playing_ = false, measuredOpen_ = true;
+  bool playing_ = false, measuredOpen_ = true, helpShown_ = false;
   std::string entryError_;
+  std::set<ImWchar> missing_;
 };
 
 }  // namespace cglab

@@ -5,11 +5,14 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
 
+#include "common/i18n/text.h"
+#include "common/ui/font.h"
 #include "common/ui/panel.h"
 #include "tests/support.h"
 
@@ -62,7 +65,8 @@ TEST(Panel, DraggingTheASliderChangesTheUniformAndTheImage) {
   renderer.drawFrame(*s.step, s.params, sceneFb);
   const auto before = sceneFb.readColor();
 
-  ui.frame(panel, infos, current, s.params, ImVec2(0, 0), false, uiFb);  // lays out, records rects
+  ui.frame(panel, infos, current, s.params, ImVec2(0, 0), false, uiFb);  // lays out (the table sizes its columns)
+  ui.frame(panel, infos, current, s.params, ImVec2(0, 0), false, uiFb);  // and records the settled rects
   ASSERT_TRUE(panel.widgetRects().count("a"));
   const Panel::Rect r = panel.widgetRects().at("a");
   const float y = (r.min.y + r.max.y) / 2;
@@ -153,7 +157,7 @@ void typeInto(HeadlessImGui& ui, Panel& panel, std::vector<StepInfo>& infos, int
   };
   press(kA, true);        // select all
   press(kBackspace, false);  // and delete it
-  for (char c : text) io.AddInputCharacter((unsigned)c);
+  io.AddInputCharactersUTF8(text.c_str());
   ui.frame(panel, infos, current, p, at, false, fb);
   press(kEnter, false);
 }
@@ -196,6 +200,108 @@ TEST(Panel, EmptyFieldMeansNoneAndInputErrorsShowAtTheTop) {
   ui.inputError = "parameter 'normal_map': image 'x.png' is corrupt";
   ui.frame(panel, infos, current, s.params, ImVec2(0, 0), false, fb);
   EXPECT_GT(panel.widgetRects().at("normal_map").min.y, without + 10);
+}
+
+// The panel's font has a glyph for every character of every text the program may show (the catalogues in
+// both languages, the titles, docs, units and ranges of every step), so none shows as '?'.
+TEST(Panel, TheFontHasEveryGlyphOfEveryText) {
+  HeadlessImGui ui;
+  UiFont font;
+  ASSERT_EQ(font.load(panelTexts()), "") << "the CJK font asset is missing: run ./cglab once (assets/fetch)";
+  const ImFont* f = ImGui::GetIO().Fonts->Fonts[0];
+  size_t glyphs = 0;
+  std::string lacking;
+  for (const auto& text : panelTexts())
+    for (ImWchar c : codepoints(text)) {
+      ++glyphs;
+      if (!f->FindGlyphNoFallback(c)) lacking += "U+" + std::to_string(unsigned(c)) + " in \"" + text + "\"\n";
+    }
+  EXPECT_TRUE(lacking.empty()) << lacking;
+  EXPECT_GT(glyphs, 10000u);
+}
+
+namespace {
+
+// Each step's panel at 1280x720 in `lang`, with an input error shown, the font loaded as the window loads it.
+struct StepPanels {
+  HeadlessImGui ui;
+  UiFont font;
+  gl::Framebuffer fb{1280, 720};
+  StepPanels() { EXPECT_EQ(font.load(panelTexts()), ""); }
+  template <class F>
+  void forEachStep(Lang lang, F check) {
+    setLanguage(lang);
+    for (const auto& make : steps()) {
+      PreparedStep s = prepare(make()->info().id, {});
+      std::vector<StepInfo> infos = {s.step->info()};
+      int current = 0;
+      Panel panel;
+      ui.inputError = trf("parameter '%s': empty; give %s", "normal_map", "an asset name or a file path");
+      for (int k = 0; k < 3; ++k) ui.frame(panel, infos, current, s.params, ImVec2(0, 0), false, fb);
+      check(s, panel);
+    }
+    setLanguage(Lang::En);
+  }
+};
+
+}  // namespace
+
+// In Chinese every label, choice, heading and note of every step's panel comes from a catalogue, and the
+// font has all their glyphs.
+TEST(Panel, EveryStepsPanelInChineseIsTranslatedWithEveryGlyph) {
+  StepPanels panels;
+  panels.forEachStep(Lang::Zh, [](PreparedStep& s, Panel& panel) {
+    const auto missing = panel.takeMissingGlyphs();
+    EXPECT_TRUE(missing.empty()) << s.step->info().id << ": " << missing.size() << " characters drawn as '?'";
+  });
+  std::string untranslatedTexts;
+  for (const auto& t : untranslated()) untranslatedTexts += "  \"" + t + "\"\n";
+  EXPECT_TRUE(untranslatedTexts.empty()) << "shown in English under zh:\n" << untranslatedTexts;
+}
+
+// At 1280x720, in both languages, the frame rate, an input error and every parameter of the step's own (the
+// shared light and camera ones are folded) are on the screen without scrolling.
+TEST(Panel, FitsAt1280x720InBothLanguages) {
+  StepPanels panels;
+  for (Lang lang : {Lang::En, Lang::Zh})
+    panels.forEachStep(lang, [&](PreparedStep& s, Panel& panel) {
+      const auto& rects = panel.widgetRects();
+      const std::string where = s.step->info().id + std::string(" ") + languageCode(lang);
+      for (const char* r : {"(cost)", "(errors)", "(step)", "(language)"}) {
+        ASSERT_TRUE(rects.count(r)) << where << " " << r;
+        EXPECT_LE(rects.at(r).max.y, 720) << where << " " << r;
+      }
+      EXPECT_GT(rects.at("(errors)").max.y - rects.at("(errors)").min.y, 20) << where << ": no error shown";
+      size_t own = 0;
+      for (const auto& d : s.params.decls()) {
+        if (!d.group.empty()) continue;
+        ++own;
+        ASSERT_TRUE(rects.count(d.name)) << where << " " << d.name;
+        EXPECT_LE(rects.at(d.name).max.y, 720) << where << " " << d.name << " is below the window";
+      }
+      EXPECT_GE(own, 4u) << where;
+    });
+}
+
+// A path in Chinese (typed, pasted, or in an error) joins the font atlas: one frame shows '?', the next the
+// characters.
+TEST(Panel, ChinesePathsDisplayAfterOneFrame) {
+  StepPanels panels;
+  PreparedStep s = prepare("10.2", {});
+  std::vector<StepInfo> infos = {s.step->info()};
+  int current = 0;
+  Panel panel;
+  const std::string path = "/home/鑫/桌面/甓.png";  // 甓 (a brick) is in no catalogue
+  typeInto(panels.ui, panel, infos, current, s.params, panels.fb, "normal_map", path);
+  EXPECT_NE(panel.entryError().find(path), std::string::npos) << panel.entryError();
+  const auto missing = panel.takeMissingGlyphs();
+  EXPECT_TRUE(missing.count(0x7513)) << "甓 was in the atlas before";
+  ASSERT_TRUE(panels.font.add(missing));
+  ImGui_ImplOpenGL3_DestroyFontsTexture();
+  ImGui_ImplOpenGL3_CreateFontsTexture();
+  panels.ui.frame(panel, infos, current, s.params, ImVec2(0, 0), false, panels.fb);
+  EXPECT_TRUE(panel.takeMissingGlyphs().empty());
+  EXPECT_FALSE(panels.font.add(codepoints(path))) << "nothing new: no rebuild";
 }
 
 // The real window: GLFW on GLX under Xvfb, 30 frames, a screenshot with the panel in it.
@@ -299,4 +405,17 @@ TEST(Window, RedrawsWhenTheMouseOrbitsTheCamera) {
   const auto frames = windowFrames("orbit", 9, "xdotool mousemove 300 300 mousedown 1 mousemove 360 320 mouseup 1", 4);
   ASSERT_FALSE(frames.empty());
   EXPECT_GT(framesAfterSleeping(frames), 0u) << "no frame after the drag";
+}
+
+// Esc quits the window, as does Ctrl+Q: the process ends long before its --seconds.
+TEST(Window, EscapeOrCtrlQQuits) {
+  for (const char* key : {"Escape", "ctrl+q"}) {
+    const std::string script = CGLAB_BINARY " run 10.1 --seconds 60 > /dev/null & "
+                               "xdotool search --sync --name \"CG Lab\" windowfocus %1 sleep 1 key " + std::string(key) +
+                               "; wait $!";
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::string cmd = "xvfb-run -a -s '-screen 0 1280x720x24' sh -c '" + script + "'";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 30) << key << " did not quit";
+  }
 }

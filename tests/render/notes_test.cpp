@@ -1,0 +1,44 @@
+// The measured notes in the student's language: every note every step writes exists in Chinese.
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "common/i18n/text.h"
+#include "tests/support.h"
+
+using namespace cglab;
+
+// Every step, at its defaults and at each choice of each of its choice parameters, drawn measured (the notes
+// of a measurement) and read unmeasured (the notes before one): under zh, no text the notes ask for is missing
+// from the catalogues, and no note shows a printf specifier.
+TEST(Notes, EveryNoteOfEveryStepIsInChinese) {
+  Headless& headless = Headless::get();  // the GL context, before any framebuffer
+  setLanguage(Lang::Zh);
+  const std::regex unformatted("%[-+#0]*[0-9]*(\\.[0-9]+)?[a-zA-Z]");
+  size_t notes = 0;
+  for (const auto& make : steps()) {
+    const std::string id = make()->info().id;
+    std::vector<std::vector<std::string>> variants = {{}};
+    const PreparedStep defaults = prepare(id, {});
+    for (const auto& d : defaults.params.decls())
+      if (d.type == ParamType::Enum)
+        for (const auto& c : d.choices) variants.push_back({d.name + "=" + c});
+    for (const auto& sets : variants) {
+      PreparedStep s = prepare(id, sets);
+      gl::Framebuffer fb(64, 48);
+      const FrameStats stats = headless.draw(*s.step, s.params, fb, Measure::Now);
+      ASSERT_TRUE(stats.measured) << id;
+      for (const Measured& m : {stats.measured->counters, Measured()})
+        for (const Note& n : s.step->notes(s.params, m)) {
+          ++notes;
+          EXPECT_TRUE(chinese(n.label)) << id << ": note label \"" << n.label << "\"";
+          EXPECT_FALSE(std::regex_search(n.text, unformatted)) << id << " " << n.label << ": " << n.text;
+        }
+    }
+  }
+  setLanguage(Lang::En);
+  std::string missing;
+  for (const auto& t : untranslated()) missing += "  \"" + t + "\"\n";
+  EXPECT_TRUE(missing.empty()) << "asked for in Chinese, in no catalogue:\n" << missing;
+  EXPECT_GT(notes, 100u);
+}
