@@ -18,6 +18,7 @@ out vec4 fragColor;
 #include "common/counters.glsl"
 #include "common/aov.glsl"
 #include "10_surface_detail/height_surface.glsl"
+#include "10_surface_detail/error_ramp.glsl"
 
 layout (binding=0) uniform sampler2D t;   // for texture
 uniform bool useColorMap;    // else tinted by height
@@ -31,13 +32,6 @@ vec3 tint(float height)
     float x = clamp((height - heightRange.x) / max(heightRange.y - heightRange.x, 1e-6), 0.0, 1.0);
     vec3 low = vec3(0.35, 0.60, 0.30), mid = vec3(0.70, 0.60, 0.45), high = vec3(1.0);
     return x < 0.9 ? mix(low, mid, x / 0.9) : mix(mid, high, (x - 0.9) / 0.1);
-}
-
-// Black at 0, red at 1, yellow at 10, white at 100 (units of the view).
-vec4 errorColour(float e)
-{
-    return vec4(clamp(e, 0.0, 1.0), clamp(log(max(e, 1.0)) / log(10.0), 0.0, 1.0),
-                clamp(log(max(e / 10.0, 1.0)) / log(10.0), 0.0, 1.0), 1.0);
 }
 
 void main(void)

@@ -38,7 +38,7 @@ TEST(Measuring, UnmeasuredFrameCountsNothingAndLooksTheSame) {
 }
 
 TEST(Measuring, SampledMeasurementEqualsTheExactOne) {
-  for (const char* step : {"10.1", "10.2", "10.3", "10.4", "10.5"}) {
+  for (const char* step : {"10.1", "10.2", "10.3", "10.4", "10.5", "10.6"}) {
     SCOPED_TRACE(step);
     PreparedStep s = prepare(step, {});
     Headless::get();  // the GL context, before any GL object
