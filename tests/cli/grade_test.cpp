@@ -443,7 +443,8 @@ TEST_P(AssignmentFiles, KitShowsNoAnswerOutsideItsRegions) {
       {"displacement", {"*(height*height_scale)", "*height_scale),1.0)", "vertNormal·h·height_scale"}},
       {"normal_map", {"*2.0-1.0"}},
       {"moon", {"texel*(light.ambient"}},  // code; the hint says it in words, on purpose
-      {"bump", {}}};
+      {"bump", {}},
+      {"pom", {"st-P*tHit", "perDepth/vz"}}};
   for (const auto& r : rewritten.at(a.id)) answers.push_back(r);
   ASSERT_FALSE(answers.empty());
   for (const auto& e : fs::recursive_directory_iterator(dir / "kit/shaders")) {
@@ -454,7 +455,8 @@ TEST_P(AssignmentFiles, KitShowsNoAnswerOutsideItsRegions) {
   }
   const std::map<std::string, std::vector<std::string>> variants = {
       {"displacement", {"variant=vertex", "variant=tessellation"}}, {"normal_map", {"space=tangent", "space=world"}},
-      {"moon", {"mode=both"}}, {"bump", {"variant=lecture"}}};
+      {"moon", {"mode=both"}}, {"bump", {"variant=lecture"}},
+      {"pom", {"mode=occlusion", "mode=relief", "self_shadow=true", "surface=terrain"}}};
   for (const auto& v : variants.at(a.id)) {
     const std::string cmd = "CGLAB_SHADER_DIR='" + (dir / "kit/shaders").string() + "' '" CGLAB_BINARY "' render " +
                             a.step + " --size 32x24 --set " + v + " -o '" + (dir / "kit-render").string() + "' > '" +
