@@ -9,14 +9,14 @@ namespace cglab {
 
 namespace {
 
-// GL_LINEAR on one level: texel centres at (i + 0.5)/width, clamped to the edge or repeating in u.
-double bilinear(const HeightField::Level& l, glm::dvec2 st, bool wrapU) {
+// GL_LINEAR on one level: texel centres at (i + 0.5)/width, clamped to the edge or repeating in u, in v.
+double bilinear(const HeightField::Level& l, glm::dvec2 st, bool wrapU, bool wrapV) {
   const double x = st.x * l.width - 0.5, y = st.y * l.height - 0.5;
   const int x0 = int(std::floor(x)), y0 = int(std::floor(y));
   const double fx = x - x0, fy = y - y0;
   auto at = [&](int xi, int yi) {
     xi = wrapU ? ((xi % l.width) + l.width) % l.width : std::clamp(xi, 0, l.width - 1);
-    yi = std::clamp(yi, 0, l.height - 1);
+    yi = wrapV ? ((yi % l.height) + l.height) % l.height : std::clamp(yi, 0, l.height - 1);
     return double(l.h[size_t(yi) * l.width + xi]);
   };
   return (1 - fy) * ((1 - fx) * at(x0, y0) + fx * at(x0 + 1, y0)) + fy * ((1 - fx) * at(x0, y0 + 1) + fx * at(x0 + 1, y0 + 1));
@@ -28,8 +28,8 @@ double HeightField::sample(glm::dvec2 st, double lod) const {
   lod = std::clamp(lod, 0.0, double(levels.size() - 1));
   const size_t l0 = size_t(lod);
   const double t = lod - double(l0);
-  const double a = bilinear(levels[l0], st, wrapU);
-  return t > 0 ? (1 - t) * a + t * bilinear(levels[l0 + 1], st, wrapU) : a;
+  const double a = bilinear(levels[l0], st, wrapU, wrapV);
+  return t > 0 ? (1 - t) * a + t * bilinear(levels[l0 + 1], st, wrapU, wrapV) : a;
 }
 
 glm::dvec2 HeightField::postCoord(glm::dvec2 uv) const {

@@ -27,6 +27,7 @@ struct HeightField {
   std::vector<Level> levels;
   bool colour = false;          // its channels differ: the height is the Rec.709 luminance
   bool wrapU = false;           // u repeats (an equirectangular planet map); else clamped like a terrain
+  bool wrapV = false;           // v repeats too (a tiling texture: step 10.6's wall)
   double minH = 0, maxH = 0;    // over level 0, in map units [0, 1]
   int width() const { return levels[0].width; }
   int height() const { return levels[0].height; }

@@ -38,30 +38,12 @@ gl::TextureOptions heightOptions(const ParamSet& p) {
   return {.repeatU = wall, .repeatV = wall};
 }
 
-namespace {
-
-// GL's bilinear filter of level 0 at st: texel centres at (i + 0.5)/size, neighbours wrapped or clamped.
-double bilinear(const HeightField& f, glm::dvec2 st, bool repeat) {
-  const int w = f.width(), h = f.height();
-  const double x = st.x * w - 0.5, y = st.y * h - 0.5;
-  const double x0 = std::floor(x), y0 = std::floor(y);
-  auto index = [repeat](double i, int n) {
-    if (repeat) return int(i - n * std::floor(i / n));
-    return int(std::clamp(i, 0.0, double(n - 1)));
-  };
-  const int i0 = index(x0, w), i1 = index(x0 + 1, w), j0 = index(y0, h), j1 = index(y0 + 1, h);
-  const double fx = x - x0, fy = y - y0;
-  return (1 - fy) * ((1 - fx) * f.post(i0, j0) + fx * f.post(i1, j0)) + fy * ((1 - fx) * f.post(i0, j1) + fx * f.post(i1, j1));
-}
-
-}  // namespace
-
 // The ray r(τ) = p + τ·d meets the surface where g(τ) = r_y − (s·h − top) drops to 0; g(0) >= 0 and, at the
 // depth |s| below the top, g <= 0. Steps of 1/32 texel along the ray find the first sign change, 60 halvings
 // then close in on it to double precision. Along the ray the bilinear h is quadratic within each texel cell,
 // so a crossing missed between two steps would have to enter and leave the surface within 1/32 texel: a
 // sliver of surface thinner than the steps, whose error is then below 1/32 texel.
-ExactHit exactHit(const HeightField& f, const ParallaxPlane& plane, double s, bool repeat, glm::dvec3 eye, glm::dvec3 p) {
+ExactHit exactHit(const HeightField& f, const ParallaxPlane& plane, double s, glm::dvec3 eye, glm::dvec3 p) {
   const glm::dvec3 d = glm::normalize(p - eye);
   auto stAt = [&](glm::dvec3 q) { return plane.stOrigin + glm::dvec2((q.x + 1) / 2, (1 - q.z) / 2) * plane.stSpan; };
   ExactHit hit;
@@ -73,7 +55,7 @@ ExactHit exactHit(const HeightField& f, const ParallaxPlane& plane, double s, bo
   const double relief = std::abs(s), tauMax = relief / -d.y;
   auto g = [&](double tau) {
     const glm::dvec3 q = p + tau * d;
-    return q.y - (s * bilinear(f, stAt(q), repeat) - plane.top);
+    return q.y - (s * f.sample(stAt(q), 0) - plane.top);
   };
   const glm::dvec2 texels = (stAt(p + tauMax * d) - hit.st) * glm::dvec2(f.width(), f.height());
   const double n = std::min(std::ceil(glm::length(texels) * 32) + 16, double(1 << 22));
@@ -111,16 +93,16 @@ UvError measureUvError(Step& step, const ParamSet& p, int w, int h) {
   gl::Framebuffer fb(w, h, gl::ColorFormat::Float);
   const std::vector<float> uv = r.renderAov(step, p, fb, "uv"), position = r.renderAov(step, p, fb, "position");
   const gl::Texture& map = r.resources().texture(p, heightParam(p), heightOptions(p));
-  const HeightField f = readHeightField(map, false);
+  HeightField f = readHeightField(map, false);
+  f.wrapU = f.wrapV = p.choice("surface") == "wall";
   const ParallaxPlane plane = parallaxPlane(p, map.width, map.height);
   const glm::dvec3 eye(glm::inverse(glm::dmat4(plane.model)) * glm::dvec4(glm::dvec3(orbitCamera(p, float(w) / float(h)).eye), 1.0));
   const glm::dvec2 size(f.width(), f.height());
-  const bool repeat = p.choice("surface") == "wall";
   UvError e;
   for (size_t k = 0; k < size_t(w) * h; ++k) {
     if (position[4 * k + 3] < 0.5f) continue;
     const glm::dvec3 at(position[4 * k], position[4 * k + 1], position[4 * k + 2]);
-    const ExactHit hit = exactHit(f, plane, p.f("height_scale"), repeat, eye, at);
+    const ExactHit hit = exactHit(f, plane, p.f("height_scale"), eye, at);
     if (!hit.defined) continue;
     e.texels.push_back(glm::length((glm::dvec2(uv[4 * k], uv[4 * k + 1]) - hit.st) * size));
     e.outside += !hit.overPlane;

@@ -29,13 +29,13 @@ const std::string& heightParam(const ParamSet& p);
 gl::TextureOptions heightOptions(const ParamSet& p);
 
 // The first point where the ray from `eye` through the plane point `p` (both object space, p on the plane)
-// meets the surface s·h under it, h bilinear in level 0 as GL filters it (repeating or clamped), in double.
+// meets the surface s·h under it, h bilinear in level 0 as GL filters it (f's wrapU and wrapV), in double.
 struct ExactHit {
   glm::dvec2 st{0};
   bool overPlane = true;  // false: the ray leaves the relief through the plane's side (a silhouette)
   bool defined = true;    // false: the eye is not above the plane
 };
-ExactHit exactHit(const HeightField& f, const ParallaxPlane& plane, double s, bool repeat, glm::dvec3 eye, glm::dvec3 p);
+ExactHit exactHit(const HeightField& f, const ParallaxPlane& plane, double s, glm::dvec3 eye, glm::dvec3 p);
 
 // A render's shifted st (the `uv` AOV) against exactHit at each covered pixel, in texels of the height map.
 struct UvError {
