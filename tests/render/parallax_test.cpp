@@ -123,3 +123,26 @@ TEST(ParallaxCost, LookupsStayWithinTheLayers) {
     }
   }
 }
+
+// Self-shadowing takes only the light's diffuse and specular terms (both >= 0) where the relief blocks the
+// light, so it can only darken a pixel, never move the relief; with the light low over the wall (from +x)
+// the stones shadow the mortar to their left.
+TEST(ParallaxShadows, SelfShadowingOnlyDarkensAndDarkensSomewhere) {
+  const std::vector<std::string> base = {"cam_yaw=20", "light_pos=8,0.5,1", "height_scale=0.08"};
+  const Render lit = renderStep("10.6", with(base, {"self_shadow=false"}));
+  const Render shadowed = renderStep("10.6", with(base, {"self_shadow=true"}));
+  EXPECT_EQ(std::memcmp(lit.aovs.at("uv").data(), shadowed.aovs.at("uv").data(), lit.color.size() * sizeof(float)), 0);
+  size_t darker = 0, covered = 0;
+  for (size_t k = 0; k < lit.pixels(); ++k) {
+    if (!lit.covered(k)) continue;
+    ++covered;
+    bool anyDarker = false;
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_LE(shadowed.color[4 * k + c], lit.color[4 * k + c]) << "pixel " << k;
+      anyDarker = anyDarker || shadowed.color[4 * k + c] < lit.color[4 * k + c];
+    }
+    darker += anyDarker;
+  }
+  ASSERT_GT(covered, lit.pixels() / 4);
+  EXPECT_GT(darker, covered / 20) << "the low light should leave at least 5 % of the wall in the stones' shadows";
+}
