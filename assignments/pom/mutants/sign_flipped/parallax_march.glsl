@@ -5,8 +5,9 @@
 // V is the unit direction toward the eye in tangent space (x along T = ∂P/∂u, y along B = ∂P/∂v, z along N).
 // Entering at st, the ray descends the whole relief while it moves P = stPerUnit·|s|·V.xy/V.z in texture
 // coordinates, away from the eye; at the fraction t of the relief it is over st − P·t, and it hits the surface
-// where t = d(st − P·t). Every mode returns such a t, and the shifted st is st − P·t: with height_scale = 0,
-// P = 0 and the shifted st is st itself, bit for bit, in every mode.
+// where t = d(st − P·t). Each mode finds its own estimate tHit of that t (none: 0; Kaneko: the entry depth;
+// the marches: layer by layer), and the shifted st is st − P·tHit: with height_scale = 0, P = 0 and the
+// shifted st is st itself, bit for bit, in every mode.
 // Needs the defines MODE_*.
 layout (binding=2) uniform sampler2D heightTex;
 uniform float height_scale;   // units: the height of white above black
