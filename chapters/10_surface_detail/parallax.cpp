@@ -81,14 +81,12 @@ class Parallax : public Step {
   }
 
   std::vector<Note> notes(const ParamSet& p, const Measured& m) const override {
-    char lookups[96], shift[96], layers[96];
-    std::snprintf(lookups, sizeof lookups, "mean %.2f, max %.0f per fragment", m.mean("lookups", "fragments"),
-                  m.max("max_lookups"));
-    std::snprintf(shift, sizeof shift, "mean %.2f, max %.1f texels", m.mean("shift", "fragments"), m.max("max_shift"));
-    std::snprintf(layers, sizeof layers, "%d head-on to %d at grazing", p.i("min_layers"), p.i("max_layers"));
     const std::string mode = p.choice("mode");
-    std::vector<Note> n = {{"height lookups", lookups}, {"uv shift", shift}};
-    if (mode == "steep" || mode == "occlusion" || mode == "relief") n.push_back({"march layers", layers});
+    std::vector<Note> n = {
+        {"height lookups", trf("mean %.2f, max %.0f per fragment", m.mean("lookups", "fragments"), m.max("max_lookups"))},
+        {"uv shift", trf("mean %.2f, max %.1f texels", m.mean("shift", "fragments"), m.max("max_shift"))}};
+    if (mode == "steep" || mode == "occlusion" || mode == "relief")
+      n.push_back({"march layers", trf("%d head-on to %d at grazing", p.i("min_layers"), p.i("max_layers"))});
     return n;
   }
 };
