@@ -74,6 +74,29 @@ TEST(Cli, ParamsJsonIsTheDeclaration) {
   EXPECT_EQ(runCglab("params procedural_bump --json").out, r.out);  // by slug too
 }
 
+// Both languages in the JSON, whatever the language shown: display names, the doc's Chinese, each choice's
+// name and meaning; --lang zh shows the table and the errors in Chinese, a language we lack is bad input.
+TEST(Cli, ParamsCarryBothLanguagesAndLangChoosesOne) {
+  const auto j = nlohmann::json::parse(runCglab("params 10.1 --json").out);
+  EXPECT_EQ(nlohmann::json::parse(runCglab("--lang zh params 10.1 --json").out), j);
+  for (const auto& p : j) {
+    ASSERT_TRUE(p.contains("label") && p.contains("doc_zh")) << p;
+    EXPECT_FALSE(p["label"]["en"].get<std::string>().empty() || p["label"]["zh"].get<std::string>().empty()) << p;
+    if (p.contains("choices")) {
+      ASSERT_EQ(p["choice_text"].size(), p["choices"].size()) << p;
+    }
+  }
+  EXPECT_EQ(j[0]["label"]["zh"], "凸起高度");
+  const Result zh = runCglab("params 10.1 --lang zh");
+  EXPECT_NE(zh.out.find("凸起高度"), std::string::npos) << zh.out;
+  const Result bad = runCglab("render 10.1 --set a=9 -o x --lang zh");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("参数 'a'"), std::string::npos) << bad.err;
+  const Result french = runCglab("--lang fr list");
+  EXPECT_EQ(french.status, 2);
+  EXPECT_NE(french.err.find("--lang 'fr': give zh"), std::string::npos) << french.err;
+}
+
 // Every kind of bad input: exit 2, one line on stderr naming the thing and the fix, and no file.
 TEST(Cli, BadInputExitsTwoWithOneLineAndNoFile) {
   struct Case {
