@@ -230,7 +230,7 @@ int runWindow(const WindowOptions& opt) {
         drawTooSmall(fbw, fbh);
         glfwSwapBuffers(win);
         s.clock.idle();
-        glfwWaitEvents();
+        glfwWaitEventsTimeout(FrameClock::kFileCheckS);  // --seconds still ends it
         continue;
       }
       const double now = glfwGetTime();
