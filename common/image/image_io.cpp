@@ -1,6 +1,7 @@
 #include "common/image/image_io.h"
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -64,6 +65,28 @@ void writePng16(const std::string& path, int w, int h, int channels, const std::
     spec.attribute("oiio:UnassociatedAlpha", 1);
     for (const auto& [k, v] : meta) spec.attribute(k, v);
     writeWith(tmp, spec, pixels.data());
+  });
+}
+
+void writeAnimatedGif(const std::string& path, const std::vector<Image>& frames, int fps) {
+  if (frames.empty()) throw InputError("animation " + path + ": no frames; export the sequence first");
+  const Image& first = frames.front();
+  for (const Image& f : frames)
+    if (f.width != first.width || f.height != first.height || f.channels != first.channels)
+      throw InputError("animation " + path + ": the frames differ in size or channels; export them again");
+  atomicWrite(path, [&](const std::string& tmp) {
+    auto out = ImageOutput::create(tmp);
+    if (!out || !out->supports("multiimage")) throw std::runtime_error("OpenImageIO cannot write animated " + path);
+    ImageSpec spec(first.width, first.height, first.channels, TypeDesc::UINT8);
+    spec.attribute("FramesPerSecond", TypeRational, std::array<int, 2>{fps, 1}.data());
+    spec.attribute("oiio:LoopCount", 0);  // forever
+    const std::vector<ImageSpec> specs(frames.size(), spec);
+    if (!out->open(tmp, int(specs.size()), specs.data())) throw std::runtime_error("OpenImageIO: " + out->geterror());
+    for (size_t i = 0; i < frames.size(); ++i) {
+      if (i > 0 && !out->open(tmp, spec, ImageOutput::AppendSubimage)) throw std::runtime_error("OpenImageIO: " + out->geterror());
+      if (!out->write_image(TypeDesc::FLOAT, frames[i].pixels.data())) throw std::runtime_error("OpenImageIO: " + out->geterror());
+    }
+    if (!out->close()) throw std::runtime_error("OpenImageIO failed writing " + path + ": " + out->geterror());
   });
 }
 

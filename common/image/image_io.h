@@ -41,4 +41,8 @@ constexpr long long kMaxImagePixels = 1LL << 26;
 Image readImage(const std::string& path);
 Metadata readMetadata(const std::string& path);
 
+// An animated GIF of `frames` (same size, 1, 3 or 4 channels, values in [0,1]), shown at `fps` frames a second
+// and looping forever. GIF has 256 colours a frame: for showing motion on a slide, not for measuring.
+void writeAnimatedGif(const std::string& path, const std::vector<Image>& frames, int fps);
+
 }  // namespace cglab
