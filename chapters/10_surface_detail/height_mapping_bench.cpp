@@ -86,6 +86,16 @@ void print(const char* title, const std::vector<Row>& rows) {
   }
 }
 
+// The rows for the deck's numbers (`cglab bench 10.5 --json`): errors in % of the relief and degrees.
+nlohmann::json series(const std::vector<Row>& rows) {
+  nlohmann::json s = nlohmann::json::array();
+  for (const Row& r : rows)
+    s.push_back({{"configuration", r.name}, {"vertices", r.vertices}, {"bytes", r.bytes}, {"ms", r.timing.wall()},
+                 {"rms_height_percent", 100 * r.error.rmsHeight}, {"max_height_percent", 100 * r.error.maxHeight},
+                 {"rms_normal_deg", r.error.rmsNormalDeg}});
+  return s;
+}
+
 void benchHeightMapping(double) {
   gl::Framebuffer fb(kWidth, kHeight);
   std::printf("\n10.5 at %dx%d, default view and parameters (terrain_dem 403x344, height_scale 0.2, normals from\n"
@@ -102,6 +112,7 @@ void benchHeightMapping(double) {
   terrain.push_back(measure("tessellation on grid 16", {"variant=tessellation", "grid=16"}, fb));
   timeInTurns(terrain, fb);
   print("10.5 terrain: grid against the full-resolution surface", terrain);
+  record("10.5_terrain", series(terrain));
 
   std::vector<Row> moon;
   for (int prec : {12, 48, 192})
@@ -111,6 +122,7 @@ void benchHeightMapping(double) {
                            {"object=moon", "variant=tessellation", "prec=" + std::to_string(prec)}, fb));
   timeInTurns(moon, fb);
   print("10.5 moon (lunar_height, height_scale 0.2): the lecture's coarse-mesh limit", moon);
+  record("10.5_moon", series(moon));
   std::printf("h %%: of the relief |s|·(max h − min h); n °: angle to the full-resolution normal; both per fragment.\n"
               "Tessellated rows count evaluation-shader runs as vertices (a patch evaluates its own edge vertices)\n"
               "and the patch mesh's bytes.\n");
