@@ -1,7 +1,9 @@
 #!/usr/bin/python3
-"""The measured figures of the deck, drawn from `cglab bench --json` output with matplotlib.
+"""The measured figures of the deck, drawn from `cglab bench --json` output with matplotlib, and the colour
+scales of the false-colour figures.
 
-Usage: slides/plots.py BENCH.json OUTDIR   ->   OUTDIR/<key>.png for every series below that BENCH.json has.
+Usage: slides/plots.py BENCH.json OUTDIR   ->   OUTDIR/<key>.png for every series below that BENCH.json has,
+and OUTDIR/<scale>.png for every colour scale in SCALES.
 Same JSON, same pictures: no randomness, a fixed style and size, PNG metadata without a timestamp.
 """
 import json
@@ -45,6 +47,62 @@ def mip_bias(series, ax):
     ax.set_ylabel("against the 8x8 supersampled reference")
 
 
+def clamp01(x):
+    return min(max(x, 0.0), 1.0)
+
+
+# The colour maps of the shaders' false-colour views, written again here to draw their scales. Each names the
+# shader whose formula it repeats; the figure and its scale must change together.
+def tangent_error_colour(deg):  # shaders/10_surface_detail/normal_mapping.frag, VIEW_TANGENT_ERROR
+    return (clamp01(deg), clamp01(math.log10(max(deg, 1.0))), clamp01(math.log(max(deg / 10, 1.0)) / math.log(9)))
+
+
+def height_error_colour(pct):  # shaders/10_surface_detail/height_mapping.frag, errorColour()
+    return (clamp01(pct), clamp01(math.log10(max(pct, 1.0))), clamp01(math.log10(max(pct / 10, 1.0))))
+
+
+def mip_level_colour(level):  # shaders/10_surface_detail/mipmapping.frag, levelColor()
+    hue = [clamp01(abs((level + o) % 6.0 - 3.0) - 1.0) for o in (0.0, 4.0, 2.0)]
+    return tuple(h * 0.85 + 0.15 for h in hue)
+
+
+def normal_length_colour(length):  # shaders/10_surface_detail/mipmapping.frag, VIEW_NORMAL_LENGTH
+    return (clamp01(length),) * 3
+
+
+# key: (colour of a value, the values' range, the axis scale, ticks, label)
+SCALES = {
+    "10.2_scale_tangent_error": (tangent_error_colour, (0.0, 180.0), "symlog", [0, 0.5, 1, 10, 90, 180],
+                                 "tangent angle error (degrees); dark blue: no exact frame"),
+    "10.4_scale_mip_level": (mip_level_colour, (0.0, 9.0), "linear", list(range(10)), "mip level read"),
+    "10.4_scale_normal_length": (normal_length_colour, (0.0, 1.0), "linear", [0, 0.25, 0.5, 0.75, 1],
+                                 "|N| of the filtered normal map"),
+    "10.5_scale_height_error": (height_error_colour, (0.0, 100.0), "symlog", [0, 0.5, 1, 10, 100],
+                                "height error (% of the relief)"),
+}
+
+
+def draw_scale(colour, span, scale, ticks, label, out):
+    fig, ax = plt.subplots(figsize=(7, 0.95), dpi=100)
+    if scale == "symlog":
+        ax.set_xscale("symlog", linthresh=1.0, linscale=1.0)
+    lo, hi = span
+    n = 1024  # strips evenly spaced on the axis as drawn, so a log axis gets as many as a linear one
+    edges = [ax.xaxis.get_transform().inverted().transform(
+        ax.xaxis.get_transform().transform(lo) + (ax.xaxis.get_transform().transform(hi) -
+                                                   ax.xaxis.get_transform().transform(lo)) * k / n) for k in range(n + 1)]
+    for a, b in zip(edges, edges[1:]):
+        ax.axvspan(float(a), float(b), color=colour(0.5 * (float(a) + float(b))), linewidth=0)
+    ax.set_xlim(lo, hi)
+    ax.set_xticks(ticks, [f"{t:g}" for t in ticks])
+    ax.set_yticks([])
+    ax.set_xlabel(label)
+    fig.tight_layout()
+    fig.savefig(out + ".tmp.png", metadata={"Software": None})
+    os.replace(out + ".tmp.png", out)
+    plt.close(fig)
+
+
 PLOTS = {
     "10.1_flip_share_vs_a": (flip_share, "10.1: flipped normals against a"),
     "10.2_tangent_error": (tangent_error, "10.2: sphere tangent modes against cross(Y, P)"),
@@ -72,6 +130,9 @@ def main():
         os.replace(out + ".tmp.png", out)
         plt.close(fig)
         print("wrote", out)
+    for key, scale in SCALES.items():
+        draw_scale(*scale, os.path.join(sys.argv[2], key + ".png"))
+    print("wrote", len(SCALES), "colour scales to", sys.argv[2])
 
 
 if __name__ == "__main__":

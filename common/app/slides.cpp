@@ -1,13 +1,21 @@
 #include "common/app/slides.h"
 
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "common/app/cli.h"
 #include "common/app/figure.h"
+#include "common/image/image_io.h"
 #include "common/measure/bench.h"
 #include "common/params/params.h"
 
@@ -52,8 +60,11 @@ std::string codeBlock(const fs::path& file, const std::string& first, const std:
   while (!done && std::getline(in, line)) {
     if (!inside && line.find(first) != std::string::npos) inside = true;
     if (!inside) continue;
-    body += line + "\n";
     done = !last.empty() && line.find(last) != std::string::npos;
+    // a grading marker (`// TODO(bump) begin`, docs/grading.md) is for the grader, not for the slide
+    static const std::regex marker(R"(^\s*// TODO\([a-z_]+\) (begin|end)\s*$)");
+    if (std::regex_match(line, marker)) continue;
+    body += line + "\n";
   }
   if (body.empty() || (!last.empty() && !done))
     throw InputError(at + ": " + file.string() + " has no lines from \"" + first + "\" to \"" + last + "\"; fix the anchors");
@@ -63,10 +74,57 @@ std::string codeBlock(const fs::path& file, const std::string& first, const std:
 
 }  // namespace
 
+namespace {
+
+// `{{10.4_mip_bias[mip=toksvig].bias_percent:%.1f}}`: the field of a recorded series (the row whose `mip` is
+// "toksvig") or object (`{{10.3_normal_maps.slope_ratio:%.1f}}`), optionally scaled (`*100`), printed with the
+// format. Without `measured` only the form is checked.
+std::string measuredNumbers(const std::string& line, const nlohmann::json* measured, const std::string& at) {
+  static const std::regex number(R"(\{\{([A-Za-z0-9_.]+?)(?:\[([a-z_]+)=([^\]]+)\])?\.([a-z_0-9]+)(?:\*([0-9.]+))?:(%\.[0-9][fg])\}\})");
+  std::string out;
+  auto begin = line.cbegin();
+  size_t placeholders = 0;
+  for (std::sregex_iterator it(line.begin(), line.end(), number), end; it != end; ++it, ++placeholders) {
+    const std::smatch& m = *it;
+    out += std::string(begin, m[0].first);
+    begin = m[0].second;
+    if (!measured) {
+      out += m[0].str();
+      continue;
+    }
+    const std::string key = m[1], field = m[4], missing = at + ": " + m[0].str() +
+        " is not in what the benches recorded; name the bench that records '" + key + "' in the slide's notes (`cglab bench ID`)";
+    if (!measured->contains(key)) throw InputError(missing);
+    const nlohmann::json* row = &(*measured)[key];
+    if (m[2].matched) {  // the row of a series whose field m[2] is m[3]
+      const nlohmann::json* found = nullptr;
+      for (const auto& r : *row) {
+        const auto v = r.find(m[2].str());
+        if (v != r.end() && (v->is_string() ? *v == m[3].str() : v->is_number() && std::strtod(m[3].str().c_str(), nullptr) == v->get<double>()))
+          found = &r;
+      }
+      if (!found) throw InputError(missing);
+      row = found;
+    }
+    if (!row->is_object() || !row->contains(field) || !(*row)[field].is_number()) throw InputError(missing);
+    const double v = (*row)[field].get<double>() * (m[5].matched ? std::stod(m[5].str()) : 1.0);
+    char buf[64];
+    std::snprintf(buf, sizeof buf, m[6].str().c_str(), v);
+    out += buf;
+  }
+  size_t opened = 0;
+  for (size_t k = line.find("{{"); k != std::string::npos; k = line.find("{{", k + 2)) ++opened;
+  if (opened != placeholders)
+    throw InputError(at + ": a {{...}} that is not a measured number {{KEY[name=value].field*scale:%.Nf}}; fix it");
+  return out + std::string(begin, line.cend());
+}
+
+}  // namespace
+
 std::string resolveDeck(const std::string& deckPath, const std::string& figureDir, const std::string& plotDir,
-                        const std::vector<std::string>& figureIds, bool inlineFigures) {
+                        const std::vector<std::string>& figureIds, bool inlineFigures, const nlohmann::json* measured) {
   static const std::regex code(R"re(^<!--\s*code:\s*(\S+)(?:\s+"([^"]*)"\s+"([^"]*)")?\s*-->\s*$)re");
-  static const std::regex figure(R"(!\[([^\]]*)\]\((figure|plot):([^)\s]+)\))");
+  static const std::regex figure(R"(!\[([^\]]*)\]\((figure|plot|animation):([^)\s]+)\))");
   const std::string plotScript = readText(CGLAB_SOURCE_DIR "/slides/plots.py");
   if (!fs::exists(deckPath)) throw InputError("deck '" + deckPath + "' does not exist");
   std::istringstream in(readText(deckPath));
@@ -90,50 +148,207 @@ std::string resolveDeck(const std::string& deckPath, const std::string& figureDi
         throw InputError(at + ": figure '" + id + "' is not in slides/figures.toml; add it there or fix the id");
       if (isPlot && plotScript.find("\"" + id + "\"") == std::string::npos)
         throw InputError(at + ": plot '" + id + "' is not one slides/plots.py draws; add it to PLOTS or fix the key");
-      const fs::path png = fs::path(isPlot ? plotDir : figureDir) / (id + ".png");
+      const bool isAnimation = (*it)[2] == "animation";  // a figure's sequence as an animated GIF
+      const fs::path png = fs::path(isPlot ? plotDir : figureDir) / (id + (isAnimation ? ".gif" : ".png"));
       if (inlineFigures && !fs::exists(png))
         throw InputError(at + ": " + (isPlot ? "plot '" : "figure '") + id + "' was not made in " + png.parent_path().string());
-      const std::string src = inlineFigures ? "data:image/png;base64," + base64(readText(png)) : png.string();
+      const std::string mime = isAnimation ? "image/gif" : "image/png";
+      const std::string src = inlineFigures ? "data:" + mime + ";base64," + base64(readText(png)) : png.string();
       resolved += std::string(begin, (*it)[0].first) + "![" + (*it)[1].str() + "](" + src + ")";
       begin = (*it)[0].second;
     }
-    out += resolved + std::string(begin, line.cend()) + "\n";
+    out += measuredNumbers(resolved + std::string(begin, line.cend()), measured, at) + "\n";
   }
   return out;
 }
 
+namespace {
+
+// The standard output of `command` (through /bin/sh), its exit status in `status`.
+std::string capture(const std::string& command, int& status) {
+  std::string out;
+  FILE* p = popen(command.c_str(), "r");
+  if (!p) throw std::runtime_error("cannot run " + command);
+  char buf[4096];
+  for (size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
+  const int rc = pclose(p);
+  status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  return out;
+}
+
+std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+const char* kChromium = "/usr/bin/chromium";
+
+// Marp CLI: pinned, installed once into the build tree (npm registry), never committed.
+std::string marpCli() {
+  const std::string tools = CGLAB_BUILD_DIR "/slides-tools", marp = tools + "/node_modules/.bin/marp";
+  if (!fs::exists(marp) &&
+      std::system(("npm install --silent --no-audit --no-fund --prefix " + quoted(tools) + " @marp-team/marp-cli@4.5.1 >&2").c_str()) != 0)
+    throw InputError("Marp CLI could not be installed with npm (@marp-team/marp-cli@4.5.1); install npm (apt-get install npm) and check access to its registry");
+  return marp;
+}
+
+void runMarp(const std::string& marp, const std::string& args, const std::string& md, const std::string& out) {
+  const std::string tmp = out + ".tmp" + fs::path(out).extension().string();
+  if (std::system(("CHROME_PATH=" + std::string(kChromium) + " " + quoted(marp) + " --no-stdin " + args + " " +
+                   quoted(md) + " -o " + quoted(tmp) + " > /dev/null 2>" + quoted(out + ".log")).c_str()) != 0) {
+    fs::remove(tmp);
+    throw std::runtime_error("marp failed building " + out + "; see " + out + ".log");
+  }
+  fs::rename(tmp, out);
+  fs::remove(out + ".log");
+}
+
+// Lays every slide out in headless Chromium, at the slide's own 1280x720, and lists each one whose content
+// reaches past the slide's edges or is scrolled inside a box (a code block too wide): the slide's number,
+// its heading, by how many slide pixels and which element.
+const char* kFitScript = R"js(
+addEventListener('load', () => document.fonts.ready.then(() => {
+  const bad = [];
+  document.querySelectorAll('svg[data-marpit-svg] > foreignObject > section').forEach((s, i) => {
+    const r = s.getBoundingClientRect(), k = r.height / 720;
+    let worst = 0, what = '';
+    for (const e of s.querySelectorAll('*')) {
+      const b = e.getBoundingClientRect();
+      if (b.width === 0 && b.height === 0) continue;
+      const past = Math.max(b.bottom - r.bottom, r.top - b.top, b.right - r.right, r.left - b.left) / k;
+      if (past > worst) { worst = past; what = e.tagName.toLowerCase(); }
+      const hidden = Math.max(e.scrollHeight - e.clientHeight, e.scrollWidth - e.clientWidth);
+      if (getComputedStyle(e).overflow !== 'visible' && e.clientHeight > 0 && hidden > 1 && hidden > worst) {
+        worst = hidden; what = e.tagName.toLowerCase() + ', scrolled';
+      }
+    }
+    const h = s.querySelector('h1, h2, h3');
+    if (worst > 0.5) bad.push({slide: i + 1, heading: h ? h.textContent : '', px: Math.ceil(worst), element: what});
+  });
+  // Two unlike Chinese characters drawn in the slides' font: where no font has them, both are the same box.
+  const family = getComputedStyle(document.querySelector('section')).fontFamily;
+  const glyph = (ch) => {
+    const c = document.createElement('canvas');
+    c.width = c.height = 64;
+    const g = c.getContext('2d');
+    g.font = '48px ' + family;
+    g.fillText(ch, 8, 52);
+    return g.getImageData(0, 0, 64, 64).data.join();
+  };
+  const out = document.createElement('pre');
+  out.id = 'cglab-fit';
+  out.textContent = JSON.stringify({slides: bad, boxes: glyph('\u4e2d') === glyph('\u9f8d')});
+  document.body.appendChild(out);
+}));
+)js";
+
+struct Layout {
+  std::vector<std::string> overflowing;  // "slide 3 (heading) by 41 px (img)"
+  bool cjkBoxes = false;                 // Chinese characters are drawn as boxes
+};
+
+Layout layOut(const std::string& marp, const std::string& md, const fs::path& work) {
+  const std::string html = (work / "fit-check.html").string();
+  runMarp(marp, "--html --template bare", md, html);
+  std::string page = readText(html);
+  const size_t body = page.rfind("</body>");
+  if (body == std::string::npos) throw std::runtime_error("marp wrote " + html + " without </body>");
+  page.insert(body, std::string("<script>") + kFitScript + "</script>");
+  std::ofstream(html, std::ios::binary) << page;
+  int status = 0;
+  const std::string dom = capture(std::string(kChromium) + " --headless --no-sandbox --disable-gpu --hide-scrollbars "
+                                  "--window-size=1280,720 --virtual-time-budget=20000 --dump-dom " +
+                                  quoted("file://" + fs::absolute(html).string()) + " 2>/dev/null", status);
+  static const std::regex result(R"re(<pre id="cglab-fit">([^<]*)</pre>)re");
+  std::smatch m;
+  if (status != 0 || !std::regex_search(dom, m, result))
+    throw std::runtime_error("Chromium could not lay out " + html + " to check that every slide fits");
+  fs::remove(html);
+  std::string text = m[1].str();
+  for (auto [from, to] : {std::pair<std::string, std::string>{"&quot;", "\""}, {"&lt;", "<"}, {"&gt;", ">"}, {"&amp;", "&"}})
+    for (size_t at; (at = text.find(from)) != std::string::npos;) text.replace(at, from.size(), to);
+  const nlohmann::json j = nlohmann::json::parse(text);
+  Layout layout;
+  layout.cjkBoxes = j["boxes"].get<bool>();
+  for (const auto& s : j["slides"])
+    layout.overflowing.push_back("slide " + std::to_string(s["slide"].get<int>()) + " (" + s["heading"].get<std::string>() +
+                                 ") by " + std::to_string(s["px"].get<int>()) + " px (" + s["element"].get<std::string>() + ")");
+  return layout;
+}
+
+}  // namespace
+
+void requireDeckTools() {
+  int status = 0;
+  if (capture("fc-list :lang=zh family 2>/dev/null", status).find_first_not_of(" \n") == std::string::npos)
+    throw InputError("no font with Chinese glyphs is installed, so the deck's Chinese would be boxes; install one (apt-get install fonts-noto-cjk)");
+  if (!fs::exists(kChromium))
+    throw InputError("the deck needs Chromium to check that every slide fits and to print the PDF; install it (apt-get install chromium)");
+}
+
+void buildDeck(const std::string& md, const std::string& html, const std::string& pdf) {
+  if (!fs::exists(kChromium))
+    throw InputError("the deck needs Chromium to check that every slide fits and to print the PDF; install it (apt-get install chromium)");
+  const std::string marp = marpCli();
+  // the same Chromium lays out the check and prints the PDF: what fits here fits there
+  const Layout layout = layOut(marp, md, fs::path(html).parent_path());
+  if (layout.cjkBoxes)
+    throw InputError(md + ": Chromium draws its Chinese as boxes (no font with CJK glyphs that it can use); install one (apt-get install fonts-noto-cjk)");
+  if (!layout.overflowing.empty()) {
+    std::string list;
+    for (const auto& b : layout.overflowing) list += (list.empty() ? "" : "; ") + b;
+    throw InputError(md + ": " + std::to_string(layout.overflowing.size()) + " slides run past the slide: " + list +
+                     "; split, shorten or shrink them in slides/chapter10.md");
+  }
+  runMarp(marp, "--html", md, html);
+  std::printf("wrote %s (every slide fits)\n", html.c_str());
+  runMarp(marp, "--pdf --pdf-notes", md, pdf);
+  std::printf("wrote %s (speaker notes as PDF notes)\n", pdf.c_str());
+}
+
 int runSlides(const std::string& outDir) {
+  requireDeckTools();  // before minutes of benches
   const std::string manifest = CGLAB_SOURCE_DIR "/slides/figures.toml", deck = CGLAB_SOURCE_DIR "/slides/chapter10.md";
   std::vector<std::string> ids;
-  for (const auto& f : readManifest(manifest)) ids.push_back(f.id);
+  const std::vector<FigureSpec> specs = readManifest(manifest);
+  for (const auto& f : specs) ids.push_back(f.id);
   const std::string figures = outDir + "/figures", plots = outDir + "/plots", json = outDir + "/bench.json";
   resolveDeck(deck, figures, plots, ids, false);  // a bad reference fails before anything is rendered
   if (runExport(manifest, figures) != 0) return 2;
-  // the measured figures: the benchmarks' series, drawn by Debian's matplotlib
-  if (runBench(bench::plottedBenches(), json) != 0) return 1;
+  for (const auto& f : specs) {  // a sequence is shown moving
+    if (f.frames <= 0) continue;
+    std::vector<Image> frames;
+    for (int k = 0; k < f.frames; ++k) {
+      char name[32];
+      std::snprintf(name, sizeof name, ".%04d.png", k);
+      frames.push_back(readImage(figures + "/" + f.id + name));
+    }
+    writeAnimatedGif(figures + "/" + f.id + ".gif", frames, int(std::lround(1.0 / f.dt)));
+    std::printf("wrote %s/%s.gif (%d frames)\n", figures.c_str(), f.id.c_str(), f.frames);
+  }
+  // The benchmarks: those that record the plots' series and every one the deck's notes name (`cglab bench
+  // 10.3`), each in a child whose tables go to a log; here one line each. Their series merged into bench.json.
+  std::vector<std::string> benches = bench::plottedBenches();
+  static const std::regex named(R"(cglab bench ([0-9]+\.[0-9]+))");
+  const std::string deckText = readText(deck);
+  for (std::sregex_iterator it(deckText.begin(), deckText.end(), named), end; it != end; ++it)
+    if (std::find(benches.begin(), benches.end(), (*it)[1].str()) == benches.end()) benches.push_back((*it)[1]);
+  std::sort(benches.begin(), benches.end());
+  fs::create_directories(outDir + "/bench");
+  nlohmann::json series = nlohmann::json::object();
+  for (size_t k = 0; k < benches.size(); ++k) {
+    const std::string id = benches[k], log = outDir + "/bench/" + id + ".txt", part = outDir + "/bench/" + id + ".json";
+    std::printf("[bench %zu/%zu] cglab bench %-6s ", k + 1, benches.size(), id.c_str());
+    std::fflush(stdout);
+    const auto t0 = bench::Clock::now();
+    if (bench::runChild({CGLAB_BUILD_DIR "/cglab", "bench", id, "--json", part}, {}, log) != 0)
+      throw std::runtime_error("cglab bench " + id + " failed; its output is in " + log);
+    std::printf("ok  %.0f s, tables in %s\n", bench::msSince(t0) / 1000, log.c_str());
+    for (const auto& [key, value] : nlohmann::json::parse(readText(part)).items()) series[key] = value;
+  }
+  writeTextAtomically(json, series.dump(1) + "\n");
   if (std::system(("/usr/bin/python3 '" CGLAB_SOURCE_DIR "/slides/plots.py' '" + json + "' '" + plots + "'").c_str()) != 0)
     throw InputError("slides/plots.py failed; it needs Debian's python3-matplotlib (apt-get install python3-matplotlib)");
   const fs::path md = fs::path(outDir) / "chapter10.md";
-  std::ofstream(md) << resolveDeck(deck, figures, plots, ids, true);
-  // Marp CLI: pinned, installed once into the build tree (npm registry), never committed
-  const std::string tools = CGLAB_BUILD_DIR "/slides-tools", marp = tools + "/node_modules/.bin/marp";
-  if (!fs::exists(marp) &&
-      std::system(("npm install --silent --no-audit --no-fund --prefix '" + tools + "' @marp-team/marp-cli@4.5.1 >&2").c_str()) != 0)
-    throw InputError("Marp CLI could not be installed with npm (@marp-team/marp-cli@4.5.1); install npm (apt-get install npm) and check access to its registry");
-  const std::string html = (fs::path(outDir) / "chapter10.html").string();
-  if (std::system(("'" + marp + "' --html --no-stdin '" + md.string() + "' -o '" + html + ".tmp.html' >&2 && mv '" +
-                   html + ".tmp.html' '" + html + "'").c_str()) != 0)
-    throw std::runtime_error("marp failed building " + html);
-  std::printf("wrote %s\n", html.c_str());
-  const char* chromium = "/usr/bin/chromium";
-  if (fs::exists(chromium)) {
-    const std::string pdf = (fs::path(outDir) / "chapter10.pdf").string();
-    if (std::system(("CHROME_PATH=" + std::string(chromium) + " '" + marp + "' --pdf --no-stdin '" + md.string() +
-                     "' -o '" + pdf + ".tmp.pdf' >&2 && mv '" + pdf + ".tmp.pdf' '" + pdf + "'").c_str()) == 0)
-      std::printf("wrote %s\n", pdf.c_str());
-  } else {
-    std::printf("no PDF: Chromium is not installed (apt-get install chromium)\n");
-  }
+  writeTextAtomically(md.string(), resolveDeck(deck, figures, plots, ids, true, &series));
+  buildDeck(md.string(), (fs::path(outDir) / "chapter10.html").string(), (fs::path(outDir) / "chapter10.pdf").string());
   return 0;
 }
 

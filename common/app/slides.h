@@ -4,10 +4,14 @@
 //   <!-- code: shaders/10_surface_detail/procedural_bump.frag "N.x =" "N.z =" -->   those lines, fenced
 //   ![caption](figure:10.1_bump_torus)                                     the exported figure, inlined
 //   ![caption](plot:10.1_flip_share_vs_a)                                  a plot of slides/plots.py
+//   ![caption](animation:10.4_shimmer_sequence)                            a sequence figure, as a GIF
+//   {{10.4_mip_bias[mip=toksvig].bias_percent:%.1f}}                       a number a bench recorded
 #pragma once
 
 #include <string>
 #include <vector>
+
+#include <nlohmann/json_fwd.hpp>
 
 namespace cglab {
 
@@ -15,8 +19,19 @@ namespace cglab {
 // `figureDir`; throws InputError naming the slide line and the missing file, figure or anchor.
 // `figureIds` lists the figures the manifest defines.
 // Plots are looked for in `plotDir` (inlined) or, without inlining, must be series slides/plots.py draws.
+// A measured number, {{10.4_mip_bias[mip=toksvig].bias_percent:%.1f}}, is printed from `measured` (what
+// `cglab bench --json` recorded); without it the placeholder stays, its form checked.
 std::string resolveDeck(const std::string& deckPath, const std::string& figureDir, const std::string& plotDir,
-                        const std::vector<std::string>& figureIds, bool inlineFigures);
+                        const std::vector<std::string>& figureIds, bool inlineFigures,
+                        const nlohmann::json* measured = nullptr);
+
+// Fails (InputError, exit 2) when no font has Chinese glyphs or Chromium is missing: the deck would be
+// boxes, or could not be checked.
+void requireDeckTools();
+// Marp's HTML and PDF (with the speaker notes as PDF notes) of a resolved deck. Before either is written,
+// every slide is laid out in headless Chromium: one whose content runs past the slide fails the build, named
+// by number and heading, and so does Chinese drawn as boxes (InputError).
+void buildDeck(const std::string& md, const std::string& html, const std::string& pdf);
 
 int runSlides(const std::string& outDir);
 
