@@ -62,7 +62,9 @@ void tangentRows() {
   Headless& hl = Headless::get();
   gl::Framebuffer fb(kWidth, kHeight);
   nlohmann::json series = nlohmann::json::array();
-  for (const std::string& mode : ParamSet(makeStep("10.2")->params()).decl("tangents").choices) {
+  // a copy: in a range-for the temporary ParamSet would die before the loop reads its choices (C++20)
+  const std::vector<std::string> modes = ParamSet(makeStep("10.2")->params()).decl("tangents").choices;
+  for (const std::string& mode : modes) {
     const ModeError e = modeError(mode, kErrorSize, kErrorSize);
     PreparedStep s = prepare("10.2", {"tangents=" + mode});
     FrameStats stats;
