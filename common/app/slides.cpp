@@ -341,7 +341,8 @@ int runSlides(const std::string& outDir) {
     if (bench::runChild({CGLAB_BUILD_DIR "/cglab", "bench", id, "--json", part}, {}, log) != 0)
       throw std::runtime_error("cglab bench " + id + " failed; its output is in " + log);
     std::printf("ok  %.0f s, tables in %s\n", bench::msSince(t0) / 1000, log.c_str());
-    for (const auto& [key, value] : nlohmann::json::parse(readText(part)).items()) series[key] = value;
+    const nlohmann::json recorded = nlohmann::json::parse(readText(part));  // kept: items() only refers to it
+    for (const auto& [key, value] : recorded.items()) series[key] = value;
   }
   writeTextAtomically(json, series.dump(1) + "\n");
   if (std::system(("/usr/bin/python3 '" CGLAB_SOURCE_DIR "/slides/plots.py' '" + json + "' '" + plots + "'").c_str()) != 0)
