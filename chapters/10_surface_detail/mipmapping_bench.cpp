@@ -142,6 +142,27 @@ void benchMipmapping(double) {
               "lights 1/|Na| too bright where no normal faces away from the light, too dark at grazing light where\n"
               "many do) it leaves alone (%.1f s)\n", msSince(t0) / 1000);
 
+  // 4b. how much of Toksvig's gain depends on the reference: the same comparison against references of 2x2
+  // to 16x16 samples a pixel (one that still aliases adds its own error to both modes and hides the gap)
+  t0 = Clock::now();
+  std::printf("\n== 10.4 Toksvig's gain against the reference's samples a pixel (%dx%d, %d frames, shininess %g) ==\n",
+              small.w, small.h, small.frames, defaults.f("shininess"));
+  std::printf("%-12s %9s %9s %8s %13s\n", "reference", "tri dB", "toks dB", "gain dB", "ref flicker");
+  nlohmann::json convergence = nlohmann::json::array();
+  for (int factor : {2, 4, 8, 16}) {
+    SequenceSpec c = small;
+    c.supersample = factor;
+    const auto r = shimmerSweep(hs.render, defaults, {}, "mip", {"trilinear", "toksvig"}, {"mip=none"}, c);
+    const SequenceError tri = errorOf(r, "trilinear"), tok = errorOf(r, "toksvig");
+    std::printf("%2dx%-9d %9.2f %9.2f %+8.2f %13.4f\n", factor, factor, tri.psnrMean, tok.psnrMean,
+                tok.psnrMean - tri.psnrMean, tri.referenceFlicker);
+    convergence.push_back({{"supersample", factor}, {"trilinear_db", tri.psnrMean}, {"toksvig_db", tok.psnrMean},
+                           {"gain_db", tok.psnrMean - tri.psnrMean}, {"trilinear_bias_percent", tri.biasPercent},
+                           {"toksvig_bias_percent", tok.biasPercent}});
+  }
+  record("10.4_toksvig_reference", convergence);
+  std::printf("(%.1f s)\n", msSince(t0) / 1000);
+
   // 5. why unit normals at 16 bits
   std::printf("\n== 10.4 Toksvig reads |N|: what the file's rounding alone does to it at shininess %g ==\n",
               defaults.f("shininess"));
