@@ -341,6 +341,7 @@ int runSlides(const std::string& outDir) {
     if (bench::runChild({CGLAB_BUILD_DIR "/cglab", "bench", id, "--json", part}, {}, log) != 0)
       throw std::runtime_error("cglab bench " + id + " failed; its output is in " + log);
     std::printf("ok  %.0f s, tables in %s\n", bench::msSince(t0) / 1000, log.c_str());
+    std::fflush(stdout);  // before plots.py writes to the same output
     const nlohmann::json recorded = nlohmann::json::parse(readText(part));  // kept: items() only refers to it
     for (const auto& [key, value] : recorded.items()) series[key] = value;
   }
