@@ -258,9 +258,9 @@ Layout layOut(const std::string& marp, const std::string& md, const fs::path& wo
                                   quoted("file://" + fs::absolute(html).string()) + " 2>/dev/null", status);
   static const std::regex result(R"re(<pre id="cglab-fit">([^<]*)</pre>)re");
   std::smatch m;
-  if (status != 0 || !std::regex_search(dom, m, result))
-    throw std::runtime_error("Chromium could not lay out " + html + " to check that every slide fits");
   fs::remove(html);
+  if (status != 0 || !std::regex_search(dom, m, result))
+    throw std::runtime_error("Chromium could not lay out " + md + " to check that every slide fits");
   std::string text = m[1].str();
   for (auto [from, to] : {std::pair<std::string, std::string>{"&quot;", "\""}, {"&lt;", "<"}, {"&gt;", ">"}, {"&amp;", "&"}})
     for (size_t at; (at = text.find(from)) != std::string::npos;) text.replace(at, from.size(), to);
