@@ -36,6 +36,8 @@ class NormalMapping : public Step {
         ParamDecl::integer("prec", 48, 3, 1024, "", "sphere and torus resolution (textbook 48)").cpuOnly(),
         ParamDecl::real("tile_u", 4, 0.25, 64, "", "map repeats around u").cpuOnly(),
         ParamDecl::real("tile_v", 2, 0.25, 64, "", "map repeats along v").cpuOnly(),
+        ParamDecl::real("frames", 0, 0, 0.5, "units", "each vertex's T (red), B (green), N (blue) drawn this long; 0: none")
+            .cpuOnly(),
     };
     for (auto& d : tangentFrameParams()) p.push_back(d);
     for (auto& d : adsParams()) p.push_back(d);
@@ -55,7 +57,8 @@ class NormalMapping : public Step {
         f.gpu.program({"10_surface_detail/normal_mapping.vert", "10_surface_detail/normal_mapping.frag"}, p);
     if (!prog.ok()) return;
     const bool wall = obj.empty() && object == "wall";
-    f.use(prog, p, wall ? glm::rotate(glm::mat4(1), glm::radians(90.0f), glm::vec3(1, 0, 0)) : glm::mat4(1));
+    const glm::mat4 model = wall ? glm::rotate(glm::mat4(1), glm::radians(90.0f), glm::vec3(1, 0, 0)) : glm::mat4(1);
+    f.use(prog, p, model);
     uploadAds(prog, p, f.camera.view);
     prog.set("v_matrix", f.camera.view);
     prog.set("tiling", glm::vec2(p.f("tile_u"), p.f("tile_v")));
@@ -72,6 +75,7 @@ class NormalMapping : public Step {
       f.gpu.texture(p, "normal_map", {.normalMap = true}).bind(0);
     }
     mesh.draw();
+    if (p.f("frames") > 0 && f.aov == 0 && mode != "derivative") drawFrames(p, f, mesh, model);
   }
 
   std::vector<CounterDecl> counters() const override {
@@ -96,6 +100,18 @@ class NormalMapping : public Step {
   }
 
  private:
+  // The tangent frames the shading used, as line segments over the surface (a debug view, not in AOVs).
+  static void drawFrames(const ParamSet& p, Frame& f, const gl::Mesh& mesh, const glm::mat4& model) {
+    gl::Program& lines = f.gpu.program({"10_surface_detail/tangent_frame_lines.vert",
+                                        "10_surface_detail/tangent_frame_lines.geom",
+                                        "10_surface_detail/tangent_frame_lines.frag"}, p);
+    if (!lines.ok()) return;
+    f.use(lines, p, model);
+    lines.set("frameLength", float(p.f("frames")));
+    lines.set("lectureBitangent", int(p.choice("handedness") == "lecture"));
+    mesh.draw();
+  }
+
   // What a mesh file brings besides its triangles: its normal map, and its stored tangents against those we
   // generate, over its corners. Read once per file.
   struct FileInfo {

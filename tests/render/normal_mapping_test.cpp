@@ -9,6 +9,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "common/gl/context.h"
+#include "chapters/10_surface_detail/tangent_frames.h"
 #include "common/image/normalmap.h"
 #include "tests/support.h"
 
@@ -345,4 +346,38 @@ TEST(NormalMapInput, OneChannelMapIsRefused) {
       EXPECT_NE(std::string(e.what()).find("one-channel image is not a normal map"), std::string::npos) << e.what();
     }
   }
+}
+
+// `frames`: the segments are drawn where the sphere's frames are. For the vertex that faces the camera most,
+// the CPU projects the middle of its T, B and N segments (T from the mesh the step draws, B = w·cross(N, T));
+// within a pixel of each the picture is pure red, green and blue. Without `frames` those pixels are shaded.
+TEST(NormalMapping, FramesAreDrawnWhereTheTangentFramesAre) {
+  const int w = 320, h = 240;
+  const std::vector<std::string> sets = {"prec=16", "frames=0.3", "cam_pitch=20"};
+  const Render r = renderStep("10.2", sets, w, h), plain = renderStep("10.2", {"prec=16", "cam_pitch=20"}, w, h);
+  PreparedStep s = prepare("10.2", sets);
+  const Camera cam = orbitCamera(s.params, float(w) / float(h));
+  const MeshData m = sphereWithTangents(16, "linear");
+  size_t best = 0;
+  for (size_t k = 0; k < m.positions.size(); ++k)
+    if (glm::dot(m.normals[k], glm::normalize(cam.eye)) > glm::dot(m.normals[best], glm::normalize(cam.eye))) best = k;
+  const glm::vec3 P = m.positions[best], N = m.normals[best], T = glm::vec3(m.tangents[best]);
+  const glm::vec3 B = m.tangents[best].w * glm::cross(N, T);
+  auto colourNear = [&](const Render& img, glm::vec3 dir, int channel) {
+    const glm::vec4 clip = cam.proj * cam.view * glm::vec4(P + 0.15f * dir, 1);
+    const int x = int((clip.x / clip.w * 0.5f + 0.5f) * w), y = int((0.5f - clip.y / clip.w * 0.5f) * h);
+    int found = 0;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const size_t i = 4 * (size_t(y + dy) * w + size_t(x + dx));
+        bool pure = img.color[i + channel] > 0.99f;
+        for (int c = 0; c < 3; ++c) pure = pure && (c == channel || img.color[i + c] < 0.01f);
+        found += pure;
+      }
+    return found;
+  };
+  EXPECT_GT(colourNear(r, T, 0), 0) << "no red T segment at its projected middle";
+  EXPECT_GT(colourNear(r, B, 1), 0) << "no green B segment";
+  EXPECT_GT(colourNear(r, N, 2), 0) << "no blue N segment";
+  EXPECT_EQ(colourNear(plain, T, 0) + colourNear(plain, B, 1) + colourNear(plain, N, 2), 0) << "pure colours without frames";
 }
