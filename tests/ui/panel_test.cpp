@@ -407,11 +407,12 @@ TEST(Window, RedrawsWhenTheMouseOrbitsTheCamera) {
   EXPECT_GT(framesAfterSleeping(frames), 0u) << "no frame after the drag";
 }
 
-// Esc quits the window, as does Ctrl+Q: the process ends long before its --seconds.
+// Esc quits the window, as does Ctrl+Q: the process ends long before its --seconds. (The focus goes to the
+// window once it is mapped: focusing it before, as a slow sanitized start allows, is an X error.)
 TEST(Window, EscapeOrCtrlQQuits) {
   for (const char* key : {"Escape", "ctrl+q"}) {
     const std::string script = CGLAB_BINARY " run 10.1 --seconds 60 > /dev/null & "
-                               "xdotool search --sync --name \"CG Lab\" windowfocus %1 sleep 1 key " + std::string(key) +
+                               "xdotool search --sync --onlyvisible --name \"CG Lab\" windowfocus %1 sleep 1 key " + std::string(key) +
                                "; wait $!";
     const auto t0 = std::chrono::steady_clock::now();
     const std::string cmd = "xvfb-run -a -s '-screen 0 1280x720x24' sh -c '" + script + "'";
