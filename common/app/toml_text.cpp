@@ -7,31 +7,50 @@
 namespace cglab {
 
 void checkTomlText(const std::string& text, const std::string& file) {
-  enum State { Plain, Comment, Basic, Literal, MultiBasic, MultiLiteral } state = Plain;
+  enum State { Plain, Bare, Comment, Basic, Literal, MultiBasic, MultiLiteral } state = Plain;
   int line = 1;
   bool nonAscii = false;   // in the current string
-  // The last character outside strings and comments that is not a space or tab ('\n' at a line's start): a
-  // quote opens a string only where TOML allows one (a key at a line's start or after '.', a value after '=',
-  // '[', ',' or '{'). Elsewhere (`x = 76.1spit"...`) toml++ scans on through the quote as part of a bare
-  // value, asking about whitespace, so what follows is not in a string for it either.
-  char before = '\n';
+  // Where the scan is outside strings and comments: the last structural character, not a space or tab ('\n'
+  // at a line's start, 'A' an array's '[', 'H' a table header's, 'v' the end of a bare value). A quote opens
+  // a string only where TOML allows one: a key at a line's start, after '.' or '{' or ','; a value after
+  // '=', ',' or an array's '['. A value that starts otherwise is bare (a number, a date, a boolean, or an
+  // error) and toml++ reads it on, quotes and brackets included, up to whitespace, ']', '}', ',' or '#',
+  // asking of every character whether it is whitespace: there non-ASCII is refused too (`id = 76.1spit"…`).
+  char before = '\n', openedAt = '\n';  // openedAt: `before` where the current string opened
   auto fail = [&](const std::string& why) { throw InputError(file + ":" + std::to_string(line) + ": " + why); };
   const size_t start = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
   for (size_t i = start; i < text.size(); ++i) {
     const unsigned char c = (unsigned char)text[i];
     if (c == '\n') ++line;
-    const bool high = c >= 0x80;
+    const bool high = c >= 0x80, space = c == ' ' || c == '\t' || c == '\r';
     switch (state) {
+      case Bare:
+        if (high) fail("a non-ASCII character in or after a bare value; TOML allows it only in quotes or comments");
+        if (!(space || c == '\n' || c == ']' || c == '}' || c == ',' || c == '#')) break;
+        state = Plain, before = 'v';
+        [[fallthrough]];
       case Plain:
         if (high) fail("a non-ASCII character outside a string; TOML allows it only in quotes or comments");
-        if (c == '#') state = Comment;
-        if ((c == '"' || c == '\'') && std::string_view("\n=[,{.").find(before) != std::string_view::npos) {
+        if (space) break;
+        if (c == '#') {
+          state = Comment;
+        } else if (c == '"' || c == '\'') {
+          if (std::string_view("\n.{,=AH").find(before) == std::string_view::npos) {
+            state = Bare;  // not where a string can start: toml++ reads on as a bare value
+            break;
+          }
           const bool triple = text.compare(i, 3, std::string(3, char(c))) == 0;
           state = c == '"' ? (triple ? MultiBasic : Basic) : (triple ? MultiLiteral : Literal);
           i += triple ? 2 : 0;
-          nonAscii = false;
+          nonAscii = false, openedAt = before;
+        } else if (c == '[') {
+          before = std::string_view("=,A").find(before) != std::string_view::npos ? 'A' : 'H';
+        } else if (std::string_view("\n]}=,.{").find(char(c)) == std::string_view::npos &&
+                   std::string_view("=,A").find(before) != std::string_view::npos) {
+          state = Bare;  // a value that is not a string, an array or an inline table
+        } else {
+          before = char(c);
         }
-        if (c == '\n' || (c != ' ' && c != '\t' && c != '\r')) before = char(c);
         break;
       case Comment:
         if (c == '\n') state = Plain, before = '\n';
@@ -54,11 +73,14 @@ void checkTomlText(const std::string& text, const std::string& file) {
         if (c != (unsigned char)quote || (multi && text.compare(i, 3, std::string(3, quote)) != 0)) break;
         i += multi ? 2 : 0;
         state = Plain, before = quote;
-        // a quoted key is followed by '=', '.' or ']': toml++ reads keys asking about whitespace
+        // a quoted key (not a value: opened after '=' or an array's '[') is followed by '=' or '.', in a table
+        // header by ']' too: toml++ reads keys asking about whitespace
         size_t j = i + 1;
         while (j < text.size() && (text[j] == ' ' || text[j] == '\t')) ++j;
-        if (nonAscii && j < text.size() && (text[j] == '=' || text[j] == '.' || text[j] == ']'))
-          fail("a non-ASCII character in a key; use an ASCII name");
+        const char next = j < text.size() ? text[j] : '\n';
+        const bool key = openedAt != '=' && openedAt != 'A' &&
+                         (next == '=' || next == '.' || (next == ']' && (openedAt == 'H' || openedAt == '.')));
+        if (nonAscii && key) fail("a non-ASCII character in a key; use an ASCII name");
         break;
       }
     }

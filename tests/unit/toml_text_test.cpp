@@ -46,17 +46,21 @@ TEST(TomlText, NonAsciiWhereTomlxxAsksAboutWhitespaceIsRefusedWithItsLine) {
 
 // The inputs the fuzz targets found (kept as seeds in tests/fuzz/corpus/): refused before toml++ parses.
 // toml++ 3.3.0 reaches __builtin_unreachable asking whether U+00A1..U+0499 or U+FBA6..U+FEFE is whitespace,
-// which it does outside strings: there, and in a quote that follows a bare value (`id = 76.1spit"…`, where
-// toml++ scans on through the quote), a non-ASCII character is refused before toml++ sees it.
+// which it does outside strings: there, and in a bare value, which toml++ reads on through quotes and brackets
+// (`id = 76.1spit"…`, `id = 0._['…`), a non-ASCII character is refused before toml++ sees it.
 TEST(TomlText, TheFuzzersFindingsAreBadInput) {
   for (const std::string file : {"figures_toml/crash-unreachable-whitespace", "assignment_toml/crash-unreachable-whitespace",
-                                 "figures_toml/crash-unreachable-whitespace-after-a-bare-value"}) {
+                                 "figures_toml/crash-unreachable-whitespace-after-a-bare-value",
+                                 "figures_toml/crash-unreachable-whitespace-after-a-bracket-in-a-bare-value"}) {
     SCOPED_TRACE(file);
     const std::string text = slurp(std::string(CGLAB_SOURCE_DIR) + "/tests/fuzz/corpus/" + file);
     ASSERT_FALSE(text.empty());
     EXPECT_NE(messageOf(text).find("non-ASCII"), std::string::npos) << messageOf(text);
   }
-  EXPECT_EQ(messageOf("a = \"°\"\nb = [\"×\", 'é', 1]\n\"c\" = { d = \"·\" }\n[t.\"u\"]\n"), "") << "values may hold them";
+  EXPECT_EQ(messageOf("a = \"°\"\nb = [\"×\", 'é', 1]\nm = [\n  \"×\",\n  2,\n]\nn = [[1, \"·\"], [\"°\", 2]]\n"
+                      "\"c\" = { d = \"·\", e = 1 }\n[t.\"u\"]\nv = 1979-05-27T07:32:00Z # ×\n[[f]]\nw = true\n"),
+            "")
+      << "values may hold them";
   EXPECT_THROW(readManifestText(slurp(CGLAB_SOURCE_DIR "/tests/fuzz/corpus/figures_toml/crash-unreachable-whitespace"), "f.toml"),
                InputError);
 }
