@@ -43,9 +43,11 @@ bool Panel::widget(const std::string& step, const ParamDecl& d, ParamSet& p) {
     ImGui::SameLine();
     ImGui::TextDisabled("%s", d.name.c_str());
   }
-  const std::string tip = tr(d.doc) + (d.unit.empty() ? "" : "\n" + tr("unit: ") + d.unit) + "\n" + d.rangeText() +
-                          "\n" + tr("Ctrl+click a slider to type a value");
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", seen(tip));
+  auto tip = [&] {  // built only for the row under the mouse, not for every row every frame
+    return tr(d.doc) + (d.unit.empty() ? "" : "\n" + tr("unit: ") + d.unit) + "\n" + d.rangeText() + "\n" +
+           tr("Ctrl+click a slider to type a value");
+  };
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", seen(tip()));
   ImGui::TableNextColumn();
   ImGui::SetNextItemWidth(-FLT_MIN);
   const std::string id = "##" + d.name;
@@ -59,7 +61,7 @@ bool Panel::widget(const std::string& step, const ParamDecl& d, ParamSet& p) {
       const bool entered = ImGui::InputText(id.c_str(), buf, sizeof buf, ImGuiInputTextFlags_EnterReturnsTrue);
       seen(buf);  // typed or pasted characters join the font atlas
       rects_[d.name] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
-      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", seen(tip));
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", seen(tip()));
       if (!entered) return false;
       // empty is "none" where the parameter allows it (ParamSet::set refuses it elsewhere); a name that is
       // neither an asset nor an existing file is refused here, so the last good value keeps rendering
@@ -109,7 +111,7 @@ bool Panel::widget(const std::string& step, const ParamDecl& d, ParamSet& p) {
   rects_[d.name] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
   if (ImGui::IsItemHovered()) {
     const std::string meaning = d.type == ParamType::Enum ? shownChoiceMeaning(step, d, size_t(v[0])) : "";
-    ImGui::SetTooltip("%s", seen(meaning.empty() ? tip : meaning + "\n\n" + tip));
+    ImGui::SetTooltip("%s", seen(meaning.empty() ? tip() : meaning + "\n\n" + tip()));
   }
   if (changed) p.setValue(d.name, v);
   return changed;
