@@ -44,7 +44,8 @@ class HeightMapping : public Step {
         ParamDecl::integer("max_tess_level", 8, 1, 64, "",
                            "most segments per patch edge (llvmpipe: slow above 8, drops patches from 16)"),
         ParamDecl::choice("view", "shaded", {"shaded", "height_error", "normal_error"},
-                          "lit, or the error against the full-resolution surface: red 1 % of the relief / 1°, yellow 10"),
+                          "lit, or the error against the full-resolution surface: red 1 % of the relief / 1°, yellow 10")
+            .compiledIn(),
     };
     for (auto d : adsParams()) {
       if (d.name == "material") d.def[0] = 1;  // silver: the texture gives the colour

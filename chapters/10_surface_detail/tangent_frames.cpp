@@ -10,9 +10,11 @@ std::vector<ParamDecl> tangentFrameParams() {
       ParamDecl::choice("tangents", "linear",
                         {"lecture", "linear", "vertex_normalized", "generated", "derivative", "stored"},
                         "sphere tangents: lecture (pole = (0,0,-1)), linear (cross(Y,P), exact), per-vertex "
-                        "normalized, generated (MikkTSpace), derivative (no attribute), stored (a glTF file's own)"),
+                        "normalized, generated (MikkTSpace), derivative (no attribute), stored (a glTF file's own)")
+          .compiledIn(),
       ParamDecl::choice("handedness", "w", {"w", "lecture"},
-                        "w: B = w·cross(N,T) (glTF, MikkTSpace), green = +V; lecture: B = cross(T,N), relief lit upside down"),
+                        "w: B = w·cross(N,T) (glTF, MikkTSpace), green = +V; lecture: B = cross(T,N), relief lit upside down")
+          .compiledIn(),
   };
 }
 

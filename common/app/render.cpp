@@ -16,7 +16,7 @@ Renderer::~Renderer() {
 }
 
 void Renderer::pass(Step& step, const ParamSet& p, gl::Framebuffer& fb, int aov, bool measure) {
-  res_.beginFrame(measure, step.counters());
+  res_.beginFrame(measure, aov != 0, step.counters());
   fb.bind(aov != 0);
   fb.clear();
   glEnable(GL_DEPTH_TEST);

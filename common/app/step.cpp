@@ -83,8 +83,10 @@ gl::Program& Resources::program(const std::vector<std::string>& stages, const Pa
   std::string key, preamble;
   for (const auto& s : stages) key += s + ";";
   for (size_t k = 1; k < aovNames().size(); ++k) preamble += defineLine("AOV_" + aovNames()[k], k);
-  for (const auto& d : params.decls())
+  for (const auto& d : params.decls()) {
     for (size_t k = 0; k < d.choices.size(); ++k) preamble += defineLine(d.name + "_" + d.choices[k], k);
+    if (d.compiled) preamble += "#define " + d.name + " " + std::to_string(params.i(d.name)) + "\n";
+  }
   preamble += frameDefines_;
   CachedProgram& c = programs_[key + preamble];
   if (!c.program) c.program = std::make_unique<gl::Program>(stages, preamble);
@@ -118,8 +120,8 @@ size_t Resources::textureBytes() const {
   return n;
 }
 
-void Resources::beginFrame(bool measure, const std::vector<CounterDecl>& counters) {
-  frameDefines_ = defineLine("measure", measure);
+void Resources::beginFrame(bool measure, bool aovPass, const std::vector<CounterDecl>& counters) {
+  frameDefines_ = defineLine("measure", measure) + defineLine("aov_pass", aovPass);
   const auto slots = Measured::slots(counters);
   for (size_t k = 0; k < counters.size(); ++k) frameDefines_ += defineLine("count_" + counters[k].name, slots[k]);
   std::erase_if(meshes_, [](const auto& kv) { return !kv.second.used; });

@@ -81,8 +81,9 @@ class Resources {
   // map asset the manifest declares DirectX-style is turned to OpenGL's convention here, a DEM asset reads as
   // its converted 16-bit height map (common/assets/dem.h).
   const gl::Texture& texture(const ParamSet& p, const std::string& param, gl::TextureOptions opt);
-  // A frame begins: what the last one did not use is released; `measure` and `counters` choose the programs.
-  void beginFrame(bool measure, const std::vector<CounterDecl>& counters);
+  // A frame begins: what the last one did not use is released; `measure`, `aovPass` and `counters` choose
+  // the programs (a shaded frame's program has no AOV output: the varyings only AOVs read are not interpolated).
+  void beginFrame(bool measure, bool aovPass, const std::vector<CounterDecl>& counters);
   bool reloadChanged();  // hot reload of every program; true when one was rebuilt or its error changed
   std::vector<std::string> errors() const;  // compile errors of the programs used in the last frame
   size_t meshBytes() const, vertices() const, triangles() const;

@@ -69,6 +69,13 @@ ParamDecl ParamDecl::file(std::string name, ParamType type, std::string defaultA
   return d;
 }
 
+ParamDecl& ParamDecl::compiledIn() {
+  if (type != ParamType::Enum && type != ParamType::Int && type != ParamType::Bool)
+    throw std::logic_error("parameter " + name + ": only a choice, integer or flag can be compiled in");
+  uniform = false, compiled = true;
+  return *this;
+}
+
 std::string ParamDecl::typeName() const {
   switch (type) {
     case ParamType::Float: return "float";

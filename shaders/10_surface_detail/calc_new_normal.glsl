@@ -2,8 +2,8 @@
 // per fragment, with the tangent from the `tangents` mode. Shared by steps 10.2-10.4. Needs the varyings
 // varyingNormal, varyingTangent, varyingTangentSign, varyingVertPos, tc, and COUNT_FALLBACK defined.
 layout (binding=0) uniform sampler2D normMap;
-uniform int tangents;      // TANGENTS_LECTURE | _LINEAR | _VERTEX_NORMALIZED | _GENERATED | _DERIVATIVE
-uniform int handedness;    // HANDEDNESS_W: B = w·cross(N, T); HANDEDNESS_LECTURE: B = cross(T, N)
+// tangents (TANGENTS_LECTURE | _LINEAR | _VERTEX_NORMALIZED | _GENERATED | _DERIVATIVE | _STORED) and
+// handedness (HANDEDNESS_W: B = w·cross(N, T); HANDEDNESS_LECTURE: B = cross(T, N)) are #defines
 
 // Schüler's cotangent frame (2013): T and B of the uv parametrisation from screen-space derivatives of
 // position and uv, no tangent attribute at all. Returns T; the sign of B relative to cross(N, T) in w.

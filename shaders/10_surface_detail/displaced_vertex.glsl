@@ -2,7 +2,6 @@
 // fragment shader for one displaced point. Needs common/ads.glsl (the light).
 out vec3 varyingNormal;      // camera space: the normal shading uses
 out vec3 varyingBaseNormal;  // camera space: the undisplaced surface's normal
-out vec3 varyingLightDir;
 out vec3 varyingVertPos;
 out vec3 originalVertex;     // object space, displaced
 out vec3 objectNormal;       // object space: the normal shading uses
@@ -16,7 +15,6 @@ uniform mat4 norm_matrix;
 void emitDisplaced(vec3 p, vec3 n, vec3 baseNormal, vec2 uv, float height)
 {
     varyingVertPos = (mv_matrix * vec4(p, 1.0)).xyz;
-    varyingLightDir = light.position - varyingVertPos;
     varyingNormal = (norm_matrix * vec4(n, 1.0)).xyz;
     varyingBaseNormal = (norm_matrix * vec4(baseNormal, 1.0)).xyz;
     originalVertex = p;

@@ -5,7 +5,6 @@
 layout (early_fragment_tests) in;   // the error counts see only the fragments that pass the depth test
 in vec3 varyingNormal;
 in vec3 varyingBaseNormal;
-in vec3 varyingLightDir;
 in vec3 varyingVertPos;
 in vec3 originalVertex;
 in vec3 objectNormal;
@@ -24,7 +23,8 @@ layout (binding=0) uniform sampler2D t;   // for texture
 uniform bool useColorMap;    // else tinted by height
 uniform vec2 heightRange;    // the map's lowest and highest value
 uniform float invRelief;     // 1 / (|height_scale| · relief of the map); 0 when too flat to measure
-uniform int view;            // VIEW_SHADED | VIEW_HEIGHT_ERROR | VIEW_NORMAL_ERROR
+// `view` (VIEW_SHADED | VIEW_HEIGHT_ERROR | VIEW_NORMAL_ERROR) is a #define, not a uniform: the shaded
+// picture's program then has no error code, and the two object-space varyings it reads are not interpolated
 
 // Hypsometric tint: green lowland, brown slopes, snow on the highest tenth.
 vec3 tint(float height)
@@ -36,7 +36,7 @@ vec3 tint(float height)
 
 void main(void)
 {   vec3 N = safeNormalize(varyingNormal, safeNormalize(varyingBaseNormal, vec3(0.0, 0.0, 1.0)));
-    vec3 L = safeNormalize(varyingLightDir, N);
+    vec3 L = safeNormalize(light.position - varyingVertPos, N);
     vec3 V = safeNormalize(-varyingVertPos, N);
     vec3 H = safeNormalize(L + V, N);
     vec4 texel = useColorMap ? texture(t, tc) : vec4(tint(varyingHeight), 1.0);   // standard texture

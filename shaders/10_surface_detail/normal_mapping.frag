@@ -17,7 +17,7 @@ out vec4 fragColor;
 #include "common/aov.glsl"
 
 uniform int space;         // SPACE_TANGENT | SPACE_WORLD
-uniform int view;          // VIEW_SHADED | _NORMAL_MAP | _TANGENT | _BITANGENT | _NORMAL | _TANGENT_ERROR
+// view: a #define (VIEW_SHADED | _NORMAL_MAP | _TANGENT | _BITANGENT | _NORMAL | _TANGENT_ERROR)
 uniform mat4 mv_matrix;
 uniform mat4 v_matrix;     // world to camera, for space = world
 uniform bool analyticSphere;  // the object is the lecture's sphere: its exact tangent is cross(Y, P)
