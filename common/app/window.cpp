@@ -1,8 +1,9 @@
-// The window: GLFW (GL 4.5 core), the framework FBO blitted to the screen, the ImGui panel over it,
+// The window: GLFW (GL 4.5 core), the scene drawn into the back buffer left of the ImGui panel,
 // the mouse orbiting the camera, and the step switcher keeping each step's values while you switch.
 // A frame pays only for what it shows: no debug context unless asked (--debug), an RGBA8 scene, one frame
 // measured every Panel::kSampleS while the panel's "measured" section is open, and no frame at all while
 // nothing changes.
+#include <cmath>
 #include <cstdio>
 #include <optional>
 
@@ -18,6 +19,7 @@
 #include "common/i18n/text.h"
 #include "common/ui/font.h"
 #include "common/ui/panel.h"
+#include "common/ui/panel_image.h"
 
 namespace cglab {
 
@@ -39,16 +41,19 @@ class FrameClock {
     times_.push_back({now, cpuMs});
     while (times_.size() > 2 && now - times_.front().at > Panel::kSampleS) times_.erase(times_.begin());
   }
-  void idle() { times_.clear(); }
-  PanelStatus status() const {
-    PanelStatus st;
-    if (times_.size() < 2) return st;
+  void idle() { times_.clear(), shown_ = {}; }
+  // The rate over the last half second, renewed once every half second: a figure that changed in every
+  // frame would make the panel's pixels change in every frame (PanelImage draws it again only then).
+  PanelStatus status() {
+    if (times_.size() < 2) return shown_ = {};
     const double span = times_.back().at - times_.front().at;
+    if (shown_.fps > 0 && times_.back().at - shownAt_ < Panel::kSampleS) return shown_;
     double cpu = 0;
     for (size_t k = 1; k < times_.size(); ++k) cpu += times_[k].cpuMs;
-    st.fps = double(times_.size() - 1) / span, st.frameMs = 1000 * span / double(times_.size() - 1);
-    st.cpuMs = cpu / double(times_.size() - 1);
-    return st;
+    shown_.fps = double(times_.size() - 1) / span, shown_.frameMs = 1000 * span / double(times_.size() - 1);
+    shown_.cpuMs = cpu / double(times_.size() - 1);
+    shownAt_ = times_.back().at;
+    return shown_;
   }
 
  private:
@@ -56,6 +61,8 @@ class FrameClock {
     double at, cpuMs;
   };
   std::vector<Tick> times_;
+  PanelStatus shown_;
+  double shownAt_ = 0;
   int settle_ = kSettleFrames;
 };
 
@@ -199,8 +206,9 @@ int runWindow(const WindowOptions& opt) {
   {
     Renderer renderer;
     Panel panel;
+    PanelImage panelImage;
     int fbw = 0, fbh = 0;
-    gl::Framebuffer fb(1, 1);
+    gl::Framebuffer fb(gl::Framebuffer::WindowColumns{}, 1, 1);
     double lastX = 0, lastY = 0, lastFileCheck = 0;
     glfwGetCursorPos(win, &lastX, &lastY);
     std::optional<Measurement> measured;  // the latest measurement of the shown step
@@ -281,28 +289,24 @@ int runWindow(const WindowOptions& opt) {
       }
       glBindFramebuffer(GL_FRAMEBUFFER, 0);
       glViewport(0, 0, fbw, fbh);
-      glClearColor(0, 0, 0, 1);
-      glEnable(GL_SCISSOR_TEST);  // only the panel's columns: the scene's are blitted over (about 1 ms a frame)
-      glScissor(viewW, 0, fbw - viewW, fbh);
-      glClear(GL_COLOR_BUFFER_BIT);
-      glDisable(GL_SCISSOR_TEST);
-      glBlitNamedFramebuffer(fb.id(), 0, 0, 0, viewW, fbh, 0, 0, viewW, fbh, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();
       PanelStatus status = s.clock.status();
-      if (measured) status.measuredAgoS = now - sampledAt, status.gpuMs = measured->gpuMs;
+      if (measured)  // in whole half seconds, for the reason status() gives
+        status.measuredAgoS = Panel::kSampleS * std::floor((now - sampledAt) / Panel::kSampleS), status.gpuMs = measured->gpuMs;
       if (s.toggleHelp) panel.toggleHelp(), s.toggleHelp = false;
       const int before = current;
       const auto notes = measured ? step.notes(measured->params, measured->counters) : step.notes(p, Measured());
       if (panel.draw(s.infos, current, p, stats, status, notes, inputError) || current != before)
         ++version, s.clock.input();
       ImGui::Render();
-      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      panelImage.draw(ImGui::GetDrawData(), 0, viewW, fbw - viewW, fbh);
       if (font.add(panel.takeMissingGlyphs())) {  // drawn as '?' this frame, in the next one as themselves
         ImGui_ImplOpenGL3_DestroyFontsTexture();
         ImGui_ImplOpenGL3_CreateFontsTexture();
+        panelImage.forget();
         s.clock.input();
       }
       if (opt.frames > 0 && frame >= opt.frames) {

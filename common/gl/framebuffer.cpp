@@ -10,9 +10,12 @@ namespace cglab::gl {
 Framebuffer::Framebuffer(int width, int height, ColorFormat color) : w_(width), h_(height), format_(color) {
   create();
 }
+Framebuffer::Framebuffer(WindowColumns, int width, int height)
+    : w_(width), h_(height), format_(ColorFormat::Rgba8), window_(true) {}
 Framebuffer::~Framebuffer() { destroy(); }
 
 void Framebuffer::create() {
+  if (window_) return;
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
   if (w_ < 1 || h_ < 1 || w_ > maxSize || h_ > maxSize)
@@ -31,6 +34,7 @@ void Framebuffer::create() {
 }
 
 void Framebuffer::destroy() {
+  if (window_) return;
   glDeleteFramebuffers(1, &fbo_);
   GLuint rbs[] = {color_, aov_, depth_};
   glDeleteRenderbuffers(3, rbs);  // 0 (no AOV attachment yet) is ignored
@@ -45,6 +49,13 @@ void Framebuffer::resize(int width, int height) {
 }
 
 void Framebuffer::bind(bool aov) const {
+  if (window_) {
+    if (aov) throw std::logic_error("an AOV pass into the window's back buffer");
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glNamedFramebufferDrawBuffer(0, GL_BACK);
+    glViewport(0, 0, w_, h_);
+    return;
+  }
   if (aov && !aov_) {
     glCreateRenderbuffers(1, &aov_);
     glNamedRenderbufferStorage(aov_, GL_RGBA32F, w_, h_);
@@ -60,9 +71,11 @@ void Framebuffer::bind(bool aov) const {
 void Framebuffer::clear() const {
   const float black[] = {0, 0, 0, 1}, none[] = {0, 0, 0, 0};
   const float far = 1;
+  if (window_) glEnable(GL_SCISSOR_TEST), glScissor(0, 0, w_, h_);  // the scene's columns, not the panel's
   glClearNamedFramebufferfv(fbo_, GL_COLOR, 0, black);
   if (aovBound_) glClearNamedFramebufferfv(fbo_, GL_COLOR, 1, none);
   glClearNamedFramebufferfv(fbo_, GL_DEPTH, 0, &far);
+  if (window_) glDisable(GL_SCISSOR_TEST);
 }
 
 namespace {
@@ -81,12 +94,12 @@ std::vector<T> readFlipped(GLuint fbo, GLenum attachment, int w, int h, int chan
 }  // namespace
 
 std::vector<float> Framebuffer::readColorFloat() const {
-  return readFlipped<float>(fbo_, GL_COLOR_ATTACHMENT0, w_, h_, 4, GL_RGBA, GL_FLOAT);
+  return readFlipped<float>(fbo_, window_ ? GL_BACK : GL_COLOR_ATTACHMENT0, w_, h_, 4, GL_RGBA, GL_FLOAT);
 }
 
 std::vector<unsigned char> Framebuffer::readColor() const {
   if (format_ == ColorFormat::Float) return quantizeRgb8(readColorFloat());
-  return readFlipped<unsigned char>(fbo_, GL_COLOR_ATTACHMENT0, w_, h_, 3, GL_RGB, GL_UNSIGNED_BYTE);
+  return readFlipped<unsigned char>(fbo_, window_ ? GL_BACK : GL_COLOR_ATTACHMENT0, w_, h_, 3, GL_RGB, GL_UNSIGNED_BYTE);
 }
 
 std::vector<unsigned char> quantizeRgb8(const std::vector<float>& f) {

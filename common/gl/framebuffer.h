@@ -17,6 +17,11 @@ enum class ColorFormat { Rgba8, Float };
 class Framebuffer {
  public:
   Framebuffer(int width, int height, ColorFormat color = ColorFormat::Rgba8);
+  // The window's back buffer (framebuffer 0), its left `width` columns: the window's scene is drawn there
+  // directly, not into an FBO blitted over (the blit cost 10.1's window frame 1.6 of 10.9 ms on llvmpipe).
+  // Clears stay within those columns; no AOV attachment.
+  struct WindowColumns {};
+  Framebuffer(WindowColumns, int width, int height);
   ~Framebuffer();
   Framebuffer(const Framebuffer&) = delete;
   Framebuffer& operator=(const Framebuffer&) = delete;
@@ -38,6 +43,7 @@ class Framebuffer {
   void destroy();
   int w_, h_;
   ColorFormat format_;
+  bool window_ = false;
   GLuint fbo_ = 0, color_ = 0, depth_ = 0;
   mutable GLuint aov_ = 0;  // made on the first bind(true)
   mutable bool aovBound_ = false;
