@@ -36,7 +36,7 @@ const char* kUsage =
     "            [--convention gl|dx] [--wrap]   height map to tangent-space normal map\n"
     "  tangents FILE [--json]          generated tangents of every face corner (.obj, .gltf, .glb)\n"
     "  grade ASSIGNMENT SUBMISSION_DIR -o results.json [--time-limit S]   a student's shaders scored\n"
-    "  assignment list | make ID -o DIR | solution ID -o DIR | check ID   assignments, for staff\n"
+    "  assignment list | make ID -o DIR | solution ID -o DIR | variant ID NAME -o DIR | check ID   assignments, for staff\n"
     "  test                            the whole test suite\n"
     "Any command takes --lang zh|en: the language of the panel, its notes and messages (default: the locale's).\n";
 

@@ -267,6 +267,53 @@ std::vector<std::string> assignmentIds() {
   return ids;
 }
 
+namespace {
+
+toml::table parseTomlFile(const fs::path& file) {
+  const std::string text = readText(file);
+  checkTomlText(text, file.string());
+  try {
+    return toml::parse(text, file.string());
+  } catch (const toml::parse_error& e) {
+    throw InputError(file.string() + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
+  }
+}
+
+// variants.toml: [[equivalent]] and [[mutant]] tables, each an id and [KIND.regions] of TODO name = lines.
+std::vector<Variant> readVariants(const Assignment& a) {
+  const fs::path file = a.dir / "variants.toml";
+  std::vector<Variant> v;
+  if (!fs::exists(file)) return v;
+  const toml::table doc = parseTomlFile(file);
+  const Reader r{file};
+  std::set<std::string> ids;
+  for (const std::string kind : {"equivalent", "mutant"}) {
+    const toml::node* list = doc.get(kind);
+    if (!list) continue;
+    if (!list->is_array_of_tables()) throw InputError(r.at(*list) + ": `" + kind + "` must be [[" + kind + "]] tables");
+    for (const auto& node : *list->as_array()) {
+      const toml::table& t = *node.as_table();
+      Variant var{r.str(t, "id", "", true), kind == "mutant", {}};
+      if (!ids.insert(var.id).second) throw InputError(r.at(t) + ": a second variant with id '" + var.id + "'");
+      const toml::table* regions = t.get_as<toml::table>("regions");
+      if (!regions || regions->empty())
+        throw InputError(r.at(t) + ": variant '" + var.id + "' replaces no region; add [" + kind +
+                         ".regions] with NAME = the lines in a multi-line string");
+      for (const auto& [name, text] : *regions) {
+        const std::string key(name.str());
+        if (std::none_of(a.todos.begin(), a.todos.end(), [&](const Todo& todo) { return todo.name == key; }))
+          throw InputError(r.at(text) + ": variant '" + var.id + "' replaces TODO(" + key + "), which " + a.id + " does not have");
+        if (!text.is_string()) throw InputError(r.at(text) + ": region `" + key + "` must be a string of lines");
+        var.regions[key] = text.as_string()->get();
+      }
+      v.push_back(std::move(var));
+    }
+  }
+  return v;
+}
+
+}  // namespace
+
 Assignment loadAssignment(const std::string& idOrPath) {
   // a word without / is an id when the source tree has it, whatever the current folder holds
   const fs::path byId = fs::path(CGLAB_SOURCE_DIR) / "assignments" / idOrPath / "assignment.toml";
@@ -278,14 +325,7 @@ Assignment loadAssignment(const std::string& idOrPath) {
     for (const auto& id : assignmentIds()) known += (known.empty() ? "" : ", ") + id;
     throw InputError("unknown assignment '" + idOrPath + "'; give an id (" + known + ") or a folder with assignment.toml");
   }
-  const std::string text = readText(file);
-  checkTomlText(text, file.string());
-  toml::table doc;
-  try {
-    doc = toml::parse(text, file.string());
-  } catch (const toml::parse_error& e) {
-    throw InputError(file.string() + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
-  }
+  const toml::table doc = parseTomlFile(file);
   const Reader r{file};
   Assignment a;
   a.dir = file.parent_path();
@@ -348,6 +388,7 @@ Assignment loadAssignment(const std::string& idOrPath) {
     a.tests.push_back(readTest(r, *node.as_table(), a, base));
     if (!ids.insert(a.tests.back().id).second) throw InputError(r.at(node) + ": a second test with id '" + a.tests.back().id + "'");
   }
+  a.variants = readVariants(a);
   return a;
 }
 
@@ -412,6 +453,30 @@ void writeKit(const Assignment& a, const fs::path& dir) {
 void writeSolution(const Assignment& a, const fs::path& dir) {
   requireEmpty(dir);
   for (const auto& f : a.files) writeText(dir / "shaders" / f, readText(gl::shaderRoot() / f));
+}
+
+void writeVariant(const Assignment& a, const Variant& v, const fs::path& dir) {
+  requireEmpty(dir);
+  for (const auto& f : a.files) {
+    std::string out, open;  // open: the region being replaced
+    for (const auto& line : lines(readText(gl::shaderRoot() / f))) {
+      std::smatch m;
+      const bool marker = std::regex_match(line, m, kMarker);
+      if (!open.empty() && !marker) continue;  // a reference line the variant replaces
+      out += line + "\n";
+      open.clear();
+      if (marker && m[3] == "begin" && v.regions.count(m[2])) out += v.regions.at(m[2]), open = m[2];
+    }
+    writeText(dir / "shaders" / f, out);
+  }
+}
+
+const Variant& findVariant(const Assignment& a, const std::string& id) {
+  for (const auto& v : a.variants)
+    if (v.id == id) return v;
+  std::string known;
+  for (const auto& v : a.variants) known += (known.empty() ? "" : ", ") + v.id;
+  throw InputError("assignment " + a.id + " has no variant '" + id + "'; its variants: " + known);
 }
 
 std::map<std::string, fs::path> findSubmittedFiles(const Assignment& a, const fs::path& dir,

@@ -40,6 +40,14 @@ struct GradeTest {
   Thresholds limits;
 };
 
+// A calibration variant (assignments/<id>/variants.toml): the reference shaders with some TODO regions
+// replaced. A rewrite (an equivalent) must score full marks, a mutant below half on at least one test.
+struct Variant {
+  std::string id;
+  bool mutant = false;
+  std::map<std::string, std::string> regions;  // TODO name -> the lines in place of the reference's
+};
+
 struct Assignment {
   std::filesystem::path dir;               // the folder of assignment.toml
   std::string id, step, title;
@@ -50,6 +58,7 @@ struct Assignment {
   std::vector<std::string> files;          // the files a student edits and submits, relative to shaders/
   std::vector<Todo> todos;
   std::vector<GradeTest> tests;
+  std::vector<Variant> variants;
   double maxScore() const;
 };
 
@@ -84,6 +93,9 @@ std::vector<std::string> kitShaders(const Assignment& a);
 void writeKit(const Assignment& a, const std::filesystem::path& dir);
 // `cglab assignment solution`: the reference versions of the student's files, laid out as in the kit.
 void writeSolution(const Assignment& a, const std::filesystem::path& dir);
+// `cglab assignment variant`: the student's files of a variant, laid out as in the kit.
+void writeVariant(const Assignment& a, const Variant& v, const std::filesystem::path& dir);
+const Variant& findVariant(const Assignment& a, const std::string& id);  // InputError naming the known ones
 
 // What a submission folder may hold: more is not looked at (a zip bomb, a home folder uploaded by mistake).
 constexpr size_t kMaxSubmissionFiles = 1000;

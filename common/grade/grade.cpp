@@ -445,35 +445,30 @@ std::vector<CheckRow> checkAssignment(Grader& grader) {
   rows.push_back(sol);
   // the starter kit as handed out: it must compile (students run it first) and must not pass
   CheckRow kit{"starter", "(kit)", grader.grade(tmp / "kit"), false, ""};
-  fs::remove_all(tmp);
   const bool compiles = kit.result.output.find("does not compile") == std::string::npos;
   kit.ok = compiles && !kit.result.internalError && kit.result.score < kit.result.maxScore;
   kit.verdict = kit.ok ? "compiles, not full marks" : compiles ? "must not score full marks" : "must compile";
   rows.push_back(kit);
-  auto folders = [&](const char* kind) {
-    std::vector<fs::path> v;
-    if (fs::is_directory(a.dir / kind))
-      for (const auto& e : fs::directory_iterator(a.dir / kind))
-        if (e.is_directory()) v.push_back(e.path());
-    std::sort(v.begin(), v.end());
-    return v;
-  };
-  for (const auto& dir : folders("equivalents")) {
-    CheckRow row{"equivalent", dir.filename().string(), grader.grade(dir), false, ""};
-    row.ok = full(row.result), row.verdict = row.ok ? "full marks" : "must score full marks";
-    rows.push_back(row);
-  }
-  const auto mutants = folders("mutants");
-  for (const auto& dir : mutants) {
-    CheckRow row{"mutant", dir.filename().string(), grader.grade(dir), false, ""};
-    for (const auto& t : row.result.tests)
-      if (t.score < t.maxScore / 2) row.verdict += (row.verdict.empty() ? "below half on " : ", ") + t.id;
-    row.ok = !row.verdict.empty() && !row.result.internalError;
-    if (!row.ok) row.verdict = "must score below half on at least one test";
-    rows.push_back(row);
-  }
-  if (mutants.size() < 3)
-    rows.push_back({"mutant", "(count)", {}, false, std::to_string(mutants.size()) + " mutants; an assignment needs at least 3"});
+  size_t mutants = 0;
+  for (bool mutant : {false, true})  // the rewrites first, then the mutants
+    for (const Variant& v : a.variants) {
+      if (v.mutant != mutant) continue;
+      writeVariant(a, v, tmp / ("variant-" + v.id));
+      CheckRow row{mutant ? "mutant" : "equivalent", v.id, grader.grade(tmp / ("variant-" + v.id)), false, ""};
+      if (mutant) {
+        ++mutants;
+        for (const auto& t : row.result.tests)
+          if (t.score < t.maxScore / 2) row.verdict += (row.verdict.empty() ? "below half on " : ", ") + t.id;
+        row.ok = !row.verdict.empty() && !row.result.internalError;
+        if (!row.ok) row.verdict = "must score below half on at least one test";
+      } else {
+        row.ok = full(row.result), row.verdict = row.ok ? "full marks" : "must score full marks";
+      }
+      rows.push_back(row);
+    }
+  fs::remove_all(tmp);
+  if (mutants < 3)
+    rows.push_back({"mutant", "(count)", {}, false, std::to_string(mutants) + " mutants; an assignment needs at least 3"});
   return rows;
 }
 
@@ -516,6 +511,7 @@ const char* kAssignmentUsage =
     "usage: cglab assignment list\n"
     "       cglab assignment make ID -o DIR       the student's starter kit\n"
     "       cglab assignment solution ID -o DIR   the reference submission, for staff\n"
+    "       cglab assignment variant ID NAME -o DIR   a calibration rewrite or mutant as a submission\n"
     "       cglab assignment check ID [--time-limit S]   the solution, equivalents and mutants graded\n";
 
 }  // namespace
@@ -576,6 +572,14 @@ int runAssignmentCmd(const std::vector<std::string>& args) {
     }
     return allLoad ? 0 : 2;
   }
+  if (what == "variant") {
+    if (a.positional.size() != 3) throw InputError("assignment variant takes an assignment id and a variant name: cglab assignment variant bump cosine -o DIR");
+    if (a.out.empty()) throw InputError("assignment variant: no output folder given; add -o DIR");
+    const Assignment as = loadAssignment(a.positional[1]);
+    const Variant& v = findVariant(as, a.positional[2]);
+    writeVariant(as, v, a.out);
+    return std::printf("wrote the %s %s into %s\n", v.mutant ? "mutant" : "rewrite", v.id.c_str(), a.out.c_str()), 0;
+  }
   if (a.positional.size() != 2) throw InputError("assignment " + what + " takes one assignment id; see cglab assignment list");
   const Assignment as = loadAssignment(a.positional[1]);
   if (what == "make" || what == "solution") {
@@ -583,7 +587,7 @@ int runAssignmentCmd(const std::vector<std::string>& args) {
     (what == "make" ? writeKit : writeSolution)(as, a.out);
     return std::printf("wrote %s %s\n", what == "make" ? "the starter kit into" : "the reference submission into", a.out.c_str()), 0;
   }
-  if (what != "check") throw InputError("assignment: unknown action '" + what + "'; give list, make, solution or check");
+  if (what != "check") throw InputError("assignment: unknown action '" + what + "'; give list, make, solution, variant or check");
   Grader grader(as, {.binary = selfBinary(), .timeLimitS = a.timeLimitS});
   const auto rows = checkAssignment(grader);
   std::printf("%-11s %-24s %8s", "kind", "submission", "score");

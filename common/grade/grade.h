@@ -94,11 +94,11 @@ class Grader {
   std::chrono::steady_clock::time_point made_ = std::chrono::steady_clock::now();
 };
 
-// Calibration (`cglab assignment check`): the reference solution and every assignments/<id>/equivalents/*
-// must score full marks, every assignments/<id>/mutants/* (at least 3) below half the points of at least one
-// test, and the starter kit must compile without scoring full marks.
+// Calibration (`cglab assignment check`): the reference solution and every rewrite of
+// assignments/<id>/variants.toml must score full marks, every mutant there (at least 3) below half the points
+// of at least one test, and the starter kit must compile without scoring full marks.
 struct CheckRow {
-  std::string kind, name;  // solution | starter | equivalent | mutant; the folder name
+  std::string kind, name;  // solution | starter | equivalent | mutant; the variant's id
   GradeResult result;
   bool ok = false;
   std::string verdict;

@@ -20,7 +20,7 @@ out vec4 fragColor;
 #include "common/aov.glsl"
 
 uniform int mip;           // MIP_NONE | _NEAREST | _TRILINEAR | _ANISOTROPIC | _TOKSVIG
-uniform int view;          // VIEW_SHADED | _MIP_LEVEL | _NORMAL_LENGTH | _TOKSVIG_FACTOR
+// view (VIEW_SHADED | _MIP_LEVEL | _NORMAL_LENGTH | _TOKSVIG_FACTOR): a #define, so a shaded frame has no debug-view code
 uniform float shininess;   // the lecture's material.shininess; the exponent is 3 * shininess (ads.glsl)
 
 // Per-frame sums for the panel, in fixed point (1/256): they overflow beyond ~16 M fragments a frame.

@@ -17,7 +17,8 @@ out vec4 fragColor;
 #include "common/aov.glsl"
 
 uniform int space;         // SPACE_TANGENT | SPACE_WORLD
-// view: a #define (VIEW_SHADED | _NORMAL_MAP | _TANGENT | _BITANGENT | _NORMAL | _TANGENT_ERROR)
+// view (VIEW_SHADED | _NORMAL_MAP | _TANGENT | _BITANGENT | _NORMAL | _TANGENT_ERROR): a #define, so a shaded
+// frame has no debug-view code
 uniform mat4 mv_matrix;
 uniform mat4 v_matrix;     // world to camera, for space = world
 uniform bool analyticSphere;  // the object is the lecture's sphere: its exact tangent is cross(Y, P)

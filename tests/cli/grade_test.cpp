@@ -33,6 +33,13 @@ fs::path testDir() {
   return d;
 }
 
+// A calibration variant of assignments/<assignment>/variants.toml written out as a submission folder `dir`.
+fs::path variant(const std::string& assignment, const std::string& id, const fs::path& dir) {
+  const Assignment a = loadAssignment(assignment);
+  writeVariant(a, findVariant(a, id), dir);
+  return dir;
+}
+
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);
   std::stringstream ss;
@@ -100,6 +107,28 @@ TEST(Grade, EveryAssignmentIsFound) {
   EXPECT_THROW(loadAssignment("no_such_assignment"), InputError);
 }
 
+// variants.toml names only regions the assignment has, each variant once, each replacing something.
+TEST(Grade, ABadVariantIsRefusedNamingItsLine) {
+  const fs::path dir = testDir();
+  fs::copy(fs::path(CGLAB_SOURCE_DIR) / "assignments/bump", dir / "bump", fs::copy_options::recursive);
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"[[mutant]]\nid = \"x\"\n[mutant.regions]\nnope = \"N = vec3(0.0);\\n\"\n", "TODO(nope)"},
+      {"[[mutant]]\nid = \"x\"\n", "replaces no region"},
+      {"[[mutant]]\nid = \"x\"\n[mutant.regions]\nbump = 3\n", "must be a string"},
+      {"[[mutant]]\nid = \"x\"\n[mutant.regions]\nbump = \"\"\n[[equivalent]]\nid = \"x\"\n[equivalent.regions]\nbump = \"\"\n",
+       "a second variant"}};
+  for (const auto& [text, expected] : bad) {
+    std::ofstream(dir / "bump/variants.toml") << text;
+    try {
+      loadAssignment((dir / "bump").string());
+      ADD_FAILURE() << "accepted:\n" << text;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("variants.toml:"), std::string::npos) << e.what();
+    }
+  }
+}
+
 // Without renders: the assignment loads, its kit differs from our shaders only inside the TODO regions, and
 // so does every mutant and rewrite (a change to the shaders outside the regions must be carried over to them).
 class AssignmentFiles : public ::testing::TestWithParam<std::string> {};
@@ -114,15 +143,21 @@ TEST_P(AssignmentFiles, KitMutantsAndRewritesChangeOnlyTheTodoRegions) {
   for (const char* script : {"run", "grade"})
     EXPECT_NE(fs::status(dir / "kit" / script).permissions() & fs::perms::owner_exec, fs::perms::none) << script;
   EXPECT_NE(slurp(dir / "kit/README.md").find("## How it is graded"), std::string::npos);
-  std::vector<fs::path> folders = {dir / "kit/shaders"};  // the kit's student files keep their paths
-  for (const char* kind : {"mutants", "equivalents"})
-    for (const auto& e : fs::directory_iterator(a.dir / kind)) folders.push_back(e.path());
+  std::vector<fs::path> folders = {dir / "kit"};  // the student's files keep their paths under shaders/
+  size_t mutants = 0;
+  for (const Variant& v : a.variants) {
+    writeVariant(a, v, dir / v.id);
+    folders.push_back(dir / v.id);
+    mutants += v.mutant;
+  }
+  EXPECT_GE(mutants, 3u);
+  EXPECT_GT(a.variants.size(), mutants) << "no rewrite that must score full marks";
   for (const auto& folder : folders) {
     SCOPED_TRACE(folder.string());
     bool changed = false;
     for (const auto& f : a.files) {
       const fs::path ref = gl::shaderRoot() / f;
-      const fs::path copy = folder == dir / "kit/shaders" ? folder / f : folder / fs::path(f).filename();
+      const fs::path copy = folder / "shaders" / f;
       ASSERT_TRUE(fs::exists(copy));
       const TodoSplit reference = splitTodos(slurp(ref), ref.string()), s = splitTodos(slurp(copy), copy.string());
       EXPECT_EQ(s.outside, reference.outside) << copy;
@@ -217,7 +252,7 @@ TEST(Grade, EndlessLoopCostsItsTestNotTheGrader) {
 
 TEST(Grade, MutantGetsAReportWithDiffImagesAndActionableLines) {
   const fs::path dir = testDir();
-  const fs::path mutant = fs::path(CGLAB_SOURCE_DIR) / "assignments/normal_map/mutants/normalize_forgotten";
+  const fs::path mutant = variant("normal_map", "normalize_forgotten", dir / "submission");
   ASSERT_EQ(gradeCmd({"normal_map", mutant.string(), "-o", (dir / "alice.json").string()}), 0);
   const auto j = readResults(dir / "alice.json");
   EXPECT_LT(j["score"].get<double>(), 50);
@@ -258,10 +293,8 @@ TEST(Grade, BadSubmissionsStillWriteResults) {
 // One process per submission, all at once, each with its own results: nothing shared but the binary.
 TEST(Grade, ClassFolderOneSubmissionPerProcess) {
   const fs::path dir = testDir();
-  const fs::path assignments = fs::path(CGLAB_SOURCE_DIR) / "assignments/bump";
-  fs::create_directories(dir / "class");
-  fs::copy(assignments / "equivalents/vector_cosine", dir / "class/alice");
-  fs::copy(assignments / "mutants/cosine", dir / "class/bob");
+  variant("bump", "vector_cosine", dir / "class/alice");
+  variant("bump", "cosine", dir / "class/bob");
   bumpSubmission(dir / "class/carol", "vec3 N;", "vec3 N");
   std::vector<pid_t> children;
   for (const char* student : {"alice", "bob", "carol"}) {
@@ -338,7 +371,7 @@ TEST(Grade, RendersUseTheBinaryThatGrades) {
   std::error_code ec;
   fs::create_hard_link(CGLAB_BINARY, dir / "bin/cglab", ec);
   if (ec) fs::copy_file(CGLAB_BINARY, dir / "bin/cglab");
-  const fs::path sub = fs::path(CGLAB_SOURCE_DIR) / "assignments/bump/equivalents/vector_cosine";
+  const fs::path sub = variant("bump", "vector_cosine", dir / "submission");
   const std::string cmd = (dir / "bin/cglab").string() + " grade bump " + sub.string() + " -o " +
                           (dir / "results.json").string() + " > " + (dir / "log").string() + " 2>&1";
   const int rc = std::system(cmd.c_str());
@@ -352,7 +385,7 @@ TEST(Grade, RendersUseTheBinaryThatGrades) {
 // reference and so stretch the limit scaled from the reference's time.
 TEST(Grade, ReferencesNeverRenderBesideASubmission) {
   Grader grader(loadAssignment("bump"));
-  const GradeResult r = grader.grade(fs::path(CGLAB_SOURCE_DIR) / "assignments/bump/mutants/cosine");
+  const GradeResult r = grader.grade(variant("bump", "cosine", testDir() / "submission"));
   EXPECT_FALSE(r.internalError) << r.output;
   size_t refs = 0, subs = 0;
   for (const auto& a : grader.spans()) {
