@@ -37,15 +37,16 @@ class HeightMapping : public Step {
         ParamDecl::integer("grid", 0, 0, 2048, "vertices", "terrain vertices along the map's longer side; 0: from map and view")
             .cpuOnly(),
         ParamDecl::integer("prec", 48, 3, 1024, "", "moon sphere resolution (textbook 48)").cpuOnly(),
-        ParamDecl::real("pixel_error", 1, 0.1, 64, "px", "screen height error the derived grid and tessellation allow").log(),
+        // 8 px: the derived grid of the default view, 86 × 74 in the window, draws at 60 fps on llvmpipe; within
+        // 1 px it is the full 403 × 344 (276k triangles of ~2 px, 63 ms a frame): `cglab bench 10.5` has both
+        ParamDecl::real("pixel_error", 8, 0.1, 64, "px", "screen height error the derived grid and tessellation allow").log(),
         // measured on llvmpipe (Mesa 22.3), `cglab render` of the terrain at 640x360 with every level fixed: 162
         // patches take 1.5 s at level 16, 14 s at 32, 390 s at 64; 3042 patches 0.6 s at level 8, 722 patches at 16
         // lose whole rows of patches
         ParamDecl::integer("max_tess_level", 8, 1, 64, "",
                            "most segments per patch edge (llvmpipe: slow above 8, drops patches from 16)"),
         ParamDecl::choice("view", "shaded", {"shaded", "height_error", "normal_error"},
-                          "lit, or the error against the full-resolution surface: red 1 % of the relief / 1°, yellow 10")
-            .compiledIn(),
+                          "lit, or the error against the full-resolution surface: red 1 % of the relief / 1°, yellow 10"),
     };
     for (auto d : adsParams()) {
       if (d.name == "material") d.def[0] = 1;  // silver: the texture gives the colour

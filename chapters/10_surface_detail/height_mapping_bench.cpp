@@ -107,7 +107,8 @@ void benchHeightMapping(double) {
     terrain.push_back(measure("grid " + std::to_string(grid) + (grid == 403 ? " (1 per texel)" : ""),
                               {"grid=" + std::to_string(grid)}, fb));
   terrain.push_back(measure("grid 403, lecture normals", {"grid=403", "normals=lecture"}, fb));
-  terrain.push_back(measure("derived grid (default)", {}, fb));
+  terrain.push_back(measure("derived grid (default, 8 px)", {}, fb));
+  terrain.push_back(measure("derived grid, pixel_error 1", {"pixel_error=1"}, fb));
   terrain.push_back(measure("tessellation", {"variant=tessellation"}, fb));
   terrain.push_back(measure("tessellation on grid 16", {"variant=tessellation", "grid=16"}, fb));
   timeInTurns(terrain, fb);

@@ -43,8 +43,7 @@ class Mipmapping : public Step {
         ParamDecl::choice("mip_right", "trilinear", kModes, "minification right of the divider").cpuOnly(),
         ParamDecl::choice("view", "shaded", {"shaded", "mip_level", "normal_length", "toksvig_factor"},
                           "shaded; the mip level read (a colour a level); |N| of the filtered map before "
-                          "normalizing (grey); Toksvig's factor (grey)")
-            .compiledIn(),
+                          "normalizing (grey); Toksvig's factor (grey)"),
         ParamDecl::real("time", 0, 0, 3600, "s", "time of the camera's glide (render --frames advances it)").cpuOnly(),
         ParamDecl::real("speed", 0.05, 0, 5, "units/s", "the camera's speed forward over the plane").cpuOnly(),
         ParamDecl::real("tile", 0.25, 0.1, 10, "units", "the plane's size of one repeat of the map").log().cpuOnly(),

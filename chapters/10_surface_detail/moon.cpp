@@ -82,8 +82,7 @@ class Moon : public Step {
                           "u from the vertices (seam duplicated), per pixel from the position (a wrong-mip line "
                           "on the seam), per pixel with Tarini's two-branch fix"),
         ParamDecl::choice("view", "shaded", {"shaded", "lod"},
-                          "shaded, or the mip level each map is read at (red: texture, green: normal map)")
-            .compiledIn(),
+                          "shaded, or the mip level each map is read at (red: texture, green: normal map)"),
         ParamDecl::integer("prec", kDefaultPrec, 3, 1024, "", "sphere resolution; the panel shows its silhouette error")
             .cpuOnly(),
     };

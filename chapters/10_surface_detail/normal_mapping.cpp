@@ -27,8 +27,7 @@ class NormalMapping : public Step {
         ParamDecl::file("normal_map", ParamType::Image, "stone_normal", "tangent-space normal map, RGB = (N+1)/2"),
         ParamDecl::choice("space", "tangent", {"tangent", "world"}, "the map's normals taken in tangent or world space"),
         ParamDecl::choice("view", "shaded", {"shaded", "normal_map", "tangent", "bitangent", "normal", "tangent_error"},
-                          "shaded, the map, T, B, N as colours, or the tangent's error against the exact frame")
-            .compiledIn(),
+                          "shaded, the map, T, B, N as colours, or the tangent's error against the exact frame"),
         ParamDecl::choice("object", "sphere", {"sphere", "torus", "floor", "wall"},
                           "the mapped surface: the lecture's sphere, the torus, a floor facing +y, a wall facing +z")
             .cpuOnly(),

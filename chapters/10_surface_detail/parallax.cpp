@@ -31,10 +31,10 @@ class Parallax : public Step {
             .log(),
         ParamDecl::integer("min_layers", 8, 1, 256, "", "march layers seen head-on"),
         ParamDecl::integer("max_layers", 32, 1, 256, "", "march layers at a grazing view (blended by the view's cosine)"),
-        ParamDecl::flag("self_shadow", false, "shadows of the relief: a second march from the hit toward the light"),
-        ParamDecl::choice("view", "shaded", {"shaded", "steps", "uv_shift"},
-                          "shaded, height lookups per pixel, or the uv shift in texels (red 1, yellow 10, white 100)")
+        ParamDecl::flag("self_shadow", false, "shadows of the relief: a second march from the hit toward the light")
             .compiledIn(),
+        ParamDecl::choice("view", "shaded", {"shaded", "steps", "uv_shift"},
+                          "shaded, height lookups per pixel, or the uv shift in texels (red 1, yellow 10, white 100)"),
         ParamDecl::file("color_map", ParamType::Image, "stone_color", "the wall's colour texture"),
         ParamDecl::file("normal_map", ParamType::Image, "stone_normal", "the wall's tangent-space normal map, RGB = (N+1)/2"),
         ParamDecl::file("heightmap", ParamType::Image, "stone_height", "the wall's heights, grey, white highest"),

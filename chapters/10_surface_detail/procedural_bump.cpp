@@ -23,8 +23,7 @@ class ProceduralBump : public Step {
         ParamDecl::choice("variant", "lecture", {"lecture", "surface_gradient"},
                           "lecture: N + a·sin(b·P); surface_gradient: perturbation projected on the tangent plane"),
         ParamDecl::choice("view", "shaded", {"shaded", "normal", "geonormal", "flipped"},
-                          "what the pixels show: lit surface, N or geometric N as colour, flipped normals in red")
-            .compiledIn(),
+                          "what the pixels show: lit surface, N or geometric N as colour, flipped normals in red"),
         ParamDecl::choice("object", "torus", {"torus", "sphere"}, "the bumped object (textbook: the torus)")
             .cpuOnly(),
         ParamDecl::integer("prec", 48, 3, 1024, "", "mesh resolution: segments around each circle (textbook 48)")

@@ -10,11 +10,9 @@ std::vector<ParamDecl> tangentFrameParams() {
       ParamDecl::choice("tangents", "linear",
                         {"lecture", "linear", "vertex_normalized", "generated", "derivative", "stored"},
                         "sphere tangents: lecture (pole = (0,0,-1)), linear (cross(Y,P), exact), per-vertex "
-                        "normalized, generated (MikkTSpace), derivative (no attribute), stored (a glTF file's own)")
-          .compiledIn(),
+                        "normalized, generated (MikkTSpace), derivative (no attribute), stored (a glTF file's own)"),
       ParamDecl::choice("handedness", "w", {"w", "lecture"},
-                        "w: B = w·cross(N,T) (glTF, MikkTSpace), green = +V; lecture: B = cross(T,N), relief lit upside down")
-          .compiledIn(),
+                        "w: B = w·cross(N,T) (glTF, MikkTSpace), green = +V; lecture: B = cross(T,N), relief lit upside down"),
   };
 }
 

@@ -85,7 +85,9 @@ gl::Program& Resources::program(const std::vector<std::string>& stages, const Pa
   for (size_t k = 1; k < aovNames().size(); ++k) preamble += defineLine("AOV_" + aovNames()[k], k);
   for (const auto& d : params.decls()) {
     for (size_t k = 0; k < d.choices.size(); ++k) preamble += defineLine(d.name + "_" + d.choices[k], k);
-    if (d.compiled) preamble += "#define " + d.name + " " + std::to_string(params.i(d.name)) + "\n";
+    if (d.compiled)  // a flag as a GLSL bool, a choice as its index (compared with its names' defines)
+      preamble += "#define " + d.name + " " +
+                  (d.type == ParamType::Bool ? std::string(params.b(d.name) ? "true" : "false") : std::to_string(params.i(d.name))) + "\n";
   }
   preamble += frameDefines_;
   CachedProgram& c = programs_[key + preamble];

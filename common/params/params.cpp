@@ -52,6 +52,7 @@ ParamDecl ParamDecl::choice(std::string name, std::string def, std::vector<std::
     if (choices[k] == def) d.def = {double(k), 0, 0};
   d.min = 0, d.max = double(choices.size()) - 1;
   d.choices = std::move(choices);
+  d.uniform = false, d.compiled = true;  // a choice picks code: compiled in (docs/architecture.md, "Speed")
   return d;
 }
 

@@ -11,7 +11,7 @@ in vec2 patchUv[];
 #include "10_surface_detail/displaced_vertex.glsl"
 #include "10_surface_detail/tess_error.glsl"
 
-uniform int normals;   // NORMALS_LECTURE | NORMALS_FROM_HEIGHT
+// normals (NORMALS_LECTURE | NORMALS_FROM_HEIGHT): a #define, as every choice is
 uniform vec2 mapTexels;   // texels per unit of u and v
 uniform float lod;        // the patch mesh's own level: log2 of the texels between two of its vertices
 uniform int max_tess_level;

@@ -11,7 +11,7 @@ layout (location=2) in vec2 texCoord;
 #include "10_surface_detail/height_surface.glsl"
 #include "10_surface_detail/displaced_vertex.glsl"
 
-uniform int normals;   // NORMALS_LECTURE | NORMALS_FROM_HEIGHT
+// normals (NORMALS_LECTURE | NORMALS_FROM_HEIGHT): a #define, as every choice is
 uniform float lod;     // the mesh's matching mip level: log2 of the texels between two vertices
 
 void main(void)

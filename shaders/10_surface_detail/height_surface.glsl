@@ -3,7 +3,7 @@
 // Needs common/safe.glsl and the OBJECT_* defines.
 layout (binding=1) uniform sampler2D h;   // for heightmap (the lecture's binding)
 uniform float height_scale;      // the lecture's 1/5.0
-uniform int object;              // OBJECT_TERRAIN | OBJECT_MOON
+// object (OBJECT_TERRAIN | OBJECT_MOON): a #define, as every choice is
 uniform vec2 postFirst, postLast;  // st of uv 0 and 1: a terrain's first and last texel centres, the moon's 0 and 1
 uniform bool wrapU;              // the moon's u repeats; a terrain's border is one-sided
 uniform bool colourHeight;       // a colour image: its Rec.709 luminance is the height

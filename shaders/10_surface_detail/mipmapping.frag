@@ -19,7 +19,7 @@ out vec4 fragColor;
 #include "common/counters.glsl"
 #include "common/aov.glsl"
 
-uniform int mip;           // MIP_NONE | _NEAREST | _TRILINEAR | _ANISOTROPIC | _TOKSVIG
+// mip (MIP_NONE | _NEAREST | _TRILINEAR | _ANISOTROPIC | _TOKSVIG): a #define, as every choice is
 // view (VIEW_SHADED | _MIP_LEVEL | _NORMAL_LENGTH | _TOKSVIG_FACTOR): a #define, so a shaded frame has no debug-view code
 uniform float shininess;   // the lecture's material.shininess; the exponent is 3 * shininess (ads.glsl)
 

@@ -16,8 +16,7 @@ out vec4 fragColor;
 #include "common/aov.glsl"
 
 layout (binding=1) uniform sampler2D s1;   // texture (the normal map is calcNewNormal's normMap, binding 0)
-uniform int mode;   // MODE_TEXTURE | MODE_NORMAL_MAP | MODE_BOTH
-uniform int uv;     // UV_VERTEX | UV_PER_PIXEL | UV_TARINI
+// mode (MODE_TEXTURE | MODE_NORMAL_MAP | MODE_BOTH) and uv (UV_VERTEX | UV_PER_PIXEL | UV_TARINI): #defines
 // view (VIEW_SHADED | VIEW_LOD): a #define, so a shaded frame has no debug-view code
 
 const float PI = 3.14159265358979;

@@ -16,7 +16,7 @@ out vec4 fragColor;
 #include "common/counters.glsl"
 #include "common/aov.glsl"
 
-uniform int space;         // SPACE_TANGENT | SPACE_WORLD
+// space (SPACE_TANGENT | SPACE_WORLD): a #define, as every choice is
 // view (VIEW_SHADED | _NORMAL_MAP | _TANGENT | _BITANGENT | _NORMAL | _TANGENT_ERROR): a #define, so a shaded
 // frame has no debug-view code
 uniform mat4 mv_matrix;

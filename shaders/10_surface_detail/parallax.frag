@@ -20,9 +20,9 @@ out vec4 fragColor;
 
 layout (binding=0) uniform sampler2D colourTex;   // the wall's colour
 layout (binding=1) uniform sampler2D normalTex;   // the wall's tangent-space normal map
-uniform int surface;       // SURFACE_WALL | SURFACE_TERRAIN
+// surface (SURFACE_WALL | SURFACE_TERRAIN), self_shadow and view are #defines: the march toward the light and
+// the other surface's lookups are not in a program that does not use them
 // view (VIEW_SHADED | VIEW_STEPS | VIEW_UV_SHIFT): a #define, so a shaded frame has no debug-view code
-uniform bool self_shadow;
 
 // The terrain's normal in tangent space: the slope of s·h by central differences one texel apart, as the
 // units of T and B see it (stPerUnit); the wall's from its normal map.

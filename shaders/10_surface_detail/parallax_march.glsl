@@ -11,7 +11,7 @@
 // Needs the defines MODE_*.
 layout (binding=2) uniform sampler2D heightTex;
 uniform float height_scale;   // units: the height of white above black
-uniform int mode;             // MODE_NONE | _PARALLAX | _OFFSET_LIMITED | _STEEP | _OCCLUSION | _RELIEF
+// mode (MODE_NONE | _PARALLAX | _OFFSET_LIMITED | _STEEP | _OCCLUSION | _RELIEF) is a #define
 uniform int min_layers;       // layers of the march seen head-on
 uniform int max_layers;       // layers at a grazing view
 uniform vec2 stPerUnit;       // texture coordinates per unit of length along T and B

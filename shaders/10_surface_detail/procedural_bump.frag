@@ -14,7 +14,7 @@ out vec4 fragColor;
 
 uniform float a;       // a controls height of bumps
 uniform float b;       // b controls width of bumps
-uniform int variant;   // VARIANT_LECTURE | VARIANT_SURFACE_GRADIENT
+// variant (VARIANT_LECTURE | VARIANT_SURFACE_GRADIENT): a #define, as every choice is
 // view (VIEW_SHADED | VIEW_NORMAL | VIEW_GEONORMAL | VIEW_FLIPPED): a #define, so a shaded frame has no debug-view code
 
 void main(void)

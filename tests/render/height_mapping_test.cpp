@@ -239,7 +239,10 @@ TEST_F(HeightMapping, NormalsFromHeightFollowTheSurfaceAndTheLecturesDoNot) {
 // The lecture's limit: a coarse mesh cannot carry the map (terrain grid 8, moon prec 12), a fine one can
 // (prec 192); tessellating the same coarse mesh brings the error down without more vertices in memory.
 TEST_F(HeightMapping, TessellationFixesTheCoarseMeshLimit) {
-  const auto error = [](std::vector<std::string> sets) { return show(sets, 160, 120).measured.rmsHeight; };
+  const auto error = [](std::vector<std::string> sets) {  // tessellation within 1 px (the default allows 8)
+    sets.push_back("pixel_error=1");
+    return show(sets, 160, 120).measured.rmsHeight;
+  };
   const double terrainCoarse = error({"grid=8"}), terrainTess = error({"grid=8", "variant=tessellation"});
   const double moonCoarse = error({"object=moon", "prec=12"}), moonFine = error({"object=moon", "prec=192"});
   const double moonTess = error({"object=moon", "prec=12", "variant=tessellation"});
@@ -255,12 +258,14 @@ TEST_F(HeightMapping, TessellationFixesTheCoarseMeshLimit) {
 // measured height error on screen within about the pixel it promises.
 TEST_F(HeightMapping, DerivedGridModelsOnlyWhatTheViewNeeds) {
   const size_t texels = 403 * 344;  // terrain_dem
-  const Shown near = show({}, 256, 192), far = show({"cam_distance=12"}, 256, 192);
-  const Shown flat = show({"height_scale=0"}, 256, 192);
+  const Shown near = show({"pixel_error=1"}, 256, 192), far = show({"pixel_error=1", "cam_distance=12"}, 256, 192);
+  const Shown flat = show({"pixel_error=1", "height_scale=0"}, 256, 192);
+  const Shown byDefault = show({}, 256, 192);  // 8 px: fewer vertices than within 1 px
+  EXPECT_LT(byDefault.r.stats.vertices, near.r.stats.vertices);
   EXPECT_LE(near.r.stats.vertices, texels);
   EXPECT_LT(far.r.stats.vertices, near.r.stats.vertices);
   EXPECT_EQ(flat.r.stats.vertices, 4u);
-  // the panel's two numbers for it: the CPU's bound at the posts within pixel_error (1 px by default), and
+  // the panel's two numbers for it: the CPU's bound at the posts within pixel_error (here 1 px), and
   // the measured error against the full-resolution surface within about that pixel (the measured bound
   // takes the worst fragment as if at the nearest point, so it may exceed the posts' bound: 2 px)
   for (const Shown* s : {&near, &far}) {
