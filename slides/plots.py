@@ -47,6 +47,31 @@ def mip_bias(series, ax):
     ax.set_ylabel("against the 8x8 supersampled reference")
 
 
+def speed_accuracy_front(series, ax):
+    """10.6: each mode and layer count, its mean height lookups against its 99th-percentile uv error; the
+    front (no other setting better in both) joined, the default marked."""
+    ax.scatter([r["lookups"] for r in series], [r["p99_texels"] for r in series], color="grey", s=18,
+               label="a mode and its layers")
+    front = sorted((r for r in series if r["front"]), key=lambda r: r["lookups"])
+    ax.plot([r["lookups"] for r in front], [r["p99_texels"] for r in front], marker="o", label="front")
+    for r in series:
+        if r["configuration"] == "occlusion 8-32":
+            ax.scatter([r["lookups"]], [r["p99_texels"]], marker="*", s=220, color="red", zorder=3,
+                       label="default: occlusion, 8-32 layers")
+    last = None  # names the front's points, skipping those too close to the last one named to read
+    for r in front:
+        if last is None or r["lookups"] > 1.3 * last + 0.5:
+            ax.annotate(r["configuration"], (r["lookups"], r["p99_texels"]), textcoords="offset points",
+                        xytext=(4, 4), fontsize=8)
+            last = r["lookups"]
+    ax.axhline(1, color="grey", linestyle="--", label="1 texel")
+    ax.set_xscale("symlog", linthresh=1)
+    ax.set_xlim(left=0)
+    ax.set_yscale("log")
+    ax.set_xlabel("height lookups per fragment (mean)")
+    ax.set_ylabel("uv error, 99th percentile (texels)")
+
+
 def clamp01(x):
     return min(max(x, 0.0), 1.0)
 
@@ -107,6 +132,7 @@ PLOTS = {
     "10.1_flip_share_vs_a": (flip_share, "10.1: flipped normals against a"),
     "10.2_tangent_error": (tangent_error, "10.2: sphere tangent modes against cross(Y, P)"),
     "10.4_mip_bias": (mip_bias, "10.4: shimmer and brightness of each mip mode"),
+    "10.6_speed_accuracy": (speed_accuracy_front, "10.6: cost and accuracy of each parallax mode"),
 }
 
 

@@ -95,6 +95,6 @@ void benchParallax(double) {
 
 }  // namespace
 
-CGLAB_BENCH("10.6", benchParallax);
+CGLAB_PLOTTED_BENCH("10.6", benchParallax);
 
 }  // namespace cglab

@@ -23,7 +23,7 @@ namespace {
 using namespace bench;
 namespace fs = std::filesystem;
 
-constexpr int kFrames = 60, kWindowFrames = 90, kWindowSkip = 20;  // the window's first frames compile and settle
+constexpr int kFrames = 120, kWindowFrames = 150, kWindowSkip = 20;  // the window's first frames compile and settle
 
 struct Row {
   std::string name;
