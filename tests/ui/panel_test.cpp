@@ -36,9 +36,9 @@ struct HeadlessImGui {
     ImGui::DestroyContext();
   }
   std::string inputError;  // what the window would pass: why the last frame could not be drawn
-  // One UI frame with the mouse at `pos`, button down or up; draws into `fb`.
-  void frame(Panel& panel, std::vector<StepInfo>& infos, int& current, ParamSet& p, ImVec2 pos, bool down,
-             gl::Framebuffer& fb) {
+  // One UI frame's draw lists with the mouse at `pos`, button down or up (ImGui::GetDrawData() until the
+  // next frame).
+  ImDrawData* lists(Panel& panel, std::vector<StepInfo>& infos, int& current, ParamSet& p, ImVec2 pos, bool down) {
     ImGuiIO& io = ImGui::GetIO();
     io.DeltaTime = 1.0f / 60;
     io.MousePos = pos;
@@ -47,8 +47,14 @@ struct HeadlessImGui {
     ImGui::NewFrame();
     panel.draw(infos, current, p, FrameStats{}, PanelStatus{}, {}, inputError);
     ImGui::Render();
+    return ImGui::GetDrawData();
+  }
+  // ... drawn into `fb`.
+  void frame(Panel& panel, std::vector<StepInfo>& infos, int& current, ParamSet& p, ImVec2 pos, bool down,
+             gl::Framebuffer& fb) {
+    ImDrawData* d = lists(panel, infos, current, p, pos, down);
     fb.bind();
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    ImGui_ImplOpenGL3_RenderDrawData(d);
   }
 };
 
@@ -262,17 +268,6 @@ TEST(Panel, EveryStepsPanelInChineseIsTranslatedWithEveryGlyph) {
 
 namespace {
 
-// One UI frame's draw lists with the mouse at `pos` (ImGui::GetDrawData() until the next frame).
-ImDrawData* panelLists(Panel& panel, std::vector<StepInfo>& infos, int& current, ParamSet& p, ImVec2 pos) {
-  ImGui::GetIO().DeltaTime = 1.0f / 60;
-  ImGui::GetIO().MousePos = pos;
-  ImGui_ImplOpenGL3_NewFrame();
-  ImGui::NewFrame();
-  panel.draw(infos, current, p, FrameStats{}, PanelStatus{}, {}, "");
-  ImGui::Render();
-  return ImGui::GetDrawData();
-}
-
 // The lists drawn straight into `fb` over its scene colour, as the window drew them before PanelImage.
 void drawDirectly(ImDrawData* d, gl::Framebuffer& fb, int left) {
   const float scene[] = {0.2f, 0.4f, 0.6f, 1}, black[] = {0, 0, 0, 1};
@@ -307,22 +302,22 @@ TEST(PanelImage, CopiesThePanelAsDrawnAndDrawsAgainOnlyWhenItChanges) {
   gl::Framebuffer direct(1280, 720), kept(1280, 720);
   PanelImage image;
   const ImVec2 away(10, 10);  // over the picture: hovers nothing
-  for (int settle = 0; settle < 3; ++settle) panelLists(panel, infos, current, s.params, away);
+  for (int settle = 0; settle < 3; ++settle) ui.lists(panel, infos, current, s.params, away, false);
 
-  drawDirectly(panelLists(panel, infos, current, s.params, away), direct, 0);
-  ImDrawData* d = panelLists(panel, infos, current, s.params, away);
+  drawDirectly(ui.lists(panel, infos, current, s.params, away, false), direct, 0);
+  ImDrawData* d = ui.lists(panel, infos, current, s.params, away, false);
   drawDirectly(d, direct, left);
   EXPECT_TRUE(drawByImage(image, d, kept, left)) << "the first frame draws the panel";
   const auto shown = direct.readColor();
   EXPECT_EQ(kept.readColor(), shown);
   for (int frame = 0; frame < 2; ++frame) {
-    EXPECT_FALSE(drawByImage(image, panelLists(panel, infos, current, s.params, away), kept, left))
+    EXPECT_FALSE(drawByImage(image, ui.lists(panel, infos, current, s.params, away, false), kept, left))
         << "unchanged lists are drawn again";
     EXPECT_EQ(kept.readColor(), shown) << "the copied panel is not the panel";
   }
 
   s.params.setValue("a", {1.25, 0, 0});  // the slider shows another value
-  d = panelLists(panel, infos, current, s.params, away);
+  d = ui.lists(panel, infos, current, s.params, away, false);
   drawDirectly(d, direct, left);
   EXPECT_TRUE(drawByImage(image, d, kept, left)) << "a changed value is not drawn";
   EXPECT_NE(direct.readColor(), shown);
@@ -331,8 +326,8 @@ TEST(PanelImage, CopiesThePanelAsDrawnAndDrawsAgainOnlyWhenItChanges) {
   ASSERT_TRUE(panel.widgetRects().count("a"));
   const Panel::Rect r = panel.widgetRects().at("a");  // a's row: its tooltip, pushed left of the screen's edge
   const ImVec2 onA(r.min.x + 4, (r.min.y + r.max.y) / 2);
-  for (int settle = 0; settle < 3; ++settle) panelLists(panel, infos, current, s.params, onA);
-  d = panelLists(panel, infos, current, s.params, onA);
+  for (int settle = 0; settle < 3; ++settle) ui.lists(panel, infos, current, s.params, onA, false);
+  d = ui.lists(panel, infos, current, s.params, onA, false);
   drawDirectly(d, direct, left);
   EXPECT_TRUE(drawByImage(image, d, kept, left));
   const auto withTip = kept.readColor();
