@@ -174,6 +174,9 @@ int runWindow(const WindowOptions& opt) {
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  // no stencil: the scene is drawn into the back buffer, and a packed depth-stencil buffer cost 10.1's frame
+  // 8.0 ms against 5.5-6.5 without (llvmpipe clears and tests depth in D24S8 around the stencil bits)
+  glfwWindowHint(GLFW_STENCIL_BITS, 0);
   glfwWindowHint(GLFW_OPENGL_DEBUG_CONTEXT, gl::debugRequested());  // measured: +1 ms a frame
   GLFWwindow* win = glfwCreateWindow(1280, 720, "CG Lab", nullptr, nullptr);
   if (!win) {
