@@ -26,10 +26,11 @@ int aovIndex(const std::string& name) {
 }
 
 namespace {
-std::string defineLine(std::string name, size_t value) {  // "#define NAME value", the name in upper case
+std::string defineLine(std::string name, const std::string& value) {  // "#define NAME value", the name in upper case
   std::transform(name.begin(), name.end(), name.begin(), [](unsigned char ch) { return std::toupper(ch); });
-  return "#define " + name + " " + std::to_string(value) + "\n";
+  return "#define " + name + " " + value + "\n";
 }
+std::string defineLine(const std::string& name, size_t value) { return defineLine(name, std::to_string(value)); }
 }  // namespace
 
 std::vector<size_t> Measured::slots(const std::vector<CounterDecl>& decls) {
@@ -85,9 +86,11 @@ gl::Program& Resources::program(const std::vector<std::string>& stages, const Pa
   for (size_t k = 1; k < aovNames().size(); ++k) preamble += defineLine("AOV_" + aovNames()[k], k);
   for (const auto& d : params.decls()) {
     for (size_t k = 0; k < d.choices.size(); ++k) preamble += defineLine(d.name + "_" + d.choices[k], k);
-    if (d.compiled)  // a flag as a GLSL bool, a choice as its index (compared with its names' defines)
-      preamble += "#define " + d.name + " " +
-                  (d.type == ParamType::Bool ? std::string(params.b(d.name) ? "true" : "false") : std::to_string(params.i(d.name))) + "\n";
+    // the value under the name in upper case (VIEW beside VIEW_SHADED; a student's `vec2 uv` stays a name): a
+    // flag as a GLSL bool, a choice as its index, compared with its names' defines
+    if (d.compiled)
+      preamble += defineLine(d.name, d.type == ParamType::Bool ? (params.b(d.name) ? "true" : "false")
+                                                               : std::to_string(params.i(d.name)));
   }
   preamble += frameDefines_;
   CachedProgram& c = programs_[key + preamble];

@@ -2,8 +2,8 @@
 // per fragment, with the tangent from the `tangents` mode. Shared by steps 10.2-10.4. Needs the varyings
 // varyingNormal, varyingTangent, varyingTangentSign, varyingVertPos, tc, and COUNT_FALLBACK defined.
 layout (binding=0) uniform sampler2D normMap;
-// tangents (TANGENTS_LECTURE | _LINEAR | _VERTEX_NORMALIZED | _GENERATED | _DERIVATIVE | _STORED) and
-// handedness (HANDEDNESS_W: B = w·cross(N, T); HANDEDNESS_LECTURE: B = cross(T, N)) are #defines
+// TANGENTS (TANGENTS_LECTURE | _LINEAR | _VERTEX_NORMALIZED | _GENERATED | _DERIVATIVE | _STORED) and
+// HANDEDNESS (HANDEDNESS_W: B = w·cross(N, T); HANDEDNESS_LECTURE: B = cross(T, N)) are #defines
 
 // Schüler's cotangent frame (2013): T and B of the uv parametrisation from screen-space derivatives of
 // position and uv, no tangent attribute at all. Returns T; the sign of B relative to cross(N, T) in w.
@@ -22,7 +22,7 @@ vec3 usedTangent, usedBitangent;   // what shading used, for the AOVs and the de
 vec3 calcNewNormal()
 {
     vec3 normal = safeNormalize(varyingNormal, vec3(0.0, 0.0, 1.0));
-    vec4 source = tangents == TANGENTS_DERIVATIVE ? derivativeTangent(normal) : vec4(varyingTangent, varyingTangentSign);
+    vec4 source = TANGENTS == TANGENTS_DERIVATIVE ? derivativeTangent(normal) : vec4(varyingTangent, varyingTangentSign);
     // the lecture's normalize(), guarded: a `linear` tangent is exactly zero at a pole
     if (!normalizable(source.xyz)) countEvent(COUNT_FALLBACK);
     // TODO(tbn) begin
@@ -32,7 +32,7 @@ vec3 calcNewNormal()
     // TODO(tbn) end
     // The lecture's B = cross(T, N) is -dP/dv for an unmirrored uv layout: an OpenGL-convention map
     // (green = +V) then lights its relief upside down. The stored w, B = w·cross(N, T) (glTF), fixes it.
-    if (handedness == HANDEDNESS_W) bitangent *= -source.w;
+    if (HANDEDNESS == HANDEDNESS_W) bitangent *= -source.w;
     // TODO(normal) begin
     mat3 tbn = mat3(tangent, bitangent, normal);    // build TBN matrix
     vec3 retrievedNormal = texture(normMap, tc).xyz;

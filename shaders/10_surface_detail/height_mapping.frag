@@ -23,7 +23,7 @@ layout (binding=0) uniform sampler2D t;   // for texture
 uniform bool useColorMap;    // else tinted by height
 uniform vec2 heightRange;    // the map's lowest and highest value
 uniform float invRelief;     // 1 / (|height_scale| · relief of the map); 0 when too flat to measure
-// `view` (VIEW_SHADED | VIEW_HEIGHT_ERROR | VIEW_NORMAL_ERROR) is a #define, not a uniform: the shaded
+// VIEW (VIEW_SHADED | VIEW_HEIGHT_ERROR | VIEW_NORMAL_ERROR) is a #define, not a uniform: the shaded
 // picture's program then has no error code, and the two object-space varyings it reads are not interpolated
 
 // Hypsometric tint: green lowland, brown slopes, snow on the highest tenth.
@@ -42,7 +42,7 @@ void main(void)
     vec4 texel = useColorMap ? texture(t, tc) : vec4(tint(varyingHeight), 1.0);   // standard texture
     fragColor = texel * adsColor(dot(L, N), dot(H, N));
 
-    if (MEASURING || view != VIEW_SHADED) {
+    if (MEASURING || VIEW != VIEW_SHADED) {
         // the full-resolution surface at this uv: height s·h and normal from level 0
         // HIDDEN(displace) begin
         float heightError = abs(heightAbove(originalVertex) - height_scale * heightAt(tc, 0.0)) * invRelief;
@@ -56,8 +56,8 @@ void main(void)
         countMax(COUNT_MAX_NORMAL_ERROR, degrees(normalError));
         countSum(COUNT_HEIGHT_ERROR2, min(heightError, 10.0) * min(heightError, 10.0));
         countSum(COUNT_NORMAL_ERROR2, normalError * normalError);
-        if (view == VIEW_HEIGHT_ERROR) fragColor = errorColour(100.0 * heightError);   // red 1 %, yellow 10 %
-        if (view == VIEW_NORMAL_ERROR) fragColor = errorColour(degrees(normalError));  // red 1°, yellow 10°
+        if (VIEW == VIEW_HEIGHT_ERROR) fragColor = errorColour(100.0 * heightError);   // red 1 %, yellow 10 %
+        if (VIEW == VIEW_NORMAL_ERROR) fragColor = errorColour(degrees(normalError));  // red 1°, yellow 10°
     }
 
     aovWrite(AOV_NORMAL, N);

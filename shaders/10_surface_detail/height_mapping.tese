@@ -11,7 +11,7 @@ in vec2 patchUv[];
 #include "10_surface_detail/displaced_vertex.glsl"
 #include "10_surface_detail/tess_error.glsl"
 
-// normals (NORMALS_LECTURE | NORMALS_FROM_HEIGHT): a #define, as every choice is
+// NORMALS (NORMALS_LECTURE | NORMALS_FROM_HEIGHT): a #define, as every choice is
 uniform vec2 mapTexels;   // texels per unit of u and v
 uniform float lod;        // the patch mesh's own level: log2 of the texels between two of its vertices
 uniform int max_tess_level;
@@ -50,7 +50,7 @@ void main(void)
     vec3 p = S.P + S.N * (height * height_scale);
     // kit: vec3 p = S.P;   // the reference displaces here as TODO(displace) in height_mapping.vert does
     // HIDDEN(displace) end
-    vec3 n = normals == NORMALS_LECTURE ? S.N : displacedNormal(S, uv, normalLod(S.P));
+    vec3 n = NORMALS == NORMALS_LECTURE ? S.N : displacedNormal(S, uv, normalLod(S.P));
     emitDisplaced(p, n, S.N, uv, height);
     countEvent(COUNT_TES_RUNS);
 }

@@ -11,7 +11,7 @@ layout (location=2) in vec2 texCoord;
 #include "10_surface_detail/height_surface.glsl"
 #include "10_surface_detail/displaced_vertex.glsl"
 
-// normals (NORMALS_LECTURE | NORMALS_FROM_HEIGHT): a #define, as every choice is
+// NORMALS (NORMALS_LECTURE | NORMALS_FROM_HEIGHT): a #define, as every choice is
 uniform float lod;     // the mesh's matching mip level: log2 of the texels between two vertices
 
 void main(void)
@@ -19,6 +19,6 @@ void main(void)
     // TODO(displace) begin
     vec3 p = vertPos + vertNormal * (height * height_scale);
     // TODO(displace) end
-    vec3 n = normals == NORMALS_LECTURE ? vertNormal : displacedNormal(surfaceAt(texCoord), texCoord, lod);
+    vec3 n = NORMALS == NORMALS_LECTURE ? vertNormal : displacedNormal(surfaceAt(texCoord), texCoord, lod);
     emitDisplaced(p, n, vertNormal, texCoord, height);
 }

@@ -3,7 +3,7 @@
 // Needs common/safe.glsl and the OBJECT_* defines.
 layout (binding=1) uniform sampler2D h;   // for heightmap (the lecture's binding)
 uniform float height_scale;      // the lecture's 1/5.0
-// object (OBJECT_TERRAIN | OBJECT_MOON): a #define, as every choice is
+// OBJECT (OBJECT_TERRAIN | OBJECT_MOON): a #define, as every choice is
 uniform vec2 postFirst, postLast;  // st of uv 0 and 1: a terrain's first and last texel centres, the moon's 0 and 1
 uniform bool wrapU;              // the moon's u repeats; a terrain's border is one-sided
 uniform bool colourHeight;       // a colour image: its Rec.709 luminance is the height
@@ -36,7 +36,7 @@ struct Surface { vec3 P, N, Pu, Pv; float curvature; };
 
 Surface surfaceAt(vec2 uv)
 {
-    if (object == OBJECT_TERRAIN)   // planeGrid(2): x = 2u − 1, z = 1 − 2v, facing +y
+    if (OBJECT == OBJECT_TERRAIN)   // planeGrid(2): x = 2u − 1, z = 1 − 2v, facing +y
         return Surface(vec3(2.0*uv.x - 1.0, 0.0, 1.0 - 2.0*uv.y), vec3(0.0, 1.0, 0.0),
                        vec3(2.0, 0.0, 0.0), vec3(0.0, 0.0, -2.0), 0.0);
     // the lecture's sphere: y = cos(π − πv), x = −cos(2πu)·r, z = sin(2πu)·r with r = sin(πv)
@@ -66,5 +66,5 @@ vec3 displacedNormal(Surface S, vec2 uv, float lod)
 // How far a point lies above the undisplaced surface: the terrain's y, the sphere's radius − 1.
 float heightAbove(vec3 p)
 {
-    return object == OBJECT_TERRAIN ? p.y : length(p) - 1.0;
+    return OBJECT == OBJECT_TERRAIN ? p.y : length(p) - 1.0;
 }

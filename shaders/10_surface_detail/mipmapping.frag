@@ -19,8 +19,8 @@ out vec4 fragColor;
 #include "common/counters.glsl"
 #include "common/aov.glsl"
 
-// mip (MIP_NONE | _NEAREST | _TRILINEAR | _ANISOTROPIC | _TOKSVIG): a #define, as every choice is
-// view (VIEW_SHADED | _MIP_LEVEL | _NORMAL_LENGTH | _TOKSVIG_FACTOR): a #define, so a shaded frame has no debug-view code
+// MIP (MIP_NONE | _NEAREST | _TRILINEAR | _ANISOTROPIC | _TOKSVIG): a #define, as every choice is
+// VIEW (VIEW_SHADED | _MIP_LEVEL | _NORMAL_LENGTH | _TOKSVIG_FACTOR): a #define, so a shaded frame has no debug-view code
 uniform float shininess;   // the lecture's material.shininess; the exponent is 3 * shininess (ads.glsl)
 
 // Per-frame sums for the panel, in fixed point (1/256): they overflow beyond ~16 M fragments a frame.
@@ -58,7 +58,7 @@ void main(void)
     // 2π / (s + 1), its height scales by (1 + s') / (1 + s). An exponent below 1 is no highlight any more:
     // the floor also keeps pow() away from 0⁰.
     float s = 3.0 * shininess;
-    float ft = mip == MIP_TOKSVIG ? toksvigFactor(lengthNa, s) : 1.0;
+    float ft = MIP == MIP_TOKSVIG ? toksvigFactor(lengthNa, s) : 1.0;
     float sCorrected = max(ft * s, 1.0);
     vec3 L = safeNormalize(varyingLightDir, N);
     vec3 V = safeNormalize(-varyingVertPos, N);
@@ -68,14 +68,14 @@ void main(void)
     countEvent(COUNT_FRAGMENTS);
     countSum(COUNT_LEVEL, level);
     countSum(COUNT_LENGTH, clamp(lengthNa, 0.0, 2.0));
-    if (mip == MIP_TOKSVIG) {
+    if (MIP == MIP_TOKSVIG) {
         countEvent(COUNT_TOKSVIG);
         countSum(COUNT_FACTOR, ft);
     }
     // debug views: raw values in grey (|Na|, ft) so that a test reads them back exactly
-    if (view == VIEW_MIP_LEVEL) fragColor = vec4(levelColor(level), 1.0);
-    if (view == VIEW_NORMAL_LENGTH) fragColor = vec4(vec3(lengthNa), 1.0);
-    if (view == VIEW_TOKSVIG_FACTOR) fragColor = vec4(vec3(toksvigFactor(lengthNa, s)), 1.0);
+    if (VIEW == VIEW_MIP_LEVEL) fragColor = vec4(levelColor(level), 1.0);
+    if (VIEW == VIEW_NORMAL_LENGTH) fragColor = vec4(vec3(lengthNa), 1.0);
+    if (VIEW == VIEW_TOKSVIG_FACTOR) fragColor = vec4(vec3(toksvigFactor(lengthNa, s)), 1.0);
 
     aovWrite(AOV_NORMAL, N);
     aovWrite(AOV_GEONORMAL, varyingNormal);

@@ -16,8 +16,8 @@ out vec4 fragColor;
 #include "common/aov.glsl"
 
 layout (binding=1) uniform sampler2D s1;   // texture (the normal map is calcNewNormal's normMap, binding 0)
-// mode (MODE_TEXTURE | MODE_NORMAL_MAP | MODE_BOTH) and uv (UV_VERTEX | UV_PER_PIXEL | UV_TARINI): #defines
-// view (VIEW_SHADED | VIEW_LOD): a #define, so a shaded frame has no debug-view code
+// MODE (MODE_TEXTURE | MODE_NORMAL_MAP | MODE_BOTH) and UV (UV_VERTEX | UV_PER_PIXEL | UV_TARINI): #defines
+// VIEW (VIEW_SHADED | VIEW_LOD): a #define, so a shaded frame has no debug-view code
 
 const float PI = 3.14159265358979;
 
@@ -33,11 +33,11 @@ vec2 tc;   // the texture coordinate of every lookup, set first thing in main()
 // pixels of one quad would itself be a jump of 1 in u (measured: speckles of the smallest mip otherwise).
 vec2 surfaceTexCoord()
 {
-    if (uv == UV_VERTEX || length(originalVertex.xz) < 1e-6) return varyingTexCoord;   // atan(0, 0): the pole
+    if (UV == UV_VERTEX || length(originalVertex.xz) < 1e-6) return varyingTexCoord;   // atan(0, 0): the pole
     float u = atan(originalVertex.z, -originalVertex.x) / (2.0 * PI);   // (-0.5, 0.5]
     float uSeam = fract(u);                    // [0, 1): the mesh's u, jumping at the seam
     float uOpposite = fract(u + 0.5) - 0.5;    // [-0.5, 0.5): jumping on the meridian opposite the seam
-    if (uv == UV_PER_PIXEL) return vec2(uSeam, varyingTexCoord.y);
+    if (UV == UV_PER_PIXEL) return vec2(uSeam, varyingTexCoord.y);
     return vec2(fwidth(uSeam) < fwidth(uOpposite) - 0.001 ? uSeam : uOpposite, varyingTexCoord.y);
 }
 
@@ -53,14 +53,14 @@ void main(void)
     vec3 N = geoN;
     usedTangent = vec3(0.0);   // mode texture: no tangent frame
     usedBitangent = vec3(0.0);
-    if (mode != MODE_TEXTURE) N = calcNewNormal();
+    if (MODE != MODE_TEXTURE) N = calcNewNormal();
     vec3 L = safeNormalize(varyingLightDir, N);
     vec3 V = safeNormalize(-varyingVertPos, N);
     vec3 H = safeNormalize(L + V, N);
     float cosTheta = dot(L, N);
     float cosPhi = dot(H, N);
 
-    if (mode == MODE_NORMAL_MAP) {
+    if (MODE == MODE_NORMAL_MAP) {
         fragColor = adsColor(cosTheta, cosPhi);   // the lecture's normal-mapped sphere: the material, no texture
     } else {
         // TODO(blend) begin
@@ -79,8 +79,8 @@ void main(void)
     countSum(COUNT_BEND, bendDeg);
     countMax(COUNT_MAX_BEND, bendDeg);
 
-    if (view == VIEW_LOD)   // red: the texture's mip level, green: the normal map's, each over its last level
-        fragColor = vec4(mode == MODE_NORMAL_MAP ? 0.0 : mipShare(s1), mode == MODE_TEXTURE ? 0.0 : mipShare(normMap),
+    if (VIEW == VIEW_LOD)   // red: the texture's mip level, green: the normal map's, each over its last level
+        fragColor = vec4(MODE == MODE_NORMAL_MAP ? 0.0 : mipShare(s1), MODE == MODE_TEXTURE ? 0.0 : mipShare(normMap),
                          0.0, 1.0);
 
     aovWrite(AOV_NORMAL, N);

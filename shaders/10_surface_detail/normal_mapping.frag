@@ -16,8 +16,8 @@ out vec4 fragColor;
 #include "common/counters.glsl"
 #include "common/aov.glsl"
 
-// space (SPACE_TANGENT | SPACE_WORLD): a #define, as every choice is
-// view (VIEW_SHADED | _NORMAL_MAP | _TANGENT | _BITANGENT | _NORMAL | _TANGENT_ERROR): a #define, so a shaded
+// SPACE (SPACE_TANGENT | SPACE_WORLD): a #define, as every choice is
+// VIEW (VIEW_SHADED | _NORMAL_MAP | _TANGENT | _BITANGENT | _NORMAL | _TANGENT_ERROR): a #define, so a shaded
 // frame has no debug-view code
 uniform mat4 mv_matrix;
 uniform mat4 v_matrix;     // world to camera, for space = world
@@ -57,7 +57,7 @@ float tangentErrorDeg()
 }
 
 void main(void)
-{   vec3 N = space == SPACE_TANGENT ? calcNewNormal() : worldSpaceNormal();
+{   vec3 N = SPACE == SPACE_TANGENT ? calcNewNormal() : worldSpaceNormal();
     vec3 L = safeNormalize(varyingLightDir, N);
     vec3 V = safeNormalize(-varyingVertPos, N);
     vec3 H = safeNormalize(L + V, N);
@@ -65,16 +65,16 @@ void main(void)
 
     countEvent(COUNT_FRAGMENTS);
     // only where it is measured or shown: computed in every frame it cost 20 % of the default frame
-    float err = space == SPACE_TANGENT && (MEASURING || view == VIEW_TANGENT_ERROR) ? tangentErrorDeg() : -1.0;
+    float err = SPACE == SPACE_TANGENT && (MEASURING || VIEW == VIEW_TANGENT_ERROR) ? tangentErrorDeg() : -1.0;
     if (err >= 0.0) {
         countMax(COUNT_MAX_ERROR, err);
         if (abs(originalVertex.y) > capY) countMax(COUNT_MAX_CAP_ERROR, err);
     }
-    if (view == VIEW_NORMAL_MAP) fragColor = vec4(texture(normMap, tc).rgb, 1.0);
-    if (view == VIEW_TANGENT) fragColor = vec4(usedTangent * 0.5 + 0.5, 1.0);
-    if (view == VIEW_BITANGENT) fragColor = vec4(usedBitangent * 0.5 + 0.5, 1.0);
-    if (view == VIEW_NORMAL) fragColor = vec4(N * 0.5 + 0.5, 1.0);
-    if (view == VIEW_TANGENT_ERROR)   // black 0°, red 1°, yellow 10°, white 90°; blue: no exact frame
+    if (VIEW == VIEW_NORMAL_MAP) fragColor = vec4(texture(normMap, tc).rgb, 1.0);
+    if (VIEW == VIEW_TANGENT) fragColor = vec4(usedTangent * 0.5 + 0.5, 1.0);
+    if (VIEW == VIEW_BITANGENT) fragColor = vec4(usedBitangent * 0.5 + 0.5, 1.0);
+    if (VIEW == VIEW_NORMAL) fragColor = vec4(N * 0.5 + 0.5, 1.0);
+    if (VIEW == VIEW_TANGENT_ERROR)   // black 0°, red 1°, yellow 10°, white 90°; blue: no exact frame
         fragColor = err < 0.0 ? vec4(0.0, 0.0, 0.4, 1.0)
                               : vec4(clamp(err, 0.0, 1.0), clamp(log(max(err, 1.0)) / log(10.0), 0.0, 1.0),
                                      clamp(log(max(err / 10.0, 1.0)) / log(9.0), 0.0, 1.0), 1.0);

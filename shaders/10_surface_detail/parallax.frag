@@ -20,15 +20,15 @@ out vec4 fragColor;
 
 layout (binding=0) uniform sampler2D colourTex;   // the wall's colour
 layout (binding=1) uniform sampler2D normalTex;   // the wall's tangent-space normal map
-// surface (SURFACE_WALL | SURFACE_TERRAIN), self_shadow and view are #defines: the march toward the light and
+// SURFACE (SURFACE_WALL | SURFACE_TERRAIN), SELF_SHADOW and VIEW are #defines: the march toward the light and
 // the other surface's lookups are not in a program that does not use them
-// view (VIEW_SHADED | VIEW_STEPS | VIEW_UV_SHIFT): a #define, so a shaded frame has no debug-view code
+// VIEW (VIEW_SHADED | VIEW_STEPS | VIEW_UV_SHIFT): a #define, so a shaded frame has no debug-view code
 
 // The terrain's normal in tangent space: the slope of s·h by central differences one texel apart, as the
 // units of T and B see it (stPerUnit); the wall's from its normal map.
 vec3 tangentNormal(vec2 at, vec2 dx, vec2 dy)
 {
-    if (surface == SURFACE_WALL) return textureGrad(normalTex, at, dx, dy).xyz * 2.0 - 1.0;
+    if (SURFACE == SURFACE_WALL) return textureGrad(normalTex, at, dx, dy).xyz * 2.0 - 1.0;
     vec2 texel = 1.0 / vec2(textureSize(heightTex, 0));
     float hx = textureLod(heightTex, at + vec2(texel.x, 0.0), 0.0).r - textureLod(heightTex, at - vec2(texel.x, 0.0), 0.0).r;
     float hy = textureLod(heightTex, at + vec2(0.0, texel.y), 0.0).r - textureLod(heightTex, at - vec2(0.0, texel.y), 0.0).r;
@@ -49,11 +49,11 @@ void main(void)
 
     float tHit;
     vec2 shifted = shiftedSt(st, V, tHit);
-    float visibility = self_shadow ? lightVisibility(shifted, tHit, toLight * tbn) : 1.0;
+    float visibility = SELF_SHADOW ? lightVisibility(shifted, tHit, toLight * tbn) : 1.0;
 
     vec3 n = safeNormalize(tbn * tangentNormal(shifted, dx, dy), N);
     vec3 H = safeNormalize(toLight + toEye, n);
-    vec4 texel = surface == SURFACE_WALL ? textureGrad(colourTex, shifted, dx, dy) : vec4(1.0);
+    vec4 texel = SURFACE == SURFACE_WALL ? textureGrad(colourTex, shifted, dx, dy) : vec4(1.0);
     // the shadow takes the light's diffuse and specular terms, the ambient stays
     fragColor = texel * adsColor(dot(toLight, n) * visibility, dot(H, n), material.shininess, visibility);
 
@@ -63,8 +63,8 @@ void main(void)
     countMax(COUNT_MAX_LOOKUPS, heightLookups);
     countSum(COUNT_SHIFT, shiftTexels);
     countMax(COUNT_MAX_SHIFT, shiftTexels);
-    if (view == VIEW_STEPS) fragColor = errorColour(heightLookups);   // red 1 lookup, yellow 10, white 100
-    if (view == VIEW_UV_SHIFT) fragColor = errorColour(shiftTexels);  // red 1 texel, yellow 10, white 100
+    if (VIEW == VIEW_STEPS) fragColor = errorColour(heightLookups);   // red 1 lookup, yellow 10, white 100
+    if (VIEW == VIEW_UV_SHIFT) fragColor = errorColour(shiftTexels);  // red 1 texel, yellow 10, white 100
 
     aovWrite(AOV_NORMAL, n);
     aovWrite(AOV_GEONORMAL, N);

@@ -11,7 +11,7 @@
 // Needs the defines MODE_*.
 layout (binding=2) uniform sampler2D heightTex;
 uniform float height_scale;   // units: the height of white above black
-// mode (MODE_NONE | _PARALLAX | _OFFSET_LIMITED | _STEEP | _OCCLUSION | _RELIEF) is a #define
+// MODE (MODE_NONE | _PARALLAX | _OFFSET_LIMITED | _STEEP | _OCCLUSION | _RELIEF) is a #define
 uniform int min_layers;       // layers of the march seen head-on
 uniform int max_layers;       // layers at a grazing view
 uniform vec2 stPerUnit;       // texture coordinates per unit of length along T and B
@@ -53,14 +53,14 @@ float marchHit(vec2 st, vec2 P, int n)
         t = float(i) / float(n);              // exactly 1 at the last layer, which is below every depth
         d = depthAt(st - P * t);
     }
-    if (mode == MODE_OCCLUSION && t > 0.0) {
+    if (MODE == MODE_OCCLUSION && t > 0.0) {
         // the surface taken as linear between the two layers: where the ray crosses it
         float above = dAbove - tAbove;   // > 0: the ray above the surface
         float below = t - d;             // >= 0: the ray on or below it
         return mix(tAbove, t, above / (above + below));
     }
     // TODO(march) end
-    if (mode != MODE_RELIEF || t == 0.0) return t;   // t = 0: the entry point lies on the top itself
+    if (MODE != MODE_RELIEF || t == 0.0) return t;   // t = 0: the entry point lies on the top itself
     // relief: bisection of the last layer, keeping the ray above the surface at tAbove and below it at t
     for (int k = 0; k < kReliefSteps; ++k) {
         float mid = 0.5 * (tAbove + t);
@@ -78,10 +78,10 @@ vec2 shiftedSt(vec2 st, vec3 V, out float tHit)
     vec2 perDepth = stPerUnit * abs(height_scale) * V.xy;   // st moved per relief descended, times V.z
     vec2 P = perDepth / vz;
     // Kaneko 2001: as if the surface kept the entry point's depth, t = d(st)
-    if (mode == MODE_PARALLAX || mode == MODE_OFFSET_LIMITED) tHit = depthAt(st);
+    if (MODE == MODE_PARALLAX || MODE == MODE_OFFSET_LIMITED) tHit = depthAt(st);
     // Welsh 2004: the same without the division by V.z, so that the shift stays under one relief
-    if (mode == MODE_OFFSET_LIMITED) P = perDepth;
-    if (mode == MODE_STEEP || mode == MODE_OCCLUSION || mode == MODE_RELIEF) tHit = marchHit(st, P, layerCount(vz));
+    if (MODE == MODE_OFFSET_LIMITED) P = perDepth;
+    if (MODE == MODE_STEEP || MODE == MODE_OCCLUSION || MODE == MODE_RELIEF) tHit = marchHit(st, P, layerCount(vz));
     return st - P * tHit;   // away from the eye: the deeper the hit, the farther
     // TODO(offset) end
 }

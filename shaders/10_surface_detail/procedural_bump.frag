@@ -14,13 +14,13 @@ out vec4 fragColor;
 
 uniform float a;       // a controls height of bumps
 uniform float b;       // b controls width of bumps
-// variant (VARIANT_LECTURE | VARIANT_SURFACE_GRADIENT): a #define, as every choice is
-// view (VIEW_SHADED | VIEW_NORMAL | VIEW_GEONORMAL | VIEW_FLIPPED): a #define, so a shaded frame has no debug-view code
+// VARIANT (VARIANT_LECTURE | VARIANT_SURFACE_GRADIENT): a #define, as every choice is
+// VIEW (VIEW_SHADED | VIEW_NORMAL | VIEW_GEONORMAL | VIEW_FLIPPED): a #define, so a shaded frame has no debug-view code
 
 void main(void)
 {   vec3 geoN = safeNormalize(varyingNormal, vec3(0.0, 0.0, 1.0));
     vec3 N;
-    if (variant == VARIANT_LECTURE) {
+    if (VARIANT == VARIANT_LECTURE) {
         // TODO(bump) begin
         float x = originalVertex.x;
         float y = originalVertex.y;
@@ -51,9 +51,9 @@ void main(void)
     bool flipped = dot(N, geoN) < 0.0;
     countEvent(COUNT_FRAGMENTS);
     if (flipped) countEvent(COUNT_FLIPPED);
-    if (view == VIEW_NORMAL) fragColor = vec4(N * 0.5 + 0.5, 1.0);
-    if (view == VIEW_GEONORMAL) fragColor = vec4(geoN * 0.5 + 0.5, 1.0);
-    if (view == VIEW_FLIPPED && flipped) fragColor = vec4(1.0, 0.0, 0.0, 1.0);
+    if (VIEW == VIEW_NORMAL) fragColor = vec4(N * 0.5 + 0.5, 1.0);
+    if (VIEW == VIEW_GEONORMAL) fragColor = vec4(geoN * 0.5 + 0.5, 1.0);
+    if (VIEW == VIEW_FLIPPED && flipped) fragColor = vec4(1.0, 0.0, 0.0, 1.0);
 
     aovWrite(AOV_NORMAL, N);
     aovWrite(AOV_GEONORMAL, varyingNormal);
