@@ -84,16 +84,26 @@ Row window(const StepInfo& info) {
 void benchSpeed(double) {
   std::printf("\n== speed: each step's default frame at %dx%d against the bare loop (tools/bare_loop.cpp) ==\n",
               kWidth, kHeight);
-  const Row bareHeadless = bareLoop("headless"), bareWindow = bareLoop("window");
+  // the bare loop before and after the steps: this machine's speed drifts by tens of percent over minutes,
+  // and the ratios are to the mean of the two
+  const Row bareBefore = bareLoop("headless"), bareWindow = bareLoop("window");
+  std::vector<std::pair<Row, Row>> rows;  // headless, window
+  for (size_t k = 0; k < steps().size(); ++k) {
+    const StepInfo info = steps()[k]()->info();
+    rows.push_back({headless(info), window(info)});
+  }
+  const Row bareAfter = bareLoop("headless");
+  const Row bareHeadless{"bare loop", (bareBefore.median + bareAfter.median) / 2, (bareBefore.p90 + bareAfter.p90) / 2};
   std::printf("%-22s %9s %9s %8s %9s %9s %8s %8s\n", "step", "headless", "p90", "x bare", "window", "p90", "x bare",
               "fps");
-  std::printf("%-22s %9.2f %9.2f %8s %9.2f %9.2f %8s %8.1f\n", "bare loop", bareHeadless.median, bareHeadless.p90,
-              "1.00", bareWindow.median, bareWindow.p90, "", 1000 / bareWindow.median);
+  std::printf("%-22s %9.2f %9.2f %8s %9.2f %9.2f %8s %8.1f   (headless %.2f before the steps, %.2f after)\n",
+              "bare loop", bareHeadless.median, bareHeadless.p90, "1.00", bareWindow.median, bareWindow.p90, "",
+              1000 / bareWindow.median, bareBefore.median, bareAfter.median);
   nlohmann::json series = nlohmann::json::array();
   std::vector<std::string> goals;
   for (size_t k = 0; k < steps().size(); ++k) {
     const StepInfo info = steps()[k]()->info();
-    const Row hl = headless(info), win = window(info);
+    const Row &hl = rows[k].first, &win = rows[k].second;
     const double xh = hl.median / bareHeadless.median, xw = win.median / bareHeadless.median;
     std::printf("%-22s %9.2f %9.2f %8.2f %9.2f %9.2f %8.2f %8.1f\n", (info.id + " " + info.slug).substr(0, 22).c_str(),
                 hl.median, hl.p90, xh, win.median, win.p90, xw, 1000 / win.median);
