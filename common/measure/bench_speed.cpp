@@ -120,7 +120,7 @@ void benchSpeed(double) {
       goals.push_back(line);
     }
     std::snprintf(line, sizeof line, "%s window %.2fx the bare loop, %.0f fps (goal 4x, 60 fps): %s", info.id.c_str(),
-                  xw, 1000 / win.median, xw <= 4 ? "met" : "missed");
+                  xw, 1000 / win.median, xw <= 4 && 1000 / win.median >= 60 ? "met" : "missed");
     goals.push_back(line);
   }
   std::printf("ms per frame, median and 90th percentile; headless: submit + glFinish, nothing measured; window:\n"
