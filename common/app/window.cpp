@@ -78,20 +78,25 @@ struct Session {  // every step of the chapter, each with its own parameter valu
 // The smallest window that shows a picture beside the panel; a smaller one says so instead.
 constexpr int kMinWidth = int(Panel::kWidth) + 160, kMinHeight = 360;
 
+// Any input: the window draws the next few frames. Returns the window's session.
+Session& onInput(GLFWwindow* w) {
+  auto& s = *static_cast<Session*>(glfwGetWindowUserPointer(w));
+  s.clock.input();
+  return s;
+}
+
 // Keys the panel does not take while a text field is being edited: Esc or Ctrl+Q quits, ? or F1 toggles
 // the help line.
 void onKey(GLFWwindow* w, int key, int, int action, int mods) {
-  auto* s = static_cast<Session*>(glfwGetWindowUserPointer(w));
-  s->clock.input();
+  Session& s = onInput(w);
   if (action != GLFW_PRESS || ImGui::GetCurrentContext() == nullptr || ImGui::GetIO().WantTextInput) return;
   if (key == GLFW_KEY_ESCAPE || (key == GLFW_KEY_Q && (mods & GLFW_MOD_CONTROL))) glfwSetWindowShouldClose(w, 1);
-  if (key == GLFW_KEY_F1) s->toggleHelp = true;
+  if (key == GLFW_KEY_F1) s.toggleHelp = true;
 }
 
 void onChar(GLFWwindow* w, unsigned codepoint) {
-  auto* s = static_cast<Session*>(glfwGetWindowUserPointer(w));
-  s->clock.input();
-  if (codepoint == '?' && ImGui::GetCurrentContext() && !ImGui::GetIO().WantTextInput) s->toggleHelp = true;
+  Session& s = onInput(w);
+  if (codepoint == '?' && ImGui::GetCurrentContext() && !ImGui::GetIO().WantTextInput) s.toggleHelp = true;
 }
 
 // Too small a window for the picture: the reason, where the picture would be.
@@ -114,11 +119,7 @@ void drawTooSmall(int w, int h) {
 }
 
 
-void onScroll(GLFWwindow* w, double, double dy) {
-  auto* s = static_cast<Session*>(glfwGetWindowUserPointer(w));
-  s->scroll += dy;
-  s->clock.input();
-}
+void onScroll(GLFWwindow* w, double, double dy) { onInput(w).scroll += dy; }
 
 void screenshot(const std::string& path, int w, int h) {
   std::vector<unsigned char> raw(size_t(w) * h * 3), img(raw.size());
@@ -130,8 +131,6 @@ void screenshot(const std::string& path, int w, int h) {
   for (int y = 0; y < h; ++y) std::copy_n(&raw[size_t(y) * row], row, &img[size_t(h - 1 - y) * row]);
   writePng(path, w, h, 3, img, {{"Software", std::string("CG Lab ") + CGLAB_VERSION}});
 }
-
-void onInput(GLFWwindow* w) { static_cast<Session*>(glfwGetWindowUserPointer(w))->clock.input(); }
 
 // Every frame drawn: when (s since the window opened) and, for a frame drawn right after the one before
 // (no sleep between), the ms between their swaps.
@@ -196,7 +195,7 @@ int runWindow(const WindowOptions& opt) {
   glfwSetKeyCallback(win, onKey);
   glfwSetCharCallback(win, onChar);
   glfwSetWindowSizeCallback(win, [](GLFWwindow* w, int, int) { onInput(w); });
-  glfwSetWindowRefreshCallback(win, onInput);
+  glfwSetWindowRefreshCallback(win, [](GLFWwindow* w) { onInput(w); });
   glfwSetWindowFocusCallback(win, [](GLFWwindow* w, int) { onInput(w); });
 
   ImGui::CreateContext();
