@@ -32,8 +32,8 @@ struct ParamDecl {
   std::string defText;               // Image, Mesh: the default asset
   bool logarithmic = false;          // slider spacing (UI only)
   bool uniform = true;               // uploaded as a GLSL uniform of the same name
-  bool compiled = false;             // instead a #define of the same name (every choice): one program per
-                                     // value, and the code the value rules out is not in it
+  bool compiled = false;             // instead a #define of the name in upper case (every choice): one
+                                     // program per value, and the code the value rules out is not in it
   bool allowNone = false;            // Image, Mesh: empty text means "none" (the step does without)
   std::string group;                 // "": the step's own; else a shared group the panel folds ("light", "camera")
 
@@ -48,7 +48,7 @@ struct ParamDecl {
   static ParamDecl file(std::string name, ParamType type, std::string defaultAsset, std::string doc);
   ParamDecl& log() { logarithmic = true; return *this; }
   ParamDecl& cpuOnly() { uniform = false, compiled = false; return *this; }
-  ParamDecl& compiledIn();  // a choice, integer or flag only: the #define holds its integer value
+  ParamDecl& compiledIn();  // a choice, integer or flag only: the #define holds its index, value or true/false
   ParamDecl& orNone() { allowNone = true; return *this; }
   ParamDecl& inGroup(std::string g) { group = std::move(g); return *this; }
 
