@@ -158,13 +158,7 @@ std::vector<FigureSpec> readManifest(const std::string& manifest, std::vector<st
 
 std::vector<FigureSpec> readManifestText(const std::string& text, const std::string& manifest,
                                          std::vector<std::string>* errors) {
-  checkTomlText(text, manifest);
-  toml::table doc;
-  try {
-    doc = toml::parse(text, manifest);
-  } catch (const toml::parse_error& e) {
-    throw InputError(manifest + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
-  }
+  const toml::table doc = parseTomlText(text, manifest);
   const toml::array* figures = doc["figure"].as_array();
   if (!figures || figures->empty()) throw InputError(manifest + ": no [[figure]] entries");
   std::vector<FigureSpec> specs;

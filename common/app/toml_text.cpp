@@ -87,4 +87,13 @@ void checkTomlText(const std::string& text, const std::string& file) {
   }
 }
 
+toml::table parseTomlText(const std::string& text, const std::string& file) {
+  checkTomlText(text, file);
+  try {
+    return toml::parse(text, file);
+  } catch (const toml::parse_error& e) {
+    throw InputError(file + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
+  }
+}
+
 }  // namespace cglab

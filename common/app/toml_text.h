@@ -8,10 +8,15 @@
 
 #include <string>
 
+#include <toml++/toml.h>
+
 namespace cglab {
 
 // Throws InputError "file:LINE: ..." for a non-ASCII byte outside a string or comment, in a quoted key,
 // or right after a backslash (or a line-ending backslash) in a basic string. A leading UTF-8 BOM is fine.
 void checkTomlText(const std::string& text, const std::string& file);
+
+// checkTomlText, then toml++: the document, or InputError "file:LINE: what toml++ says".
+toml::table parseTomlText(const std::string& text, const std::string& file);
 
 }  // namespace cglab

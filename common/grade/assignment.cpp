@@ -269,15 +269,7 @@ std::vector<std::string> assignmentIds() {
 
 namespace {
 
-toml::table parseTomlFile(const fs::path& file) {
-  const std::string text = readText(file);
-  checkTomlText(text, file.string());
-  try {
-    return toml::parse(text, file.string());
-  } catch (const toml::parse_error& e) {
-    throw InputError(file.string() + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
-  }
-}
+toml::table parseTomlFile(const fs::path& file) { return parseTomlText(readText(file), file.string()); }
 
 // variants.toml: [[equivalent]] and [[mutant]] tables, each an id and [KIND.regions] of TODO name = lines.
 std::vector<Variant> readVariants(const Assignment& a) {
