@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace cglab {
 
@@ -203,9 +204,31 @@ const ErrorTable& HeightMapCache::table() {
   return *table_;
 }
 
-const HeightMapCache::ViewGrid& HeightMapCache::viewGrid(const std::string& key, const std::function<ViewGrid()>& find) {
-  if (viewKey_ != key) view_ = find(), viewKey_ = key;
-  return view_;
+MeshPlan moonMesh(int prec, const HeightField& hf) {
+  const double lod = std::max(0.0, std::log2(double(std::max(hf.width(), hf.height())) / prec));
+  return {"moon " + std::to_string(prec), trf("sphere prec %d", prec), prec, prec, lod};
+}
+
+MeshPlan HeightMapCache::terrainMesh(const ParamSet& p, const HeightField& hf, glm::dvec3 eye, double focalPx, bool tess) {
+  int grid = p.i("grid");
+  if (grid == 1) throw InputError("grid=1: a grid needs 2 vertices a side at least; give 2 or more, or 0 to derive it");
+  const bool derived = grid == 0;
+  if (derived && tess) grid = patchGrid(hf, p.i("max_tess_level"));
+  const double s = p.f("height_scale"), pixelError = p.f("pixel_error");
+  double px = -1;
+  if (!tess) {
+    char key[160];
+    std::snprintf(key, sizeof key, "%.9g %.9g %.9g %.9g %.9g %.9g %d", eye.x, eye.y, eye.z, s, focalPx, pixelError, grid);
+    if (viewKey_ != key) {
+      const int g = derived ? coarsestGridOnScreen(hf, table(), eye, s, focalPx, pixelError) : grid;
+      view_ = {g, gridScreenError(hf, gridSize(hf, g), table().stride, eye, s, focalPx, 1e300)};
+      viewKey_ = key;
+    }
+    grid = view_.grid, px = view_.px;
+  }
+  const GridSize n = gridSize(hf, grid);
+  const std::string size = std::to_string(n.nu) + " × " + std::to_string(n.nv);
+  return {"terrain " + size, size + (derived ? tr(" derived") : ""), n.nu, n.nv, gridLod(hf, n), px};
 }
 
 std::vector<CounterDecl> heightCounters() {

@@ -81,6 +81,16 @@ double gridScreenError(const HeightField& f, GridSize n, int stride, glm::dvec3 
 int coarsestGridOnScreen(const HeightField& f, const ErrorTable& t, glm::dvec3 eye, double s, double focalPx,
                          double pixelError);
 
+// The mesh a frame of step 10.5 draws: sphere prec nu, or an nu × nv terrain grid.
+struct MeshPlan {
+  std::string key, label;
+  int nu = 2, nv = 2;
+  double lod = 0;
+  double predictedPx = -1;  // the grid's largest height error at the posts, px on the screen; -1: not estimated
+};
+// The lecture's sphere: prec segments around and pole to pole, sampled at the level of their texel spacing.
+MeshPlan moonMesh(int prec, const HeightField& hf);
+
 // The map a step draws with: its levels read back from its texture once per map (an InputError for a map
 // under 2x2 texels), its error table, its label for the panel, and the grid found for the latest view.
 class HeightMapCache {
@@ -88,14 +98,19 @@ class HeightMapCache {
   const HeightField& field(const gl::Texture& t, const std::string& param, const std::string& value, bool moon);
   const ErrorTable& table();
   std::string label() const;  // "403×344 texels, 236–1076 m as 0–1", in the panel's language
+  // The terrain grid of `p` (grid, height_scale, pixel_error, max_tess_level) seen from `eye` at `focalPx` px
+  // per unit at distance 1: `grid`, or derived: for the vertex variant the coarsest grid whose height error
+  // stays within pixel_error pixels on the screen at every post, each seen from where it lies (derived from
+  // the nearest point alone, the default view took the full 403 × 344 grid at 140 ms a frame on llvmpipe);
+  // for tessellation the coarsest patch grid whose patches need at most max_tess_level segments a side.
+  // Found again only when the view, the scale or the grid changes.
+  MeshPlan terrainMesh(const ParamSet& p, const HeightField& hf, glm::dvec3 eye, double focalPx, bool tess);
+
+ private:
   struct ViewGrid {
     int grid = 0;
     double px = 0;  // its height error on the screen
   };
-  // The grid for the view `key` names: `find()`'s, kept until the key or the map changes.
-  const ViewGrid& viewGrid(const std::string& key, const std::function<ViewGrid()>& find);
-
- private:
   std::string key_, viewKey_;
   std::array<int, 2> size_{};
   std::array<std::string, 3> range_;  // a converted DEM's min, max, unit; empty otherwise

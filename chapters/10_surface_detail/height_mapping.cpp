@@ -6,7 +6,6 @@
 // `prec` (too few vertices and the relief melts), `normals` (the lecture's: lighting ignores the relief),
 // `variant`, `view` (the error against the full-resolution surface), `heightmap` (any grey image).
 #include <cmath>
-#include <cstdio>
 
 #include "common/assets/dem.h"
 #include "common/scene/lighting.h"
@@ -66,10 +65,9 @@ class HeightMapping : public Step {
     const gl::Texture& heights = f.gpu.texture(p, map, opt);
     const HeightField& hf = map_.field(heights, map, p.str(map), moon);
     const double s = p.f("height_scale"), focal = f.camera.proj[1][1] * f.height / 2;  // px per unit at distance 1
-    shown_ = {hf.colour, tess, focal / nearestDistance(f.camera.eye, hf, s, moon), std::abs(s), std::abs(s) * (hf.maxH - hf.minH),
-              f.camera.eye, focal};
-
-    const MeshPlan m = moon ? moonMesh(p, hf) : terrainMesh(p, hf, tess);
+    const Shown shown = {hf.colour, tess, focal / nearestDistance(f.camera.eye, hf, s, moon), std::abs(s) * (hf.maxH - hf.minH)};
+    const MeshPlan m = moon ? moonMesh(p.i("prec"), hf) : map_.terrainMesh(p, hf, f.camera.eye, focal, tess);
+    f.drawn = Drawn{shown, m, map_.label()};
     const gl::Mesh& mesh = f.gpu.mesh(m.key + (tess ? " patches" : ""), [&] {
       const unsigned attrs = tess ? UV : Position | Normal | UV;  // patches carry only uv
       MeshData d = moon ? sphere(m.nu, attrs) : planeGrid(2.0f, m.nu, m.nv, attrs);
@@ -86,7 +84,7 @@ class HeightMapping : public Step {
     prog.set("colourHeight", int(hf.colour));
     prog.set("lod", float(m.lod));
     prog.set("heightRange", glm::vec2(hf.minH, hf.maxH));
-    prog.set("invRelief", measurable(shown_.relief) ? float(1 / shown_.relief) : 0.0f);
+    prog.set("invRelief", measurable(shown.relief) ? float(1 / shown.relief) : 0.0f);
     const bool textured = !p.str(colour).empty();
     prog.set("useColorMap", int(textured));
     if (textured) f.gpu.texture(p, colour, opt).bind(0);
@@ -108,29 +106,33 @@ class HeightMapping : public Step {
   std::vector<CounterDecl> counters() const override { return heightCounters(); }
 
   std::vector<Note> notes(const ParamSet& p, const Measured& c) const override {
-    const std::string mesh =
-        shown_.tess ? trf("%s patches, up to level %d, mip level by distance", mesh_.label.c_str(), p.i("max_tess_level"))
-                    : trf("%s vertices, mip level %.2f", mesh_.label.c_str(), mesh_.lod);
-    std::vector<Note> n = {{"mesh", mesh}, {"height map", map_.label()}};
+    const Drawn* d = c.drawn<Drawn>();
+    if (!d) return {};  // no frame yet: no mesh chosen, no map read
+    const MeshPlan& mesh = d->mesh;
+    const Shown& shown = d->shown;
+    std::vector<Note> n = {
+        {"mesh", shown.tess ? trf("%s patches, up to level %d, mip level by distance", mesh.label.c_str(), p.i("max_tess_level"))
+                            : trf("%s vertices, mip level %.2f", mesh.label.c_str(), mesh.lod)},
+        {"height map", d->mapLabel}};
     const MeasuredError m = measuredError(c);
-    if (shown_.tess) n.push_back({"tessellated vertices", trf("%u evaluation-shader runs", m.tesRuns)});
-    if (mesh_.predictedPx >= 0)
+    if (shown.tess) n.push_back({"tessellated vertices", trf("%u evaluation-shader runs", m.tesRuns)});
+    if (mesh.predictedPx >= 0)
       n.push_back({"grid height error (CPU, at the posts)",
-                   trf("%.2f px on the screen, largest over the posts", mesh_.predictedPx),
-                   mesh_.predictedPx > p.f("pixel_error")});
-    if (c.taken() && !measurable(shown_.relief)) {
+                   trf("%.2f px on the screen, largest over the posts", mesh.predictedPx),
+                   mesh.predictedPx > p.f("pixel_error")});
+    if (c.taken() && !measurable(shown.relief)) {
       n.push_back({"height error vs full resolution",
-                   trf("not measured: the relief %.3g units is below float resolution (%.0e)", shown_.relief,
+                   trf("not measured: the relief %.3g units is below float resolution (%.0e)", shown.relief,
                        kMinMeasuredRelief)});
     } else if (c.taken()) {
-      const double px = m.maxHeight * shown_.relief * shown_.pxPerUnit;  // as if at the nearest point: a bound
+      const double px = m.maxHeight * shown.relief * shown.pxPerUnit;  // as if at the nearest point: a bound
       n.push_back({"height error vs full resolution",
                    trf("RMS %.3g %%, max %.3g %% of the relief (≤ %.2g px)", 100 * m.rmsHeight, 100 * m.maxHeight, px),
                    px > p.f("pixel_error")});
       n.push_back({"normal error vs full resolution", trf("RMS %.2f°, max %.1f°", m.rmsNormalDeg, m.maxNormalDeg),
                    p.choice("normals") == "lecture"});
     }
-    if (shown_.colour)
+    if (shown.colour)
       n.push_back({"colour height map", tr("height = Rec.709 luminance 0.2126 R + 0.7152 G + 0.0722 B"), true});
     return n;
   }
@@ -142,17 +144,14 @@ class HeightMapping : public Step {
   static constexpr double kMinMeasuredRelief = 1e-5;
   static bool measurable(double relief) { return relief >= kMinMeasuredRelief; }
 
-  struct MeshPlan {  // the mesh a frame draws: sphere prec nu, or an nu × nv terrain grid
-    std::string key, label;
-    int nu = 2, nv = 2;
-    double lod = 0;
-    double predictedPx = -1;  // the grid's largest height error at the posts, px on the screen; -1: not estimated
-  };
-  struct Shown {  // what the last frame drew, for the panel
+  struct Shown {  // the map and the view as the frame saw them
     bool colour = false, tess = false;
-    double pxPerUnit = 0, scale = 0, relief = 0;  // px per unit at the nearest point; |s|; |s|·(max h − min h)
-    glm::dvec3 eye{0};
-    double focal = 0;  // px per unit at distance 1
+    double pxPerUnit = 0, relief = 0;  // px per unit at the nearest point; |s|·(max h − min h)
+  };
+  struct Drawn {  // Frame::drawn: what the notes tell of a frame
+    Shown shown;
+    MeshPlan mesh;
+    std::string mapLabel;
   };
   static inline const std::vector<std::string> kVertexStages = {"10_surface_detail/height_mapping.vert",
                                                                  "10_surface_detail/height_mapping.frag"};
@@ -160,45 +159,7 @@ class HeightMapping : public Step {
       "10_surface_detail/height_mapping_patch.vert", "10_surface_detail/height_mapping.tesc",
       "10_surface_detail/height_mapping.tese", "10_surface_detail/height_mapping.frag"};
 
-  // The lecture's sphere: prec segments around and pole to pole, sampled at the level of their texel spacing.
-  MeshPlan moonMesh(const ParamSet& p, const HeightField& hf) {
-    const int prec = p.i("prec");
-    const double lod = std::max(0.0, std::log2(double(std::max(hf.width(), hf.height())) / prec));
-    return mesh_ = {"moon " + std::to_string(prec), trf("sphere prec %d", prec), prec, prec, lod};
-  }
-
-  // The terrain grid: `grid`, or derived: for the vertex variant the coarsest grid whose height error stays
-  // within pixel_error pixels on the screen at every post, each seen from where it lies (derived from the
-  // nearest point alone, the default view took the full 403 × 344 grid at 140 ms a frame on llvmpipe); for
-  // tessellation the coarsest patch grid whose patches need at most max_tess_level segments a side. Found
-  // again only when the view, the scale or the grid changes.
-  MeshPlan terrainMesh(const ParamSet& p, const HeightField& hf, bool tess) {
-    int grid = p.i("grid");
-    if (grid == 1) throw InputError("grid=1: a grid needs 2 vertices a side at least; give 2 or more, or 0 to derive it");
-    const bool derived = grid == 0;
-    if (derived && tess) grid = patchGrid(hf, p.i("max_tess_level"));
-    const double s = p.f("height_scale");
-    double px = -1;
-    if (!tess) {
-      char key[160];
-      std::snprintf(key, sizeof key, "%.9g %.9g %.9g %.9g %.9g %.9g %d", shown_.eye.x, shown_.eye.y, shown_.eye.z, s,
-                    shown_.focal, p.f("pixel_error"), grid);
-      const HeightMapCache::ViewGrid& v = map_.viewGrid(key, [&] {
-        const int g = derived ? coarsestGridOnScreen(hf, map_.table(), shown_.eye, s, shown_.focal, p.f("pixel_error")) : grid;
-        return HeightMapCache::ViewGrid{g, gridScreenError(hf, gridSize(hf, g), map_.table().stride, shown_.eye, s,
-                                                           shown_.focal, 1e300)};
-      });
-      grid = v.grid, px = v.px;
-    }
-    const GridSize n = gridSize(hf, grid);
-    const std::string size = std::to_string(n.nu) + " × " + std::to_string(n.nv);
-    mesh_ = {"terrain " + size, size + (derived ? tr(" derived") : ""), n.nu, n.nv, gridLod(hf, n), px};
-    return mesh_;
-  }
-
   HeightMapCache map_;
-  Shown shown_;
-  MeshPlan mesh_;
 };
 
 CGLAB_STEP(HeightMapping);

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <memory>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -68,7 +69,7 @@ class Mipmapping : public Step {
 
   // The scene once, or twice side by side: the same view, `mip` left of the divider, `mip_right` right of it.
   void draw(const ParamSet& p, Frame& f) override {
-    if (p.b("measure") && f.aov == 0) measureModes(p, f);
+    if (p.b("measure") && f.aov == 0) f.drawn = measureModes(p, f);
     ParamSet right = p;
     right.set("mip", p.choice("mip_right"));
     f.split(int(std::lround(p.f("split") * f.width)), [&] { drawScene(p, f); }, [&] { drawScene(right, f); });
@@ -92,12 +93,13 @@ class Mipmapping : public Step {
     std::vector<Note> n = {{"mip level read", level}, {"|N| before normalizing", length}};
     if (m.events("toksvig")) n.push_back({"Toksvig factor ft", factor});
     n.push_back({"zero-length tangent fallback", fallback, m.events("fallback") > 0});
-    if (!p.b("measure")) return n;
-    for (const auto& r : measured_) {
+    const auto* modes = m.drawn<std::shared_ptr<const ModesMeasured>>();
+    if (!p.b("measure") || !modes) return n;
+    for (const auto& r : (*modes)->rows) {
       const std::string flicker =
           r.error.referenceFlicker > 0 ? trf("%.2f× ref", r.error.flickerRatio()) : tr("- (no motion)");
       n.push_back({r.value, trf("flicker %s, PSNR %.1f dB, bias %+.1f %%, %.2f ms, %zu KiB", flicker.c_str(),
-                                r.error.psnrMean, r.error.biasPercent, r.msPerFrame, bytes_.at(r.value) / 1024)});
+                                r.error.psnrMean, r.error.biasPercent, r.msPerFrame, (*modes)->bytes.at(r.value) / 1024)});
     }
     return n;
   }
@@ -138,28 +140,32 @@ class Mipmapping : public Step {
     moon.draw();
   }
 
-  // The panel's measurement runs inside the frame being drawn, in nested passes (Frame::subPass). Redone when a
-  // parameter that changes the picture changes.
-  void measureModes(const ParamSet& p, Frame& f) {
+  // The panel's measurement of every mode (the frame's Frame::drawn with `measure`), for the parameters in key.
+  struct ModesMeasured {
+    std::string key;
+    std::vector<SweepRow> rows;
+    std::map<std::string, size_t> bytes;  // each mode's two textures
+  };
+  // Runs inside the frame being drawn, in nested passes (Frame::subPass); redone when a parameter that changes
+  // the picture changes, else the latest is shown again.
+  std::shared_ptr<const ModesMeasured> measureModes(const ParamSet& p, Frame& f) {
     std::string key;
     for (const auto& [k, v] : p.texts())
       if (k != "split" && k != "mip" && k != "mip_right" && k != "view") key += k + "=" + v + ";";
-    if (key == measuredKey_) return;
-    for (const auto& m : kModes) {  // first, as they throw for a bad map: nothing below needs undoing then
+    if (latest_ && latest_->key == key) return latest_;
+    auto m = std::make_shared<ModesMeasured>();
+    m->key = key;
+    for (const auto& mode : kModes) {  // first, as they throw for a bad map: nothing below needs undoing then
       ParamSet q = p;
-      q.set("mip", m);
-      bytes_[m] = f.gpu.texture(q, "normal_map", textureOptions(q, false)).bytes +
-                  f.gpu.texture(q, "moon_map", textureOptions(q, true)).bytes;
+      q.set("mip", mode);
+      m->bytes[mode] = f.gpu.texture(q, "normal_map", textureOptions(q, false)).bytes +
+                       f.gpu.texture(q, "moon_map", textureOptions(q, true)).bytes;
     }
     auto render = [&](const ParamSet& q, int w, int h) { return f.subPass(q, w, h, [&](Frame& n) { draw(q, n); }); };
-    measured_ = shimmerSweep(render, p, {"split=1", "measure=0", "view=shaded"}, "mip", kModes, {"mip=none"},
-                             kPanelSpec);
-    measuredKey_ = key;
+    m->rows = shimmerSweep(render, p, {"split=1", "measure=0", "view=shaded"}, "mip", kModes, {"mip=none"}, kPanelSpec);
+    return latest_ = std::move(m);
   }
-
-  std::string measuredKey_;
-  std::vector<SweepRow> measured_;
-  std::map<std::string, size_t> bytes_;
+  std::shared_ptr<const ModesMeasured> latest_;
 };
 
 CGLAB_STEP(Mipmapping);

@@ -104,7 +104,7 @@ class Moon : public Step {
   }
 
   void draw(const ParamSet& p, Frame& f) override {
-    viewHeight_ = f.height;
+    f.drawn = ViewHeight{f.height};
     const std::string mode = p.choice("mode"), tangents = p.choice("tangents");
     const int prec = p.i("prec");
     const bool texture = mode != "normal_map", normalMap = mode != "texture";
@@ -134,16 +134,20 @@ class Moon : public Step {
   }
 
   std::vector<Note> notes(const ParamSet& p, const Measured& m) const override {
-    const double px = sphereSilhouetteErrorPx(p.i("prec"), p.f("cam_distance"), viewHeight_, kFovDeg);
-    const std::string silhouette =
-        px < 0 ? tr("none: the camera is inside the sphere") : trf("%.2f px at %d px tall", px, viewHeight_);
     const std::string bend = trf("mean %.2f°, max %.1f°", m.mean("bend", "fragments"), m.max("max_bend"));
+    const ViewHeight* view = m.drawn<ViewHeight>();
+    if (!view) return {{"normal bent by the map", bend}};  // no frame yet: no picture to measure the outline in
+    const double px = sphereSilhouetteErrorPx(p.i("prec"), p.f("cam_distance"), view->px, kFovDeg);
+    const std::string silhouette =
+        px < 0 ? tr("none: the camera is inside the sphere") : trf("%.2f px at %d px tall", px, view->px);
     return {{"silhouette error", silhouette, px >= 0.5}, {"normal bent by the map", bend}};
   }
 
  private:
   static constexpr double kFovDeg = 45;  // the orbit camera's vertical field of view (camera.h)
-  int viewHeight_ = 720;                 // the last frame's; before one, the window's and the bench's
+  struct ViewHeight {                    // the frame's height: the silhouette's error is in its pixels
+    int px;
+  };
 };
 
 CGLAB_STEP(Moon);

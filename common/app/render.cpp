@@ -15,7 +15,7 @@ Renderer::~Renderer() {
   glDeleteBuffers(1, &counterBuffer_);
 }
 
-void Renderer::pass(Step& step, const ParamSet& p, gl::Framebuffer& fb, int aov, bool measure) {
+std::any Renderer::pass(Step& step, const ParamSet& p, gl::Framebuffer& fb, int aov, bool measure) {
   res_.beginFrame(measure, aov != 0, step.counters());
   fb.bind(aov != 0);
   fb.clear();
@@ -26,8 +26,9 @@ void Renderer::pass(Step& step, const ParamSet& p, gl::Framebuffer& fb, int aov,
     glNamedBufferSubData(counterBuffer_, 0, sizeof zero, zero.data());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, counterBuffer_);
   }
-  Frame f{orbitCamera(p, float(fb.width()) / float(fb.height())), fb.width(), fb.height(), aov, res_, measure};
+  Frame f{orbitCamera(p, float(fb.width()) / float(fb.height())), fb.width(), fb.height(), aov, res_, measure, {}};
   step.draw(p, f);
+  return std::move(f.drawn);
 }
 
 FrameStats Renderer::drawFrame(Step& step, const ParamSet& p, gl::Framebuffer& fb, Measure m) {
@@ -35,8 +36,9 @@ FrameStats Renderer::drawFrame(Step& step, const ParamSet& p, gl::Framebuffer& f
   const bool measure = m != Measure::None;
   if (measure && pending_) collect();  // one measured frame in flight at a time: the older one is dropped
   if (measure) timer_.begin();
+  std::any drawn;
   try {
-    pass(step, p, fb, 0, measure);
+    drawn = pass(step, p, fb, 0, measure);
   } catch (...) {  // a step that throws (a broken asset, say) must not leave the timer query running
     if (measure) timer_.end();
     throw;
@@ -45,9 +47,10 @@ FrameStats Renderer::drawFrame(Step& step, const ParamSet& p, gl::Framebuffer& f
   if (measure) {
     timer_.end();
     glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);  // shader atomics become visible to the read-back
-    pending_ = Pending{glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0), step.counters(), p};
+    pending_ = Pending{glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0), step.counters(), p, drawn};
     if (m == Measure::Now) s.measured = collect();
   }
+  s.unmeasured = Measured(std::move(drawn));
   s.cpuMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   s.vertices = res_.vertices(), s.triangles = res_.triangles();
   s.bufferBytes = res_.meshBytes(), s.textureBytes = res_.textureBytes();
@@ -58,7 +61,7 @@ FrameStats Renderer::drawFrame(Step& step, const ParamSet& p, gl::Framebuffer& f
 Measurement Renderer::collect() {
   Counters raw{};
   glGetNamedBufferSubData(counterBuffer_, 0, sizeof raw, raw.data());
-  Measurement m{Measured(std::move(pending_->decls), raw), timer_.ms(), std::move(pending_->params)};
+  Measurement m{Measured(std::move(pending_->decls), raw, std::move(pending_->drawn)), timer_.ms(), std::move(pending_->params)};
   glDeleteSync(static_cast<GLsync>(pending_->fence));
   pending_.reset();
   return m;

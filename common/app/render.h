@@ -28,6 +28,7 @@ struct FrameStats {
   size_t vertices = 0, triangles = 0, bufferBytes = 0, textureBytes = 0;
   double cpuMs = 0;                 // submitting the frame
   std::optional<Measurement> measured;  // with Measure::Now
+  Measured unmeasured;              // the frame's Frame::drawn without counters: its notes when not measured
   std::vector<std::string> errors;  // shader compile errors, file:line
 };
 
@@ -45,7 +46,7 @@ class Renderer {
   Resources& resources() { return res_; }
 
  private:
-  void pass(Step& step, const ParamSet& p, gl::Framebuffer& fb, int aov, bool measure);
+  std::any pass(Step& step, const ParamSet& p, gl::Framebuffer& fb, int aov, bool measure);  // -> Frame::drawn
   Measurement collect();  // reads the counters and the timer of the pending frame (waits for it)
   Resources res_;
   gl::GpuTimer timer_;
@@ -54,6 +55,7 @@ class Renderer {
     void* fence;
     std::vector<CounterDecl> decls;
     ParamSet params;
+    std::any drawn;
   };
   std::optional<Pending> pending_;
 };

@@ -202,7 +202,7 @@ std::vector<float> Frame::subPass(const ParamSet& p, int w, int h, const std::fu
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, scratch);
   target.bind();
   target.clear();
-  Frame nested{orbitCamera(p, float(w) / float(h)), w, h, 0, gpu, measured};
+  Frame nested{orbitCamera(p, float(w) / float(h)), w, h, 0, gpu, measured, {}};
   draw(nested);
   std::vector<float> colour = target.readColorFloat();
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, GLuint(counters));

@@ -2,6 +2,7 @@
 // of windows, files, command lines or ImGui. Steps register themselves with CGLAB_STEP(Class).
 #pragma once
 
+#include <any>
 #include <array>
 #include <functional>
 #include <map>
@@ -41,12 +42,20 @@ struct CounterDecl {
 constexpr size_t kCounterSlots = 16;  // FrameCounters in counters.glsl
 using Counters = std::array<unsigned, kCounterSlots>;
 
-// The counters of one measured frame, decoded by name.
+// The counters of one measured frame, decoded by name, with the step's record of what that frame drew
+// (Frame::drawn): the notes describe the frame the counters came from, not whichever frame came last.
 class Measured {
  public:
-  Measured() = default;
-  Measured(std::vector<CounterDecl> decls, const Counters& raw) : decls_(std::move(decls)), raw_(raw), taken_(true) {}
+  Measured() = default;  // no frame: nothing measured, nothing drawn
+  explicit Measured(std::any drawn) : drawn_(std::move(drawn)) {}  // a frame drawn without measuring
+  Measured(std::vector<CounterDecl> decls, const Counters& raw, std::any drawn)
+      : decls_(std::move(decls)), raw_(raw), taken_(true), drawn_(std::move(drawn)) {}
   bool taken() const { return taken_; }  // false: no frame was measured (every value reads 0)
+  // The record the step's draw() left in Frame::drawn, or nullptr when there is none (no frame yet)
+  template <class T>
+  const T* drawn() const {
+    return std::any_cast<T>(&drawn_);
+  }
   unsigned events(const std::string& name) const;
   double sum(const std::string& name) const;
   double max(const std::string& name) const;
@@ -61,6 +70,7 @@ class Measured {
   std::vector<CounterDecl> decls_;
   Counters raw_{};
   bool taken_ = false;
+  std::any drawn_;
 };
 
 // A line the step adds to the panel (and bench/metadata), measured from the last frame.
@@ -120,6 +130,9 @@ struct Frame {
   int aov = 0;  // the AOV being captured, 0 for the shaded colour pass
   Resources& gpu;
   bool measured = false;  // this pass counts (its programs have MEASURE 1)
+  // What the step chose while drawing that its notes tell (the mesh, the view's scale), as a value of the
+  // step's own type: the framework keeps it with the frame's counters and hands both to notes()
+  std::any drawn;
   // Uses `prog` and uploads every uniform parameter under its own name, the aov index and the
   // textbook's matrices (mv_matrix, proj_matrix, norm_matrix) for `model`.
   void use(gl::Program& prog, const ParamSet& p, const glm::mat4& model) const;
@@ -141,7 +154,8 @@ class Step {
   virtual void draw(const ParamSet& p, Frame& f) = 0;
   // The counters its shaders write (none by default).
   virtual std::vector<CounterDecl> counters() const { return {}; }
-  // Measured lines for the panel, from a measured colour pass's counters (all 0 when none was measured).
+  // Lines for the panel about one colour pass: its parameters, its counters (all 0 when it was not measured)
+  // and what its draw() recorded in Frame::drawn (m.drawn<T>(), nullptr before any frame).
   virtual std::vector<Note> notes(const ParamSet&, const Measured&) const { return {}; }
 };
 

@@ -300,7 +300,7 @@ int runWindow(const WindowOptions& opt) {
         status.measuredAgoS = Panel::kSampleS * std::floor((now - sampledAt) / Panel::kSampleS), status.gpuMs = measured->gpuMs;
       if (s.toggleHelp) panel.toggleHelp(), s.toggleHelp = false;
       const int before = current;
-      const auto notes = measured ? step.notes(measured->params, measured->counters) : step.notes(p, Measured());
+      const auto notes = measured ? step.notes(measured->params, measured->counters) : step.notes(p, stats.unmeasured);
       if (panel.draw(s.infos, current, p, stats, status, notes, inputError) || current != before)
         ++version, s.clock.input();
       ImGui::Render();

@@ -1,5 +1,6 @@
 #include "common/ui/panel.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -20,6 +21,9 @@ const ImVec4 kErrorColour(1, 0.35f, 0.35f, 1), kWarningColour(1.0f, 0.6f, 0.2f, 
 }  // namespace
 
 const char* Panel::seen(const std::string& text) {
+  // every atlas holds printable ASCII (UiFont::build adds ImGui's default ranges, and so does ImGui's own
+  // font): most texts need no decoding
+  if (std::all_of(text.begin(), text.end(), [](char c) { return c >= 0x20 && c < 0x7f; })) return text.c_str();
   const ImFont* font = ImGui::GetFont();
   for (ImWchar c : codepoints(text))
     if (!font->FindGlyphNoFallback(c)) missing_.insert(c);

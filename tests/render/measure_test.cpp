@@ -68,7 +68,7 @@ TEST(Measuring, CountersAreDeclaredOnceAndNumberedByTheFramework) {
   raw[0] = 7, raw[1] = 1u << 31, raw[2] = 3;  // 3 + 2^31·2^-32 = 3.5
   const float largest = 2.25f;
   std::memcpy(&raw[3], &largest, sizeof largest);
-  const Measured m(decls, raw);
+  const Measured m(decls, raw, {});
   EXPECT_EQ(m.events("a"), 7u);
   EXPECT_DOUBLE_EQ(m.sum("b"), 3.5);
   EXPECT_DOUBLE_EQ(m.max("c"), 2.25);

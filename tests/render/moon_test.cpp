@@ -300,13 +300,19 @@ TEST_F(MoonTest, SilhouetteErrorBoundsTheOutlineAndTheDefaultPrecMeetsHalfAPixel
   const double atDefault = sphereSilhouetteErrorPx(s.params.i("prec"), d, 720, 45);
   EXPECT_LT(atDefault, 0.5);
   EXPECT_GT(sphereSilhouetteErrorPx(s.params.i("prec") - 8, d, 720, 45), 0.5) << "a smaller default would do";
+  // the notes of a frame 720 px tall (narrow: only its height counts)
   auto step = makeStep("10.3");
-  const auto notes = step->notes(s.params, {});
-  ASSERT_FALSE(notes.empty());
-  EXPECT_FALSE(notes[0].warning) << notes[0].text;
-  ParamSet coarse = s.params;
-  coarse.set("prec", "24");
-  EXPECT_TRUE(step->notes(coarse, {})[0].warning);
+  auto silhouetteNote = [&](const std::vector<std::string>& sets) {
+    const PreparedStep at = prepare("10.3", sets);
+    const auto notes = step->notes(at.params, renderStep("10.3", sets, 16, 720).counters());
+    EXPECT_TRUE(!notes.empty() && notes[0].label == "silhouette error");
+    EXPECT_NE(notes.at(0).text.find("720 px tall"), std::string::npos) << notes[0].text;
+    return notes.at(0);
+  };
+  EXPECT_FALSE(silhouetteNote({}).warning);
+  EXPECT_TRUE(silhouetteNote({"prec=24"}).warning);
+  // before any frame there is no picture to measure the outline in, and no line about it
+  for (const Note& n : step->notes(s.params, Measured())) EXPECT_NE(n.label, "silhouette error");
 }
 
 // lunar_normals_derived is made on first use from the cached lunar_height with `cglab normalmap` at the
