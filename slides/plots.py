@@ -27,23 +27,25 @@ def flip_share(series, ax):
     ax.set_ylabel("normals facing away (% of pixels)")
 
 
+def paired_bars(ax, names, left, right, rotation=0):
+    """Two bars a name: (values, label) on its left and on its right."""
+    x = range(len(names))
+    for offset, (values, label) in ((-0.2, left), (0.2, right)):
+        ax.bar([i + offset for i in x], values, width=0.4, label=label)
+    ax.set_xticks(list(x), names, rotation=rotation)
+
+
 def tangent_error(series, ax):
-    modes = [r["tangents"] for r in series]
-    x = range(len(modes))
-    ax.bar([i - 0.2 for i in x], [r["cap_max_deg"] for r in series], width=0.4, label="max in polar caps")
-    ax.bar([i + 0.2 for i in x], [r["mean_deg"] for r in series], width=0.4, label="mean, whole sphere")
+    paired_bars(ax, [r["tangents"] for r in series], ([r["cap_max_deg"] for r in series], "max in polar caps"),
+                ([r["mean_deg"] for r in series], "mean, whole sphere"), rotation=15)
     ax.set_yscale("symlog", linthresh=0.01)
-    ax.set_xticks(list(x), modes, rotation=15)
     ax.set_ylabel("tangent angle error (degrees)")
 
 
 def mip_bias(series, ax):
-    modes = [r["mip"] for r in series]
-    x = range(len(modes))
-    ax.bar([i - 0.2 for i in x], [r["bias_percent"] for r in series], width=0.4, label="brightness bias (%)")
-    ax.bar([i + 0.2 for i in x], [r["flicker_ratio"] for r in series], width=0.4, label="flicker / reference's")
+    paired_bars(ax, [r["mip"] for r in series], ([r["bias_percent"] for r in series], "brightness bias (%)"),
+                ([r["flicker_ratio"] for r in series], "flicker / reference's"))
     ax.axhline(0, color="black", linewidth=0.8)
-    ax.set_xticks(list(x), modes)
     ax.set_ylabel("against the 8x8 supersampled reference")
 
 
@@ -55,9 +57,9 @@ def speed_accuracy_front(series, ax):
     front = sorted((r for r in series if r["front"]), key=lambda r: r["lookups"])
     ax.plot([r["lookups"] for r in front], [r["p99_texels"] for r in front], marker="o", label="front")
     for r in series:
-        if r["configuration"] == "occlusion 8-32":
+        if r.get("default"):
             ax.scatter([r["lookups"]], [r["p99_texels"]], marker="*", s=220, color="red", zorder=3,
-                       label="default: occlusion, 8-32 layers")
+                       label="default: %s, %s layers" % (r["mode"], r["layers"]))
     last = None  # names the front's points, skipping those too close to the last one named to read
     for r in front:
         if last is None or r["lookups"] > 1.3 * last + 0.5:

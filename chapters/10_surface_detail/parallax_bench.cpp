@@ -66,6 +66,8 @@ void benchParallax(double) {
               "ms per frame at %dx%d (%d frames) ==\n", defaults.f("height_scale"), kErrorW, kErrorH, kWidth, kHeight, kFrames);
   std::printf("%-15s %8s %10s %10s %10s %9s %9s %6s\n", "mode", "layers", "p50 tex", "p99 tex", "< 1 tex", "lookups",
               "wall ms", "front");
+  const std::string def = std::to_string(defMin) + "-" + std::to_string(defMax);
+  auto isDefault = [&](const Row& r) { return r.mode == defaults.choice("mode") && r.layers == def; };
   nlohmann::json series = nlohmann::json::array();
   for (const Row& r : rows) {
     std::printf("%-15s %8s %10.3f %10.3f %9.2f%% %9.2f %9.2f %6s\n", r.mode.c_str(), r.layers.c_str(), r.p50, r.p99,
@@ -74,12 +76,12 @@ void benchParallax(double) {
     const std::string configuration = r.layers == "-" ? r.mode : r.mode + " " + r.layers;
     series.push_back({{"configuration", configuration}, {"mode", r.mode}, {"layers", r.layers}, {"p50_texels", r.p50},
                       {"p99_texels", r.p99},
-                      {"share_below_1_texel", r.below1}, {"lookups", r.lookups}, {"ms", r.ms}, {"front", r.front}});
+                      {"share_below_1_texel", r.below1}, {"lookups", r.lookups}, {"ms", r.ms}, {"front", r.front},
+                      {"default", isDefault(r)}});
   }
   record("10.6_speed_accuracy", series);
-  const std::string def = std::to_string(defMin) + "-" + std::to_string(defMax);
   for (const Row& r : rows)
-    if (r.mode == defaults.choice("mode") && r.layers == def)
+    if (isDefault(r))
       std::printf("default (%s, %s layers): %s the front\n", r.mode.c_str(), def.c_str(), r.front ? "on" : "NOT on");
   std::printf("lookups: height lookups per fragment, mean; %.2f %% of the pixels have their exact hit beyond the "
               "plane's edge: there a displaced surface shows its silhouette, the flat plane shows relief\n",

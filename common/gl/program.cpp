@@ -17,6 +17,16 @@ fs::path shaderRoot() {
 
 namespace {
 
+// The info log of a shader (glGetShaderiv, glGetShaderInfoLog) or a program (glGetProgramiv, ...InfoLog).
+template <class GetIv, class GetLog>
+std::string infoLog(GLuint object, GetIv getiv, GetLog getLog) {
+  GLint len = 0;
+  getiv(object, GL_INFO_LOG_LENGTH, &len);
+  std::string log(size_t(std::max(len, 1)), '\0');
+  getLog(object, len, nullptr, log.data());
+  return log;
+}
+
 std::string readFile(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   if (!in) throw std::runtime_error(p.string() + ": cannot read shader file");
@@ -132,13 +142,7 @@ bool Program::build() {
       glCompileShader(s);
       GLint ok = 0;
       glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-      if (!ok) {
-        GLint len = 0;
-        glGetShaderiv(s, GL_INFO_LOG_LENGTH, &len);
-        std::string log(size_t(std::max(len, 1)), '\0');
-        glGetShaderInfoLog(s, len, nullptr, log.data());
-        throw std::runtime_error(mapLog(log.c_str(), files, lines));
-      }
+      if (!ok) throw std::runtime_error(mapLog(infoLog(s, glGetShaderiv, glGetShaderInfoLog).c_str(), files, lines));
     }
     GLuint prog = glCreateProgram();
     for (GLuint s : shaders) glAttachShader(prog, s);
@@ -146,10 +150,7 @@ bool Program::build() {
     GLint ok = 0;
     glGetProgramiv(prog, GL_LINK_STATUS, &ok);
     if (!ok) {
-      GLint len = 0;
-      glGetProgramiv(prog, GL_INFO_LOG_LENGTH, &len);
-      std::string log(size_t(std::max(len, 1)), '\0');
-      glGetProgramInfoLog(prog, len, nullptr, log.data());
+      const std::string log = infoLog(prog, glGetProgramiv, glGetProgramInfoLog);
       glDeleteProgram(prog);
       std::string names;
       for (const auto& s : stages_) names += (names.empty() ? "" : " + ") + s;
