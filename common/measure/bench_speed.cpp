@@ -5,8 +5,8 @@
 //   window:   `cglab run STEP --frames N --frame-log F` in a child process under Xvfb (started here when
 //             there is no DISPLAY): the ms between consecutive swaps of the whole 1280x720 window, panel and
 //             presentation included, the scene being the 900x720 left of the panel.
-// Goals: the first step at most 1.10x the bare loop headless and 1.5x
-// in the window; every step in the window at most 4x the bare loop (60 fps here).
+// Goals: the first step at most 1.10x the bare loop headless and 1.5x in the window (measured again in
+// alternating rounds, alternatingRatios); every step in the window at most 4x the bare loop (60 fps here).
 #include <unistd.h>
 
 #include <algorithm>
@@ -81,6 +81,30 @@ Row window(const StepInfo& info) {
   return {info.id, quantile(ms, 0.5), quantile(ms, 0.9)};
 }
 
+// The first step's two ratios, measured in alternating rounds: the bare loop, then the step headless and in
+// the window, five times. A ratio is taken within its round, so drift between rounds (tens of percent over
+// minutes here) does not enter it; the goals are judged on the median round.
+constexpr int kRounds = 5;
+struct Ratios {
+  std::vector<double> headless, window;
+};
+Ratios alternatingRatios(const StepInfo& info) {
+  Ratios r;
+  for (int k = 0; k < kRounds; ++k) {
+    const double bare = bareLoop("headless").median;
+    r.headless.push_back(headless(info).median / bare);
+    r.window.push_back(window(info).median / bare);
+  }
+  return r;
+}
+std::string spread(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  char text[96];
+  std::snprintf(text, sizeof text, "%.2fx (median of %zu rounds, %.2f-%.2f)", quantile(v, 0.5), v.size(), v.front(),
+                v.back());
+  return text;
+}
+
 void benchSpeed(double) {
   std::printf("\n== speed: each step's default frame at %dx%d against the bare loop (tools/bare_loop.cpp) ==\n",
               kWidth, kHeight);
@@ -112,11 +136,12 @@ void benchSpeed(double) {
                       {"bare_headless_ms", bareHeadless.median}});
     char line[160];
     if (k == 0) {
-      std::snprintf(line, sizeof line, "%s headless %.2fx the bare loop (goal 1.10x): %s", info.id.c_str(), xh,
-                    xh <= 1.10 ? "met" : "missed");
+      const Ratios r = alternatingRatios(info);
+      std::snprintf(line, sizeof line, "%s headless %s the bare loop (goal 1.10x): %s", info.id.c_str(),
+                    spread(r.headless).c_str(), quantile(r.headless, 0.5) <= 1.10 ? "met" : "missed");
       goals.push_back(line);
-      std::snprintf(line, sizeof line, "%s window %.2fx the bare loop (goal 1.5x): %s", info.id.c_str(), xw,
-                    xw <= 1.5 ? "met" : "missed");
+      std::snprintf(line, sizeof line, "%s window %s the bare loop (goal 1.5x): %s", info.id.c_str(),
+                    spread(r.window).c_str(), quantile(r.window, 0.5) <= 1.5 ? "met" : "missed");
       goals.push_back(line);
     }
     std::snprintf(line, sizeof line, "%s window %.2fx the bare loop, %.0f fps (goal 4x, 60 fps): %s", info.id.c_str(),
