@@ -30,7 +30,9 @@ class Parallax : public Step {
                         "height of white above black; the plane is the relief's top; negative: white lowest")
             .log(),
         ParamDecl::integer("min_layers", 8, 1, 256, "", "march layers seen head-on"),
-        ParamDecl::integer("max_layers", 32, 1, 256, "", "march layers at a grazing view (blended by the view's cosine)"),
+        // 16: at the 45° view 99.7 % of the pixels within one texel of the exact hit at 4.7 lookups a pixel; 32
+        // reaches 99.8 % at 6.0 and costs the default frame 1.5-2 ms more in the window (`cglab bench 10.6`)
+        ParamDecl::integer("max_layers", 16, 1, 256, "", "march layers at a grazing view (blended by the view's cosine)"),
         ParamDecl::flag("self_shadow", false, "shadows of the relief: a second march from the hit toward the light")
             .compiledIn(),
         ParamDecl::choice("view", "shaded", {"shaded", "steps", "uv_shift"},

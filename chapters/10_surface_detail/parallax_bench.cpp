@@ -72,7 +72,7 @@ void benchParallax(double) {
   for (const Row& r : rows) {
     std::printf("%-15s %8s %10.3f %10.3f %9.2f%% %9.2f %9.2f %6s\n", r.mode.c_str(), r.layers.c_str(), r.p50, r.p99,
                 100 * r.below1, r.lookups, r.ms, r.front ? "*" : "");
-    // "occlusion 8-32", "none": the row the deck's numbers name
+    // "occlusion 8-16", "none": the row the deck's numbers name
     const std::string configuration = r.layers == "-" ? r.mode : r.mode + " " + r.layers;
     series.push_back({{"configuration", configuration}, {"mode", r.mode}, {"layers", r.layers}, {"p50_texels", r.p50},
                       {"p99_texels", r.p99},

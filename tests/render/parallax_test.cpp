@@ -31,7 +31,7 @@ std::vector<std::string> with(std::vector<std::string> a, const std::vector<std:
 
 }  // namespace
 
-// The goal: at the default layer count (8 head-on to 32 at grazing), occlusion mode's shifted uv
+// The goal: at the default layer count (8 head-on to 16 at grazing), occlusion mode's shifted uv
 // lies within one texel of the exact intersection on 99 % of the covered pixels, at a 45° view.
 TEST(ParallaxAccuracy, OcclusionWithinOneTexelOn99PercentAt45Degrees) {
   const UvError e = uvError(with(kWall45, {"mode=occlusion"}));
