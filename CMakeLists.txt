@@ -25,7 +25,7 @@ if(CGLAB_FUZZ)  # coverage for the fuzzers in every object they link (the parser
 endif()
 
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(DEPS REQUIRED IMPORTED_TARGET glfw3 egl OpenImageIO imgui)
+pkg_check_modules(DEPS REQUIRED IMPORTED_TARGET glfw3 egl glx OpenImageIO imgui)
 find_package(glm REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(GTest REQUIRED)

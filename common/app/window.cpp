@@ -12,8 +12,9 @@
 #include <backends/imgui_impl_opengl3.h>
 
 #include "common/app/cli.h"
-#include "common/assets/assets.h"
 #include "common/app/headless.h"
+#include "common/app/present.h"
+#include "common/assets/assets.h"
 #include "common/gl/context.h"
 #include "common/gl/gl.h"
 #include "common/i18n/text.h"
@@ -72,6 +73,7 @@ struct Session {  // every step of the chapter, each with its own parameter valu
   std::vector<StepInfo> infos;
   double scroll = 0, lastSwap = 0;
   bool toggleHelp = false;
+  bool exposed = false;  // the window system asked for a redraw: the front buffer may have lost the panel
   FrameClock clock;
 };
 
@@ -132,10 +134,11 @@ void screenshot(const std::string& path, int w, int h) {
   writePng(path, w, h, 3, img, {{"Software", std::string("CG Lab ") + CGLAB_VERSION}});
 }
 
-// Every frame drawn: when (s since the window opened) and, for a frame drawn right after the one before
-// (no sleep between), the ms between their swaps.
+// Every frame drawn: when (s since the window opened), for a frame drawn right after the one before (no
+// sleep between) the ms between their presents, and whether it was presented whole or the scene alone.
 struct FrameLogEntry {
   double at, ms;  // ms < 0: the window slept before this frame
+  bool whole;
 };
 void writeFrameLog(const std::string& path, const std::vector<FrameLogEntry>& log) {
   writeAtomically(path, [&](const std::string& tmp) {
@@ -144,8 +147,9 @@ void writeFrameLog(const std::string& path, const std::vector<FrameLogEntry>& lo
     std::fprintf(f, "[");
     for (size_t k = 0; k < log.size(); ++k) {
       std::fprintf(f, "%s\n{\"t\": %.4f, \"ms\": ", k ? "," : "", log[k].at);
-      if (log[k].ms < 0) std::fprintf(f, "null}");
-      else std::fprintf(f, "%.4f}", log[k].ms);
+      if (log[k].ms < 0) std::fprintf(f, "null");
+      else std::fprintf(f, "%.4f", log[k].ms);
+      std::fprintf(f, ", \"presented\": \"%s\"}", log[k].whole ? "whole" : "scene");
     }
     std::fprintf(f, "\n]\n");
     if (std::fclose(f) != 0) throw std::runtime_error("cannot write " + tmp);
@@ -195,7 +199,7 @@ int runWindow(const WindowOptions& opt) {
   glfwSetKeyCallback(win, onKey);
   glfwSetCharCallback(win, onChar);
   glfwSetWindowSizeCallback(win, [](GLFWwindow* w, int, int) { onInput(w); });
-  glfwSetWindowRefreshCallback(win, [](GLFWwindow* w) { onInput(w); });
+  glfwSetWindowRefreshCallback(win, [](GLFWwindow* w) { onInput(w).exposed = true; });
   glfwSetWindowFocusCallback(win, [](GLFWwindow* w, int) { onInput(w); });
 
   ImGui::CreateContext();
@@ -209,6 +213,7 @@ int runWindow(const WindowOptions& opt) {
     Renderer renderer;
     Panel panel;
     PanelImage panelImage;
+    Presenter presenter(win, opt.frames <= 0);
     int fbw = 0, fbh = 0;
     gl::Framebuffer fb(gl::Framebuffer::WindowColumns{}, 1, 1);
     double lastX = 0, lastY = 0, lastFileCheck = 0;
@@ -238,7 +243,7 @@ int runWindow(const WindowOptions& opt) {
       }
       if (fbw < kMinWidth || fbh < kMinHeight) {  // a window manager that ignores the size limits
         drawTooSmall(fbw, fbh);
-        glfwSwapBuffers(win);
+        presenter.presentWhole(false);
         s.clock.idle();
         glfwWaitEventsTimeout(FrameClock::kFileCheckS);  // --seconds still ends it
         continue;
@@ -304,20 +309,27 @@ int runWindow(const WindowOptions& opt) {
       if (panel.draw(s.infos, current, p, stats, status, notes, inputError) || current != before)
         ++version, s.clock.input();
       ImGui::Render();
-      panelImage.draw(ImGui::GetDrawData(), 0, viewW, fbw - viewW, fbh);
+      // the panel's columns untouched where the screen shows the kept panel; the last frame of --frames
+      // draws them, for its screenshot (read from the back buffer: llvmpipe reads a window's front as black)
+      const bool last = opt.frames > 0 && frame >= opt.frames;
+      if (s.exposed) presenter.exposed(), s.exposed = false;
+      const bool keep = presenter.panelOnScreen() && !last;
+      const bool panelDrawn = panelImage.draw(ImGui::GetDrawData(), 0, viewW, fbw - viewW, fbh, keep);
       if (font.add(panel.takeMissingGlyphs())) {  // drawn as '?' this frame, in the next one as themselves
         ImGui_ImplOpenGL3_DestroyFontsTexture();
         ImGui_ImplOpenGL3_CreateFontsTexture();
         panelImage.forget();
         s.clock.input();
       }
-      if (opt.frames > 0 && frame >= opt.frames) {
+      if (last) {
         if (!opt.screenshot.empty()) screenshot(opt.screenshot, fbw, fbh);
         break;
       }
-      glfwSwapBuffers(win);
+      const bool whole = !keep || panelDrawn;
+      if (whole) presenter.presentWhole();
+      else presenter.presentScene(viewW, fbh);
       const double done = glfwGetTime();
-      frameLog.push_back({done, continuous ? 1000 * (done - s.lastSwap) : -1});
+      frameLog.push_back({done, continuous ? 1000 * (done - s.lastSwap) : -1, whole});
       s.clock.drawn(done, stats.cpuMs, continuous);
       s.lastSwap = done, continuous = true;
       ++frame;

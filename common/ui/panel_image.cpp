@@ -60,7 +60,7 @@ void PanelImage::resize(int width, int height) {
   drawn_.clear();
 }
 
-bool PanelImage::draw(ImDrawData* d, GLuint target, int left, int width, int height) {
+bool PanelImage::draw(ImDrawData* d, GLuint target, int left, int width, int height, bool onScreen) {
   const float black[] = {0, 0, 0, 1};
   const float leftUnits = float(left) / d->FramebufferScale.x;
   if (!rightOf(d, leftUnits - 1.5f)) {  // over the picture too: straight into the window, the panel's columns cleared
@@ -87,6 +87,7 @@ bool PanelImage::draw(ImDrawData* d, GLuint target, int left, int width, int hei
     std::swap(drawn_, next_);
   }
   glBindFramebuffer(GL_FRAMEBUFFER, target);
+  if (!redraw && onScreen) return false;
   glBlitNamedFramebuffer(fbo_, target, 0, 0, width, height, left, 0, left + width, height, GL_COLOR_BUFFER_BIT,
                          GL_NEAREST);
   return redraw;

@@ -24,8 +24,9 @@ class PanelImage {
   // Draws `d` (ImGui::GetDrawData()) into framebuffer `target` (0: the window's back buffer), `height`
   // framebuffer pixels high: the columns from `left` to `left + width` from the kept texture when that holds
   // these lists, all of it directly when anything lies left of `left`. Returns whether the lists were drawn
-  // (not copied) this frame. Leaves `target` bound.
-  bool draw(ImDrawData* d, GLuint target, int left, int width, int height);
+  // (not copied) this frame. With `onScreen` (the screen shows the kept texture: Presenter::panelOnScreen)
+  // unchanged lists leave `target` alone, and the frame presents the scene alone. Leaves `target` bound.
+  bool draw(ImDrawData* d, GLuint target, int left, int width, int height, bool onScreen = false);
   // The font atlas changed: the same lists now show other glyphs.
   void forget() { drawn_.clear(); }
 

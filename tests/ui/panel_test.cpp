@@ -8,6 +8,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include <nlohmann/json.hpp>
 
@@ -383,6 +384,29 @@ TEST(Panel, ChinesePathsDisplayAfterOneFrame) {
   EXPECT_FALSE(panels.font.add(codepoints(path))) << "nothing new: no rebuild";
 }
 
+namespace {
+
+// A 1280x720 picture of 10.1's window: the panel is the right Panel::kWidth pixels, its title bar ImGui's
+// dark style's blue (0.16, 0.29, 0.48), its body the window background (0.06) with text on it; the scene
+// left of it has the gold torus.
+void expectPanelBesideTorus(const Image& img, const std::string& what) {
+  ASSERT_EQ(img.width, 1280) << what;
+  ASSERT_EQ(img.height, 720) << what;
+  auto px = [&](int x, int y, int c) { return img.pixels[(size_t(y) * img.width + x) * img.channels + c]; };
+  const int x0 = 1280 - int(Panel::kWidth);
+  int title = 0, text = 0, gold = 0;
+  for (int x = x0 + 2; x < 1278; ++x) title += std::abs(px(x, 8, 2) - 0.48f) < 0.03f && std::abs(px(x, 8, 0) - 0.16f) < 0.03f;
+  for (int y = 30; y < 400; ++y)
+    for (int x = x0 + 2; x < 1278; ++x) text += px(x, y, 0) > 0.8f && px(x, y, 1) > 0.8f && px(x, y, 2) > 0.8f;
+  for (int y = 0; y < 720; y += 4)
+    for (int x = 0; x < x0; x += 4) gold += px(x, y, 0) > px(x, y, 2) + 0.1f;
+  EXPECT_GT(title, int(Panel::kWidth) / 2) << what << ": no title bar of the panel";
+  EXPECT_GT(text, 500) << what << ": no text in the panel";
+  EXPECT_GT(gold, 1000) << what << ": no torus";
+}
+
+}  // namespace
+
 // The real window: GLFW on GLX under Xvfb, 30 frames, a screenshot with the panel in it.
 TEST(Window, SmokeTestUnderXvfbShowsThePanel) {
   const std::string shot = std::string(CGLAB_TEST_TMP) + "/window.png";
@@ -391,23 +415,9 @@ TEST(Window, SmokeTestUnderXvfbShowsThePanel) {
                           shot + " > /dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   const Image img = readImage(shot);
-  ASSERT_EQ(img.width, 1280);
-  ASSERT_EQ(img.height, 720);
+  expectPanelBesideTorus(img, shot);
   auto px = [&](int x, int y, int c) { return img.pixels[(size_t(y) * img.width + x) * img.channels + c]; };
-  // The panel is the right Panel::kWidth pixels: its title bar is ImGui's dark style's blue
-  // (0.16, 0.29, 0.48), its body the window background (0.06), with text on it.
   const int x0 = 1280 - int(Panel::kWidth);
-  int title = 0, text = 0;
-  for (int x = x0 + 2; x < 1278; ++x) title += std::abs(px(x, 8, 2) - 0.48f) < 0.03f && std::abs(px(x, 8, 0) - 0.16f) < 0.03f;
-  for (int y = 30; y < 400; ++y)
-    for (int x = x0 + 2; x < 1278; ++x) text += px(x, y, 0) > 0.8f && px(x, y, 1) > 0.8f && px(x, y, 2) > 0.8f;
-  EXPECT_GT(title, int(Panel::kWidth) / 2) << "no title bar of the panel";
-  EXPECT_GT(text, 500) << "no text in the panel";
-  // and the scene left of it: the gold torus
-  int gold = 0;
-  for (int y = 0; y < 720; y += 4)
-    for (int x = 0; x < x0; x += 4) gold += px(x, y, 0) > px(x, y, 2) + 0.1f;
-  EXPECT_GT(gold, 1000);
 
   // Same render path both ways: the window's scene equals a headless render of that size. The window draws
   // into its back buffer (BGRX8 under Xvfb), headless into an RGBA8 renderbuffer, and llvmpipe's conversion
@@ -428,6 +438,53 @@ TEST(Window, SmokeTestUnderXvfbShowsThePanel) {
       }
   EXPECT_LE(worst, 1.0f / 255 + 1e-6f) << "window and headless disagree by more than rounding";
   EXPECT_LT(differ, size_t(x0) * 720 * 3 / 1000) << "window and headless disagree in more than 0.1 % of the values";
+}
+
+namespace {
+
+// The X screen as `xwd -root` wrote it: 32-bit ZPixmap pixels, least significant byte first, red in
+// 0xff0000 (Xvfb's depth 24); as RGB floats, top row first. Fails the test for any other layout.
+Image readXwd(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::vector<unsigned char> d((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto field = [&](size_t k) {  // the header's 32-bit big-endian fields
+    return k * 4 + 4 <= d.size() ? uint32_t(d[4 * k]) << 24 | uint32_t(d[4 * k + 1]) << 16 | uint32_t(d[4 * k + 2]) << 8 | d[4 * k + 3] : 0u;
+  };
+  Image img;
+  const uint32_t header = field(0), format = field(2), byteOrder = field(7), bitsPerPixel = field(11),
+                 bytesPerLine = field(12), redMask = field(14), colours = field(19);
+  img.width = int(field(4)), img.height = int(field(5)), img.channels = 3;
+  const size_t start = size_t(header) + size_t(colours) * 12;
+  EXPECT_TRUE(format == 2 && byteOrder == 0 && bitsPerPixel == 32 && redMask == 0xff0000 &&
+              start + size_t(bytesPerLine) * img.height <= d.size())
+      << path << ": not the 32-bit LSB-first ZPixmap of Xvfb's depth 24 (format " << format << ", byte order "
+      << byteOrder << ", " << bitsPerPixel << " bits, red mask " << redMask << ")";
+  if (::testing::Test::HasFailure()) return {};
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x)
+      for (int c : {2, 1, 0}) img.pixels.push_back(d[start + size_t(y) * bytesPerLine + 4 * size_t(x) + c] / 255.0f);
+  return img;
+}
+
+}  // namespace
+
+// A frame whose panel is on the screen already presents the scene alone (GLX_MESA_copy_sub_buffer), and the
+// screen still shows both: the X screen, taken while the window draws, has the panel's title bar and text
+// beside the gold torus, and most of the frames logged were presented in part.
+TEST(Window, PresentsTheSceneAloneWhileThePanelStaysOnTheScreen) {
+  const std::string shot = std::string(CGLAB_TEST_TMP) + "/screen.xwd", log = std::string(CGLAB_TEST_TMP) + "/present.json";
+  std::filesystem::remove(shot), std::filesystem::remove(log);
+  const std::string script = CGLAB_BINARY " run 10.1 --frames 400 --frame-log " + log + " > /dev/null & "
+                             "xdotool search --sync --onlyvisible --name \"CG Lab\" > /dev/null; sleep 1; "
+                             "xwd -root -silent > " + shot + "; wait $!";
+  const std::string cmd = "xvfb-run -a -s '-screen 0 1280x720x24' sh -c '" + script + "'";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd << " (xwd: Debian's x11-apps)";
+  size_t scene = 0, frames = 0;
+  for (const auto& f : nlohmann::json::parse(std::ifstream(log))) ++frames, scene += f["presented"] == "scene";
+  ASSERT_GT(frames, 100u);
+  EXPECT_GT(scene, frames / 2) << "presented in part in " << scene << " of " << frames
+                               << " frames: this GLX lacks GLX_MESA_copy_sub_buffer, or the panel changed in most";
+  expectPanelBesideTorus(readXwd(shot), "the X screen");
 }
 
 namespace {

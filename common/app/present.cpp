@@ -1,0 +1,48 @@
+#include "common/app/present.h"
+
+#include <GL/glx.h>  // this file alone: GLX's GL/gl.h must not meet glad's
+#include <GL/glxext.h>
+#include <GLFW/glfw3.h>
+
+#include <chrono>
+#include <cstring>
+#include <thread>
+
+namespace cglab {
+
+namespace {
+bool hasExtension(Display* d, const char* name) {
+  const char* list = glXQueryExtensionsString(d, DefaultScreen(d));
+  const size_t n = std::strlen(name);
+  for (const char* p = list; p && (p = std::strstr(p, name)); p += n)
+    if ((p == list || p[-1] == ' ') && (p[n] == ' ' || p[n] == '\0')) return true;
+  return false;
+}
+}  // namespace
+
+Presenter::Presenter(GLFWwindow* window, bool vsync) : window_(window) {
+  Display* d = glXGetCurrentContext() ? glXGetCurrentDisplay() : nullptr;  // none: not GLX (Wayland, EGL)
+  if (d && hasExtension(d, "GLX_MESA_copy_sub_buffer")) {
+    copySubBuffer_ = glXGetProcAddress(reinterpret_cast<const GLubyte*>("glXCopySubBufferMESA"));
+    display_ = d, drawable_ = glXGetCurrentDrawable();
+  }
+  const GLFWvidmode* mode = vsync && glfwGetPrimaryMonitor() ? glfwGetVideoMode(glfwGetPrimaryMonitor()) : nullptr;
+  if (vsync) period_ = 1.0 / (mode && mode->refreshRate > 0 ? mode->refreshRate : 60);
+}
+
+void Presenter::presentScene(int width, int height) {
+  // a swap with interval 1 waits for the next refresh; the copy does not, so it waits here for as long
+  if (const double wait = lastPresent_ + period_ - glfwGetTime(); wait > 0)
+    std::this_thread::sleep_for(std::chrono::duration<double>(wait));
+  reinterpret_cast<PFNGLXCOPYSUBBUFFERMESAPROC>(copySubBuffer_)(static_cast<Display*>(display_), drawable_, 0, 0, width,
+                                                                height);
+  lastPresent_ = glfwGetTime();
+}
+
+void Presenter::presentWhole(bool panel) {
+  glfwSwapBuffers(window_);
+  panelShown_ = panel;
+  lastPresent_ = glfwGetTime();
+}
+
+}  // namespace cglab
