@@ -16,6 +16,7 @@
 #include "common/app/tangents_cmd.h"
 #include "common/grade/grade.h"
 #include "common/i18n/text.h"
+#include "common/os/process.h"
 
 namespace cglab {
 
@@ -195,11 +196,12 @@ int renderCmd(const Args& a) {
   return 0;
 }
 
+// ctest's exit status is the command's
 int testCmd() {
-  const std::string cmd = "ctest --test-dir '" CGLAB_BUILD_DIR "' --output-on-failure -j2";
   std::fflush(stdout);
-  execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
-  std::perror("cglab test: cannot run ctest");
+  const Finished ctest = runProcess({.argv = {"ctest", "--test-dir", CGLAB_BUILD_DIR, "--output-on-failure", "-j2"}});
+  if (ctest.ending == Finished::Exited) return ctest.code;
+  std::fprintf(stderr, "cglab test: %s\n", ctest.ending == Finished::NotStarted ? "cannot run ctest" : "ctest was killed");
   return 1;
 }
 

@@ -1,10 +1,5 @@
 #include "common/app/sequence.h"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -15,9 +10,9 @@
 #include <vector>
 
 #include "common/image/image_io.h"
+#include "common/os/atomic_file.h"
+#include "common/os/process.h"
 #include "common/params/params.h"
-
-extern char** environ;
 
 namespace cglab {
 
@@ -86,13 +81,7 @@ void writeFilmstrip(const std::string& base, int frames, const FilmstripSpec& sp
   writePng(out, w, h, 3, rgb, meta);
 }
 
-bool haveFfmpeg() {
-  const char* path = std::getenv("PATH");
-  std::istringstream dirs(path ? path : "");
-  for (std::string dir; std::getline(dirs, dir, ':');)
-    if (!dir.empty() && access((fs::path(dir) / "ffmpeg").c_str(), X_OK) == 0) return true;
-  return false;
-}
+bool haveFfmpeg() { return !findExecutable("ffmpeg").empty(); }
 
 void writeMp4(const std::string& base, int frames, double fps, const std::string& out) {
   if (!haveFfmpeg()) throw InputError("mp4: ffmpeg is not installed; apt-get install ffmpeg, or drop the MP4");
@@ -111,23 +100,13 @@ void writeMp4(const std::string& base, int frames, double fps, const std::string
                                      "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2",  // yuv420p needs even sizes
                                      "-c:v", "libx264", "-pix_fmt", "yuv420p", "-crf", "16",
                                      "-movflags", "+faststart", "-f", "mp4", tmp};
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t io;
-    posix_spawn_file_actions_init(&io);
-    posix_spawn_file_actions_addopen(&io, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&io, STDERR_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    pid_t pid = 0;
-    int status = -1;
-    const int spawned = posix_spawnp(&pid, "ffmpeg", &io, nullptr, argv.data(), environ);
-    if (spawned == 0) waitpid(pid, &status, 0);
-    posix_spawn_file_actions_destroy(&io);
+    // its messages go to a log, of which the last line explains a failure
+    const Finished ffmpeg = runProcess({.argv = args, .stdoutFile = "/dev/null", .stderrFile = log});
     std::string last, line;
     for (std::ifstream in(log); std::getline(in, line);) last = line.empty() ? last : line;
     std::error_code ec;
     fs::remove(log, ec);
-    if (spawned != 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0 || !fs::exists(tmp))
+    if (!ffmpeg.succeeded() || !fs::exists(tmp))
       throw InputError("mp4: ffmpeg failed" + (last.empty() ? std::string() : ": " + last));
   });
 }

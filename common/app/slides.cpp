@@ -1,7 +1,5 @@
 #include "common/app/slides.h"
 
-#include <sys/wait.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +14,8 @@
 #include "common/app/cli.h"
 #include "common/app/figure.h"
 #include "common/image/image_io.h"
+#include "common/os/atomic_file.h"
+#include "common/os/process.h"
 #include "common/measure/bench.h"
 #include "common/params/params.h"
 
@@ -164,39 +164,29 @@ std::string resolveDeck(const std::string& deckPath, const std::string& figureDi
 
 namespace {
 
-// The standard output of `command` (through /bin/sh), its exit status in `status`.
-std::string capture(const std::string& command, int& status) {
-  std::string out;
-  FILE* p = popen(command.c_str(), "r");
-  if (!p) throw std::runtime_error("cannot run " + command);
-  char buf[4096];
-  for (size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
-  const int rc = pclose(p);
-  status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-  return out;
-}
-
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
-
 const char* kChromium = "/usr/bin/chromium";
 
 // Marp CLI: pinned, installed once into the build tree (npm registry), never committed.
 std::string marpCli() {
   const std::string tools = CGLAB_BUILD_DIR "/slides-tools", marp = tools + "/node_modules/.bin/marp";
   if (!fs::exists(marp) &&
-      std::system(("npm install --silent --no-audit --no-fund --prefix " + quoted(tools) + " @marp-team/marp-cli@4.5.1 >&2").c_str()) != 0)
+      !runProcess({.argv = {"npm", "install", "--silent", "--no-audit", "--no-fund", "--prefix", tools, "@marp-team/marp-cli@4.5.1"},
+                   .stdoutToStderr = true})
+           .succeeded())
     throw InputError("Marp CLI could not be installed with npm (@marp-team/marp-cli@4.5.1); install npm (apt-get install npm) and check access to its registry");
   return marp;
 }
 
-void runMarp(const std::string& marp, const std::string& args, const std::string& md, const std::string& out) {
-  const std::string tmp = out + ".tmp" + fs::path(out).extension().string();
-  if (std::system(("CHROME_PATH=" + std::string(kChromium) + " " + quoted(marp) + " --no-stdin " + args + " " +
-                   quoted(md) + " -o " + quoted(tmp) + " > /dev/null 2>" + quoted(out + ".log")).c_str()) != 0) {
-    fs::remove(tmp);
-    throw std::runtime_error("marp failed building " + out + "; see " + out + ".log");
-  }
-  fs::rename(tmp, out);
+void runMarp(const std::string& marp, const std::vector<std::string>& args, const std::string& md, const std::string& out) {
+  writeAtomically(out, [&](const std::string& tmp) {
+    std::vector<std::string> argv = {marp, "--no-stdin"};
+    argv.insert(argv.end(), args.begin(), args.end());
+    argv.insert(argv.end(), {md, "-o", tmp});
+    if (!runProcess({.argv = argv, .env = {"CHROME_PATH=" + std::string(kChromium)}, .stdoutFile = "/dev/null",
+                     .stderrFile = out + ".log"})
+             .succeeded())
+      throw std::runtime_error("marp failed building " + out + "; see " + out + ".log");
+  });
   fs::remove(out + ".log");
 }
 
@@ -246,20 +236,22 @@ struct Layout {
 
 Layout layOut(const std::string& marp, const std::string& md, const fs::path& work) {
   const std::string html = (work / "fit-check.html").string();
-  runMarp(marp, "--html --template bare", md, html);
+  runMarp(marp, {"--html", "--template", "bare"}, md, html);
   std::string page = readText(html);
   const size_t body = page.rfind("</body>");
   if (body == std::string::npos) throw std::runtime_error("marp wrote " + html + " without </body>");
   page.insert(body, std::string("<script>") + kFitScript + "</script>");
   std::ofstream(html, std::ios::binary) << page;
-  int status = 0;
-  const std::string dom = capture(std::string(kChromium) + " --headless --no-sandbox --disable-gpu --hide-scrollbars "
-                                  "--window-size=1280,720 --virtual-time-budget=20000 --dump-dom " +
-                                  quoted("file://" + fs::absolute(html).string()) + " 2>/dev/null", status);
+  const Finished chromium = runProcess({.argv = {kChromium, "--headless", "--no-sandbox", "--disable-gpu", "--hide-scrollbars",
+                                                 "--window-size=1280,720", "--virtual-time-budget=20000", "--dump-dom",
+                                                 "file://" + fs::absolute(html).string()},
+                                        .stderrFile = "/dev/null",
+                                        .captureStdout = true});
+  const std::string& dom = chromium.out;
   static const std::regex result(R"re(<pre id="cglab-fit">([^<]*)</pre>)re");
   std::smatch m;
   fs::remove(html);
-  if (status != 0 || !std::regex_search(dom, m, result))
+  if (!chromium.succeeded() || !std::regex_search(dom, m, result))
     throw std::runtime_error("Chromium could not lay out " + md + " to check that every slide fits");
   std::string text = m[1].str();
   for (auto [from, to] : {std::pair<std::string, std::string>{"&quot;", "\""}, {"&lt;", "<"}, {"&gt;", ">"}, {"&amp;", "&"}})
@@ -276,8 +268,8 @@ Layout layOut(const std::string& marp, const std::string& md, const fs::path& wo
 }  // namespace
 
 void requireDeckTools() {
-  int status = 0;
-  if (capture("fc-list :lang=zh family 2>/dev/null", status).find_first_not_of(" \n") == std::string::npos)
+  if (runProcess({.argv = {"fc-list", ":lang=zh", "family"}, .stderrFile = "/dev/null", .captureStdout = true})
+          .out.find_first_not_of(" \n") == std::string::npos)
     throw InputError("no font with Chinese glyphs is installed, so the deck's Chinese would be boxes; install one (apt-get install fonts-noto-cjk)");
   if (!fs::exists(kChromium))
     throw InputError("the deck needs Chromium to check that every slide fits and to print the PDF; install it (apt-get install chromium)");
@@ -297,9 +289,9 @@ void buildDeck(const std::string& md, const std::string& html, const std::string
     throw InputError(md + ": " + std::to_string(layout.overflowing.size()) + " slides run past the slide: " + list +
                      "; split, shorten or shrink them in slides/chapter10.md");
   }
-  runMarp(marp, "--html", md, html);
+  runMarp(marp, {"--html"}, md, html);
   std::printf("wrote %s (every slide fits)\n", html.c_str());
-  runMarp(marp, "--pdf --pdf-notes", md, pdf);
+  runMarp(marp, {"--pdf", "--pdf-notes"}, md, pdf);
   std::printf("wrote %s (speaker notes as PDF notes)\n", pdf.c_str());
 }
 
@@ -338,7 +330,7 @@ int runSlides(const std::string& outDir) {
     std::printf("[bench %zu/%zu] cglab bench %-6s ", k + 1, benches.size(), id.c_str());
     std::fflush(stdout);
     const auto t0 = bench::Clock::now();
-    if (bench::runChild({CGLAB_BUILD_DIR "/cglab", "bench", id, "--json", part}, {}, log) != 0)
+    if (!runProcess({.argv = {CGLAB_BUILD_DIR "/cglab", "bench", id, "--json", part}, .stdoutFile = log}).succeeded())
       throw std::runtime_error("cglab bench " + id + " failed; its output is in " + log);
     std::printf("ok  %.0f s, tables in %s\n", bench::msSince(t0) / 1000, log.c_str());
     std::fflush(stdout);  // before plots.py writes to the same output
@@ -346,7 +338,7 @@ int runSlides(const std::string& outDir) {
     for (const auto& [key, value] : recorded.items()) series[key] = value;
   }
   writeTextAtomically(json, series.dump(1) + "\n");
-  if (std::system(("/usr/bin/python3 '" CGLAB_SOURCE_DIR "/slides/plots.py' '" + json + "' '" + plots + "'").c_str()) != 0)
+  if (!runProcess({.argv = {"/usr/bin/python3", CGLAB_SOURCE_DIR "/slides/plots.py", json, plots}}).succeeded())
     throw InputError("slides/plots.py failed; it needs Debian's python3-matplotlib (apt-get install python3-matplotlib)");
   const fs::path md = fs::path(outDir) / "chapter10.md";
   writeTextAtomically(md.string(), resolveDeck(deck, figures, plots, ids, true, &series));

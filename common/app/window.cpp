@@ -17,6 +17,7 @@
 #include "common/gl/context.h"
 #include "common/gl/gl.h"
 #include "common/i18n/text.h"
+#include "common/os/atomic_file.h"
 #include "common/ui/font.h"
 #include "common/ui/panel.h"
 #include "common/ui/panel_image.h"

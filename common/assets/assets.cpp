@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "common/image/image_io.h"
+#include "common/os/process.h"
 #include "common/params/params.h"
 
 namespace cglab {
@@ -99,13 +100,10 @@ const GeneratedAsset* findGeneratedAsset(const std::string& name) {
 }
 
 std::string sha256File(const std::string& path) {
-  const std::string cmd = "sha256sum '" + path + "' 2>/dev/null";
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return "";
+  // sha256sum prints the hash, then the file's name
+  const Finished sum = runProcess({.argv = {"sha256sum", path}, .stderrFile = "/dev/null", .captureStdout = true});
   char hex[65] = {};
-  const bool ok = std::fscanf(p, "%64s", hex) == 1;
-  pclose(p);
-  return ok ? hex : "";
+  return std::sscanf(sum.out.c_str(), "%64s", hex) == 1 ? hex : "";
 }
 
 std::string resolveInput(const std::string& param, const std::string& value) {

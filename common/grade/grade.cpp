@@ -1,38 +1,25 @@
 #include "common/grade/grade.h"
 
-#include <fcntl.h>
-#include <signal.h>
-#include <sys/prctl.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <optional>
 #include <sstream>
-#include <thread>
 
 #include "common/gl/program.h"
 #include "common/grade/compare.h"
-#include "common/image/image_io.h"
+#include "common/os/atomic_file.h"
+#include "common/os/process.h"
 #include "common/params/params.h"
-
-extern char** environ;
 
 namespace cglab::grade {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-
-struct Running {
-  pid_t pid = -1;  // -1: it did not start
-  Clock::time_point t0;
-};
 
 namespace {
 
@@ -70,68 +57,6 @@ fs::path makeTempDir(const std::string& prefix) {
   std::string t = (fs::temp_directory_path() / (prefix + "-XXXXXX")).string();
   if (!mkdtemp(t.data())) throw std::runtime_error("cannot create a folder under " + fs::temp_directory_path().string());
   return t;
-}
-
-// A render in a child process, killed when it outlives its time limit: a shader loop that never exits hangs
-// a GPU, and takes minutes on llvmpipe (which ends a loop after 65535 iterations), so the limit is the only
-// way out of one. The child dies with the grader too (PR_SET_PDEATHSIG):
-// an endless loop must not outlive a grader that was stopped or crashed.
-struct Child {
-  enum Ending { NotStarted, Exited, Signalled, TimedOut } ending = NotStarted;
-  int code = -1;  // exit status, or the signal
-  double seconds = 0;
-};
-
-Running spawnChild(const std::vector<std::string>& argv, const std::vector<std::string>& env, const fs::path& out,
-                   const fs::path& err) {
-  auto pointers = [](const std::vector<std::string>& v) {
-    std::vector<char*> p;
-    for (const auto& s : v) p.push_back(const_cast<char*>(s.c_str()));
-    p.push_back(nullptr);
-    return p;
-  };
-  // everything the child needs exists before fork(): after it, only async-signal-safe calls until exec
-  auto args = pointers(argv), envp = pointers(env);
-  const std::string outPath = out.string(), errPath = err.string();
-  const pid_t parent = getpid();
-  Running r;
-  r.t0 = Clock::now();
-  r.pid = fork();
-  if (r.pid == 0) {
-    prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (getppid() != parent) _exit(127);  // the grader died before prctl took effect
-    const int o = open(outPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int e = open(errPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (o < 0 || e < 0 || dup2(o, STDOUT_FILENO) < 0 || dup2(e, STDERR_FILENO) < 0) _exit(127);
-    execve(args[0], args.data(), envp.data());
-    _exit(127);
-  }
-  return r;
-}
-
-Child waitChild(const Running& r, double limitS) {
-  Child c;
-  if (r.pid < 0) return c;
-  int status = 0;
-  for (;;) {
-    const pid_t done = waitpid(r.pid, &status, WNOHANG);
-    if (done == r.pid) break;
-    if (done < 0 && errno != EINTR) return c;  // not our child any more: reported as not run
-    if (secondsSince(r.t0) > limitS) {
-      kill(r.pid, SIGKILL);
-      while (waitpid(r.pid, &status, 0) < 0 && errno == EINTR) {}
-      c.ending = Child::TimedOut;
-      c.seconds = secondsSince(r.t0);
-      return c;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));  // a render takes about a second
-  }
-  c.seconds = secondsSince(r.t0);
-  if (WIFSIGNALED(status)) c.ending = Child::Signalled, c.code = WTERMSIG(status);
-  else c.ending = Child::Exited, c.code = WEXITSTATUS(status);
-  // exec failing exits 127 before the binary prints anything
-  if (c.ending == Child::Exited && c.code == 127) c.ending = Child::NotStarted;
-  return c;
 }
 
 // The student's view of a render's message: paths in the work folder become the names they submitted.
@@ -176,8 +101,6 @@ nlohmann::json metricsJson(const Comparison& c) {
           {"min_length", c.minLength},    {"max_length", c.maxLength},            {"silhouette", c.silhouette},
           {"non_finite", c.nonFinite},    {"non_unit", c.nonUnit},                {"bent", c.bent}};
 }
-
-void writeAtomically(const fs::path& path, const std::string& text) { writeTextAtomically(path.string(), text); }
 
 fs::path besideResults(const fs::path& results, const std::string& suffix) {
   return results.parent_path() / (results.stem().string() + suffix);
@@ -250,17 +173,21 @@ Grader::Pending Grader::start(const fs::path& shaders, const std::vector<std::st
   for (const auto& s : sets) argv.insert(argv.end(), {"--set", s});
   argv.insert(argv.end(), {"--size", std::to_string(a_.width) + "x" + std::to_string(a_.height), "--aov", "normal",
                            "-o", base.string()});
-  std::vector<std::string> env = {"CGLAB_SHADER_DIR=" + shaders.string()};
-  for (char** e = environ; *e; ++e)
-    if (std::strncmp(*e, "CGLAB_SHADER_DIR=", 17) != 0) env.emplace_back(*e);
   fs::create_directories(base.parent_path());
   ++renders_;
-  return {std::make_shared<Running>(spawnChild(argv, env, base.string() + ".out", base.string() + ".err")), base, kind};
+  // killed when it outlives its time limit (finish): a shader loop that never exits hangs a GPU, and takes
+  // minutes on llvmpipe (which ends a loop after 65535 iterations), so the limit is the only way out of one
+  return {std::make_shared<Process>(ProcessSpec{.argv = argv,
+                                                .env = {"CGLAB_SHADER_DIR=" + shaders.string()},
+                                                .stdoutFile = base.string() + ".out",
+                                                .stderrFile = base.string() + ".err",
+                                                .dieWithParent = true}),
+          base, kind};
 }
 
 Grader::Outcome Grader::finish(const Pending& p, double limitS) {
-  const Child c = waitChild(*p.child, limitS);
-  spans_.push_back({p.kind, since(p.child->t0), since(Clock::now())});
+  const Finished c = p.child->wait(limitS);
+  spans_.push_back({p.kind, since(p.child->started()), since(Clock::now())});
   const std::string base = p.base.string();
   Outcome o;
   o.base = p.base, o.seconds = c.seconds;
@@ -268,12 +195,12 @@ Grader::Outcome Grader::finish(const Pending& p, double limitS) {
   err = err.substr(0, err.find('\n'));
   if (err.rfind("cglab: ", 0) == 0) err = err.substr(7);
   const std::string compile = "shader does not compile: ", advice = "; fix the shader (cglab run shows the whole log)";
-  if (c.ending == Child::TimedOut) {
+  if (c.ending == Finished::TimedOut) {
     o.kind = Outcome::TimedOut;
     o.message = format("did not finish within %.3g s (an endless loop?), so it was stopped", limitS);
-  } else if (c.ending == Child::NotStarted) {
+  } else if (c.ending == Finished::NotStarted) {
     o.message = "cannot run " + o_.binary;
-  } else if (c.ending == Child::Signalled) {
+  } else if (c.ending == Finished::Signalled) {
     o.message = "the render crashed (" + std::string(strsignal(c.code)) + ")";
   } else if (c.code == 0 && fs::exists(base + ".png") && fs::exists(base + ".normal.exr")) {
     o.kind = Outcome::Ok;
@@ -295,7 +222,7 @@ GradeResult Grader::grade(const fs::path& submission, const fs::path& results) {
     placeholder.assignment = a_.id, placeholder.maxScore = a_.maxScore(), placeholder.binary = o_.binary;
     placeholder.output = "The grader stopped before it finished (it crashed or was stopped from outside): this is "
                          "not your score. Ask course staff.";
-    writeAtomically(results, gradescopeJson(placeholder).dump(2) + "\n");
+    writeTextAtomically(results, gradescopeJson(placeholder).dump(2) + "\n");
   }
   GradeResult r;
   r.assignment = a_.id;
@@ -427,8 +354,8 @@ GradeResult Grader::grade(const fs::path& submission, const fs::path& results) {
     s += format("  %6.2f / %-6.4g ", t.score, t.maxScore) + (t.passed() ? "passed  " : "FAILED  ") + t.name + "\n";
 
   if (!results.empty()) {
-    writeAtomically(besideResults(results, ".report.txt"), reportText(r));
-    writeAtomically(results, gradescopeJson(r).dump(2) + "\n");
+    writeTextAtomically(besideResults(results, ".report.txt"), reportText(r));
+    writeTextAtomically(results, gradescopeJson(r).dump(2) + "\n");
   }
   return r;
 }
@@ -549,7 +476,7 @@ int runGradeCmd(const std::vector<std::string>& args) {
     failed.output = std::string(input ? "Not graded: " : "The grader failed (ask course staff): ") + e.what() + "\n";
     failed.internalError = !input;
     fs::create_directories(results.parent_path().empty() ? "." : results.parent_path());
-    writeAtomically(results, gradescopeJson(failed).dump(2) + "\n");
+    writeTextAtomically(results, gradescopeJson(failed).dump(2) + "\n");
     throw;
   }
 }

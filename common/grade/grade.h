@@ -14,6 +14,10 @@
 
 #include "common/grade/assignment.h"
 
+namespace cglab {
+class Process;  // common/os/process.h
+}
+
 namespace cglab::grade {
 
 struct GradeOptions {
@@ -51,7 +55,6 @@ struct GradeResult {
 nlohmann::json gradescopeJson(const GradeResult& r);
 std::string reportText(const GradeResult& r);  // the summary, then every test's output
 
-struct Running;  // a child process being waited for (grade.cpp)
 
 // When a render ran, in seconds since its Grader was made: references and submissions never overlap.
 struct RenderSpan {
@@ -77,7 +80,7 @@ class Grader {
  private:
   struct Outcome;
   struct Pending {  // a render started: `cglab render` in a child process
-    std::shared_ptr<Running> child;
+    std::shared_ptr<Process> child;
     std::filesystem::path base;
     std::string kind;
   };

@@ -2,15 +2,13 @@
 
 #include <algorithm>
 #include <array>
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
-#include <unistd.h>
 
 #include <OpenImageIO/imageio.h>
 
+#include "common/os/atomic_file.h"
 #include "common/params/params.h"
 
 namespace cglab {
@@ -19,25 +17,6 @@ namespace fs = std::filesystem;
 using namespace OIIO;
 
 namespace {
-
-// Writes through `write(tmpPath)` then renames; the temporary keeps the extension so OIIO picks the format.
-template <class F>
-void atomicWrite(const std::string& path, F&& write) {
-  const fs::path target(path);
-  if (target.has_parent_path() && !fs::is_directory(target.parent_path()))
-    throw InputError("cannot write '" + path + "': folder '" + target.parent_path().string() +
-                     "' does not exist; create it first");
-  const fs::path tmp = target.parent_path() / ("." + target.stem().string() + ".tmp" + std::to_string(getpid()) +
-                                               target.extension().string());
-  try {
-    write(tmp.string());
-    fs::rename(tmp, target);
-  } catch (...) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw;
-  }
-}
 
 void writeWith(const std::string& path, const ImageSpec& spec, const void* data) {
   auto out = ImageOutput::create(path);
@@ -50,7 +29,7 @@ void writeWith(const std::string& path, const ImageSpec& spec, const void* data)
 
 void writePng(const std::string& path, int w, int h, int channels, const std::vector<unsigned char>& pixels,
               const Metadata& meta) {
-  atomicWrite(path, [&](const std::string& tmp) {
+  writeAtomically(path, [&](const std::string& tmp) {
     ImageSpec spec(w, h, channels, TypeDesc::UINT8);
     spec.attribute("oiio:UnassociatedAlpha", 1);  // the values as given, never divided by alpha
     for (const auto& [k, v] : meta) spec.attribute(k, v);
@@ -60,7 +39,7 @@ void writePng(const std::string& path, int w, int h, int channels, const std::ve
 
 void writePng16(const std::string& path, int w, int h, int channels, const std::vector<std::uint16_t>& pixels,
                 const Metadata& meta) {
-  atomicWrite(path, [&](const std::string& tmp) {
+  writeAtomically(path, [&](const std::string& tmp) {
     ImageSpec spec(w, h, channels, TypeDesc::UINT16);
     spec.attribute("oiio:UnassociatedAlpha", 1);
     for (const auto& [k, v] : meta) spec.attribute(k, v);
@@ -74,7 +53,7 @@ void writeAnimatedGif(const std::string& path, const std::vector<Image>& frames,
   for (const Image& f : frames)
     if (f.width != first.width || f.height != first.height || f.channels != first.channels)
       throw InputError("animation " + path + ": the frames differ in size or channels; export them again");
-  atomicWrite(path, [&](const std::string& tmp) {
+  writeAtomically(path, [&](const std::string& tmp) {
     auto out = ImageOutput::create(tmp);
     if (!out || !out->supports("multiimage")) throw std::runtime_error("OpenImageIO cannot write animated " + path);
     ImageSpec spec(first.width, first.height, first.channels, TypeDesc::UINT8);
@@ -90,21 +69,8 @@ void writeAnimatedGif(const std::string& path, const std::vector<Image>& frames,
   });
 }
 
-void writeAtomically(const std::string& path, const std::function<void(const std::string& tmp)>& write) {
-  atomicWrite(path, write);
-}
-
-void writeTextAtomically(const std::string& path, const std::string& text) {
-  atomicWrite(path, [&](const std::string& tmp) {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.close();  // the last buffer is written here: a full disk fails here, not before
-    if (!out) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno) + " (disk full?)");
-  });
-}
-
 void writeExr(const std::string& path, int w, int h, const std::vector<float>& rgba) {
-  atomicWrite(path, [&](const std::string& tmp) {
+  writeAtomically(path, [&](const std::string& tmp) {
     ImageSpec spec(w, h, 4, TypeDesc::FLOAT);
     spec.attribute("compression", "zip");
     writeWith(tmp, spec, rgba.data());

@@ -1,9 +1,7 @@
-// Every image read and write goes through OpenImageIO. Writes are atomic: a temporary file in the same
-// folder, renamed over the target, so no half-written file is ever left behind.
+// Every image read and write goes through OpenImageIO. Writes are atomic (common/os/atomic_file.h).
 #pragma once
 
 #include <cstdint>
-#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -18,13 +16,6 @@ void writePng(const std::string& path, int w, int h, int channels, const std::ve
 void writePng16(const std::string& path, int w, int h, int channels, const std::vector<std::uint16_t>& pixels,
                 const Metadata& meta = {});
 void writeExr(const std::string& path, int w, int h, const std::vector<float>& rgba);  // float32 RGBA
-// Any other file written atomically: `write` makes the file at the temporary path it is given (in the target's
-// folder, same extension), which is then renamed over `path`, or removed when `write` throws.
-void writeAtomically(const std::string& path, const std::function<void(const std::string& tmp)>& write);
-
-// Text written atomically, the write checked (a full disk throws, and leaves neither the file nor a temporary).
-void writeTextAtomically(const std::string& path, const std::string& text);
-
 struct Image {
   int width = 0, height = 0, channels = 0;
   int bits = 8;               // bits per channel in the file (8, 16, 32 for float)

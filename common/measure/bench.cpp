@@ -1,22 +1,18 @@
 #include "common/measure/bench.h"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <thread>
 
 #include "common/app/cli.h"
 #include "common/app/headless.h"
-
-extern char** environ;
+#include "common/os/atomic_file.h"
+#include "common/os/process.h"
 
 namespace cglab {
 namespace bench {
@@ -45,40 +41,18 @@ void timePipelined(int frames, Timing& t, const std::function<void()>& submit) {
   t.pipelinedMs.push_back(msSince(t0) / frames);
 }
 
-int runChild(const std::vector<std::string>& args, const std::vector<std::string>& extraEnv,
-             const std::string& stdoutFile) {
-  std::vector<std::string> argvText = args, env;
-  for (char** e = environ; *e; ++e) env.emplace_back(*e);
-  env.insert(env.end(), extraEnv.begin(), extraEnv.end());
-  auto pointers = [](std::vector<std::string>& v) {
-    std::vector<char*> p;
-    for (auto& s : v) p.push_back(s.data());
-    p.push_back(nullptr);
-    return p;
-  };
-  auto argv = pointers(argvText), envp = pointers(env);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  if (!stdoutFile.empty())
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, stdoutFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  pid_t pid = 0;
-  int status = -1;
-  if (posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), envp.data()) == 0) waitpid(pid, &status, 0);
-  posix_spawn_file_actions_destroy(&actions);
-  return status == -1 ? -1 : WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
-
 double timeFreshRender(const std::string& step, bool shaderCache) {
   const std::string out = (std::filesystem::temp_directory_path() / ("cglab-bench-" + std::to_string(getpid()))).string();
   const std::string size = std::to_string(kWidth) + "x" + std::to_string(kHeight);
   const auto t0 = Clock::now();
   // the child's "wrote ..." line would break the table
-  const int status = runChild({CGLAB_BUILD_DIR "/cglab", "render", step, "--size", size, "-o", out},
-                              shaderCache ? std::vector<std::string>{} : std::vector<std::string>{"MESA_SHADER_CACHE_DISABLE=true"},
-                              "/dev/null");
+  const Finished child = runProcess({.argv = {CGLAB_BUILD_DIR "/cglab", "render", step, "--size", size, "-o", out},
+                                     .env = shaderCache ? std::vector<std::string>{}
+                                                        : std::vector<std::string>{"MESA_SHADER_CACHE_DISABLE=true"},
+                                     .stdoutFile = "/dev/null"});
   const double ms = msSince(t0);
   std::filesystem::remove(out + ".png");
-  if (status != 0) throw std::runtime_error("bench: the child `cglab render " + step + "` failed");
+  if (!child.succeeded()) throw std::runtime_error("bench: the child `cglab render " + step + "` failed");
   return ms;
 }
 
@@ -144,10 +118,8 @@ int runBench(const std::vector<std::string>& names, const std::string& jsonPath)
     registry().at(id)(id == ids.front() ? contextMs : -1);
     std::fflush(stdout);
   }
-  if (!jsonPath.empty()) {  // atomically, like every output
-    const std::string tmp = jsonPath + ".tmp" + std::to_string(getpid());
-    std::ofstream(tmp) << records().dump(1) << "\n";
-    std::filesystem::rename(tmp, jsonPath);
+  if (!jsonPath.empty()) {
+    writeTextAtomically(jsonPath, records().dump(1) + "\n");
     std::printf("\nwrote %s\n", jsonPath.c_str());
   }
   return 0;

@@ -38,11 +38,6 @@ struct Timing {
 void timeFinished(int frames, Timing& t, const std::function<void()>& submit);
 void timePipelined(int frames, Timing& t, const std::function<void()>& submit);
 
-// Runs `argv` (argv[0] a path) with the process's environment plus `env`, its standard output into
-// `stdoutFile` ("" keeps it); returns its exit status, -1 when it could not start.
-int runChild(const std::vector<std::string>& argv, const std::vector<std::string>& env = {},
-             const std::string& stdoutFile = "");
-
 // Wall time of a fresh `cglab render STEP --size WxH` from spawn to exit (the cglab binary of this build).
 double timeFreshRender(const std::string& step, bool shaderCache);
 

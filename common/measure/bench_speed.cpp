@@ -16,6 +16,7 @@
 
 #include "common/app/headless.h"
 #include "common/measure/bench.h"
+#include "common/os/process.h"
 
 namespace cglab {
 namespace {
@@ -46,7 +47,7 @@ Row bareLoop(const std::string& mode) {
   std::vector<std::string> argv = mode == "window" ? displayPrefix() : std::vector<std::string>{};
   argv.insert(argv.end(), {CGLAB_BUILD_DIR "/cglab-bare-loop", mode, "1280x720", std::to_string(kWindowFrames)});
   const std::string out = tempPath("bare.txt");
-  if (runChild(argv, {}, out) != 0) throw std::runtime_error("bench speed: cglab-bare-loop " + mode + " failed");
+  if (!runProcess({.argv = argv, .stdoutFile = out}).succeeded()) throw std::runtime_error("bench speed: cglab-bare-loop " + mode + " failed");
   Row r{"bare loop (" + mode + ")"};
   std::ifstream in(out);
   std::string line;
@@ -71,7 +72,7 @@ Row window(const StepInfo& info) {
   const std::string times = tempPath("frames.json");
   argv.insert(argv.end(), {CGLAB_BUILD_DIR "/cglab", "run", info.id, "--frames", std::to_string(kWindowFrames),
                            "--frame-log", times});
-  if (runChild(argv, {}, "/dev/null") != 0) throw std::runtime_error("bench speed: `cglab run " + info.id + "` failed");
+  if (!runProcess({.argv = argv, .stdoutFile = "/dev/null"}).succeeded()) throw std::runtime_error("bench speed: `cglab run " + info.id + "` failed");
   std::vector<double> ms;
   for (const auto& frame : nlohmann::json::parse(std::ifstream(times)))
     if (frame["ms"].is_number()) ms.push_back(frame["ms"].get<double>());

@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "common/image/image_io.h"
+#include "common/os/atomic_file.h"
 #include "common/params/params.h"
 #include "tests/huge_png.h"
 
