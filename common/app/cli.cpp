@@ -14,7 +14,7 @@
 #include "common/app/sequence.h"
 #include "common/app/slides.h"
 #include "common/app/tangents_cmd.h"
-#include "common/grade/grade.h"
+#include "common/grade/grade_cmd.h"
 #include "common/i18n/text.h"
 #include "common/os/process.h"
 

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "common/grade/grade.h"
+#include "common/grade/grader.h"
 #include "common/measure/bench.h"
 #include "common/params/params.h"
 

@@ -16,7 +16,8 @@
 #include <sstream>
 
 #include "common/gl/program.h"
-#include "common/grade/grade.h"
+#include "common/grade/calibration.h"
+#include "common/grade/grade_cmd.h"
 #include "common/image/image_io.h"
 #include "common/params/params.h"
 
