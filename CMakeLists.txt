@@ -28,6 +28,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(DEPS REQUIRED IMPORTED_TARGET glfw3 egl OpenImageIO imgui)
 find_package(glm REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)  # the command line, header-only
 find_package(GTest REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(TinyGLTF REQUIRED)  # Debian builds tinygltf as a shared library (README.Debian)
@@ -54,7 +55,7 @@ list(FILTER COMMON_SOURCES EXCLUDE REGEX "common/app/main\\.cpp$")
 # OBJECT, like the chapters: benchmarks register themselves through static objects too
 add_library(cglab_common OBJECT ${COMMON_SOURCES})
 target_include_directories(cglab_common PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(cglab_common PUBLIC glad PkgConfig::DEPS glm::glm nlohmann_json::nlohmann_json
+target_link_libraries(cglab_common PUBLIC glad PkgConfig::DEPS glm::glm nlohmann_json::nlohmann_json CLI11::CLI11
                       tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF ZLIB::ZLIB)
 target_compile_definitions(cglab_common PUBLIC
   CGLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The measured figures of the deck, drawn from `cglab bench --json` output with matplotlib, and the colour
+"""The measured figures of the deck, drawn from `cglab bench -o FILE` output with matplotlib, and the colour
 scales of the false-colour figures.
 
 Usage: slides/plots.py BENCH.json OUTDIR   ->   OUTDIR/<key>.png for every series below that BENCH.json has,

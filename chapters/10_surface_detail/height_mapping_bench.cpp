@@ -86,7 +86,7 @@ void print(const char* title, const std::vector<Row>& rows) {
   }
 }
 
-// The rows for the deck's numbers (`cglab bench 10.5 --json`): errors in % of the relief and degrees.
+// The rows for the deck's numbers (`cglab bench 10.5 --json`, or `-o FILE`): errors in % of the relief and degrees.
 nlohmann::json series(const std::vector<Row>& rows) {
   nlohmann::json s = nlohmann::json::array();
   for (const Row& r : rows)

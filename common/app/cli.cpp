@@ -3,11 +3,12 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
+#include "common/app/command_line.h"
 #include "common/app/figure.h"
 #include "common/app/headless.h"
 #include "common/app/normalmap_cmd.h"
@@ -22,97 +23,41 @@ namespace cglab {
 
 namespace {
 
-const char* kUsage =
-    "usage: cglab [COMMAND] ...\n"
-    "  (none)                          launcher window with a display; exports the figures without one\n"
-    "  list                            the steps: id, slug, title\n"
-    "  params STEP [--json]            a step's parameters\n"
-    "  run STEP [--set k=v]... [--frames N [--screenshot F.png]] [--seconds S] [--frame-log F.json] [--debug]\n"
-    "  render STEP [--set k=v]... [--size WxH] [--aov LIST] [--frames N [--dt S] [--filmstrip] [--mp4]] -o PATH\n"
-    "  render --from FIG.png -o PATH   re-render a figure from its metadata\n"
-    "  export MANIFEST [-o DIR]        every figure the manifest names (default DIR: figures)\n"
-    "  slides [-o DIR]                 figures + the HTML deck (and PDF with Chromium) into DIR (slides-out)\n"
-    "  bench [STEP...] [--json FILE]   speed / accuracy tables; the measured series as JSON for the plots\n"
-    "  normalmap --from-height H.png -o N.png [--scale S] [--method central|sobel|forward] [--bits 8|16]\n"
-    "            [--convention gl|dx] [--wrap]   height map to tangent-space normal map\n"
-    "  tangents FILE [--json]          generated tangents of every face corner (.obj, .gltf, .glb)\n"
-    "  grade ASSIGNMENT SUBMISSION_DIR -o results.json [--time-limit S]   a student's shaders scored\n"
-    "  assignment list | make ID -o DIR | solution ID -o DIR | variant ID NAME -o DIR | check ID   assignments, for staff\n"
-    "  test                            the whole test suite\n"
-    "Any command takes --lang zh|en: the language of the panel, its notes and messages (default: the locale's).\n";
-
-// The arguments after the subcommand: options with values, and positionals.
-struct Args {
-  std::vector<std::string> positional, sets, aovs;
-  std::string out, size, screenshot, from, jsonFile, frameLog;
-  int frames = 0;
-  double dt = 1.0 / 30, seconds = 0;
-  bool json = false, filmstrip = false, mp4 = false;
-};
-
-const std::string& argvCmd(const std::vector<std::string>& a) { return a.front(); }
-
-std::string need(const std::vector<std::string>& a, size_t& i) {
-  if (i + 1 >= a.size()) throw InputError(a[i] + " needs a value; see cglab --help");
-  return a[++i];
-}
-
-// The value of option a[i], a finite number of seconds above 0.
-double positiveSeconds(const std::vector<std::string>& a, size_t& i, const std::string& fix) {
-  const std::string& option = a[i];
-  const std::string v = need(a, i);
+// The value of `option`, a finite number of seconds above 0.
+double positiveSeconds(const std::string& option, const std::string& v, const std::string& fix) {
   char* end = nullptr;
   const double x = std::strtod(v.c_str(), &end);
   if (v.empty() || *end || !(x > 0) || !std::isfinite(x)) throw InputError(option + " '" + v + "': give " + fix);
   return x;
 }
 
-Args parseArgs(const std::vector<std::string>& a, size_t start) {
-  Args r;
-  for (size_t i = start; i < a.size(); ++i) {
-    const std::string& o = a[i];
-    if (o == "--set") r.sets.push_back(need(a, i));
-    else if (o == "-o" || o == "--output") r.out = need(a, i);
-    else if (o == "--size") r.size = need(a, i);
-    else if (o == "--screenshot") r.screenshot = need(a, i);
-    else if (o == "--frame-log") r.frameLog = need(a, i);
-    else if (o == "--seconds") r.seconds = positiveSeconds(a, i, "how long the window stays open, e.g. --seconds 5");
-    else if (o == "--debug") setenv("CGLAB_GL_DEBUG", "1", 1);  // read where the GL context is made
-    else if (o == "--from") r.from = need(a, i);
-    else if (o == "--json" && argvCmd(a) == "bench") r.jsonFile = need(a, i);
-    else if (o == "--filmstrip") r.filmstrip = true;
-    else if (o == "--mp4") r.mp4 = true;
-    else if (o == "--json") r.json = true;
-    else if (o == "--dt") r.dt = positiveSeconds(a, i, "a positive time step in seconds, e.g. --dt 0.04");
-    else if (o == "--aov") {
-      const std::string list = need(a, i);
-      for (size_t s = 0, c; s <= list.size(); s = c + 1) {
-        c = list.find(',', s);
-        if (c == std::string::npos) c = list.size();
-        if (c > s) r.aovs.push_back(list.substr(s, c - s));
-      }
-    } else if (o == "--frames") {
-      const std::string v = need(a, i);
-      char* end = nullptr;
-      const long n = std::strtol(v.c_str(), &end, 10);
-      if (v.empty() || *end || n < 1 || n > 1000000)
-        throw InputError("--frames '" + v + "': give a whole number of frames, 1..1000000");
-      r.frames = int(n);
-    } else if (o.size() > 1 && o[0] == '-')
-      throw InputError("unknown option '" + o + "'; see cglab --help");
-    else
-      r.positional.push_back(o);
-  }
-  return r;
+int frameCount(const std::string& v) {
+  char* end = nullptr;
+  const long n = std::strtol(v.c_str(), &end, 10);
+  if (v.empty() || *end || n < 1 || n > 1000000)
+    throw InputError("--frames '" + v + "': give a whole number of frames, 1..1000000");
+  return int(n);
 }
 
-const std::string& oneStep(const Args& a, const char* cmd) {
-  if (a.positional.size() != 1)
+const std::string& oneStep(const std::vector<std::string>& steps, const char* cmd) {
+  if (steps.size() != 1)
     throw InputError(std::string(cmd) + " takes one step (an id like 10.1 or a slug); see cglab list");
-  return a.positional[0];
+  return steps[0];
 }
 
-int list() {
+void addStep(CLI::App& app, std::vector<std::string>& steps) {
+  app.add_option("step", steps, "the step: an id like 10.1 or a slug (cglab list)")->type_name("STEP");
+}
+
+void addSets(CLI::App& app, std::vector<std::string>& sets) {
+  app.add_option("--set", sets, "a parameter's value (cglab params STEP lists them); repeat for more")
+      ->type_name("NAME=VALUE");
+}
+
+int listCmd(const std::vector<std::string>& args) {
+  CLI::App app("The steps: id, slug, title.", "cglab list");
+  describeCommand(app);
+  if (!parseCommand(app, args)) return 0;
   for (const auto& f : steps()) {
     const StepInfo i = f()->info();
     std::printf("%-6s %-20s %s\n", i.id.c_str(), i.slug.c_str(), i.title.c_str());
@@ -122,10 +67,17 @@ int list() {
 
 // The declarations, with each parameter's and choice's display name and meaning in both languages
 // (common/i18n/text.h): "label": {"en", "zh"}, "doc_zh", "choice_text": [{"name": {..}, "meaning": {..}}].
-int params(const Args& a) {
-  PreparedStep s = prepare(oneStep(a, "params"), {});
+int paramsCmd(const std::vector<std::string>& args) {
+  CLI::App app("A step's parameters: name, label, type, default, range, unit, meaning.", "cglab params");
+  describeCommand(app);
+  std::vector<std::string> stepArgs;
+  bool json = false;
+  addStep(app, stepArgs);
+  addJsonFlag(app, json);
+  if (!parseCommand(app, args)) return 0;
+  PreparedStep s = prepare(oneStep(stepArgs, "params"), {});
   const std::string step = s.step->info().id;
-  if (a.json) {
+  if (json) {
     nlohmann::json j = s.params.json();
     auto both = [](const Bilingual& b) { return nlohmann::json{{"en", b.en}, {"zh", b.zh}}; };
     for (size_t k = 0; k < s.params.decls().size(); ++k) {
@@ -145,39 +97,86 @@ int params(const Args& a) {
   return 0;
 }
 
-int renderCmd(const Args& a) {
+int runCmd(const std::vector<std::string>& args) {
+  CLI::App app("A step in a window, its panel beside it.", "cglab run");
+  describeCommand(app);
+  std::vector<std::string> stepArgs;
+  WindowOptions w;
+  std::string frames, seconds;
+  bool debug = false;
+  addStep(app, stepArgs);
+  addSets(app, w.sets);
+  app.add_option("--frames", frames, "exit after N frames, every one drawn (1..1000000)")->type_name("N");
+  app.add_option("--screenshot", w.screenshot, "with --frames: the window saved after the last frame")->type_name("F.png");
+  app.add_option("--seconds", seconds, "close the window after S seconds")->type_name("S");
+  app.add_option("--frame-log", w.frameLog, "every frame drawn, as JSON, written at exit")->type_name("F.json");
+  app.add_flag("--debug", debug, "a GL debug context: every GL error and warning printed");
+  if (!parseCommand(app, args)) return 0;
+  if (!frames.empty()) w.frames = frameCount(frames);
+  if (!seconds.empty()) w.seconds = positiveSeconds("--seconds", seconds, "how long the window stays open, e.g. --seconds 5");
+  if (debug) setenv("CGLAB_GL_DEBUG", "1", 1);  // read where the GL context is made
+  if (w.frames > 0 && !w.screenshot.empty() && w.screenshot.size() < 5)
+    throw InputError("--screenshot '" + w.screenshot + "': give a file name ending in .png");
+  w.step = oneStep(stepArgs, "run");
+  return runWindow(w);
+}
+
+int renderCmd(const std::vector<std::string>& args) {
+  CLI::App app("A step rendered headless into PATH.png (and PATH.AOV.exr, or a sequence PATH.NNNN.png).", "cglab render");
+  describeCommand(app);
+  std::vector<std::string> stepArgs, sets;
+  std::string out, size, aovList, from, frames, dt;
+  bool filmstrip = false, mp4 = false;
+  addStep(app, stepArgs);
+  addSets(app, sets);
+  app.add_option("-o,--output", out, "the output's base path: writes PATH.png")->type_name("PATH");
+  app.add_option("--size", size, "the image size, each side 1..16384 (default 640x480)")->type_name("WxH");
+  app.add_option("--aov", aovList, "also the named buffers as PATH.NAME.exr, comma-separated (normal, geonormal, ...)")
+      ->type_name("LIST");
+  app.add_option("--frames", frames, "a sequence of N frames, PATH.0000.png on (1..1000000)")->type_name("N");
+  app.add_option("--dt", dt, "with --frames: seconds between frames (default 1/30)")->type_name("S");
+  app.add_flag("--filmstrip", filmstrip, "with --frames: the frames side by side in PATH.filmstrip.png");
+  app.add_flag("--mp4", mp4, "with --frames: the sequence as PATH.mp4 (ffmpeg)");
+  app.add_option("--from", from, "re-render a figure from the metadata of its PNG (no step then)")->type_name("FIG.png");
+  if (!parseCommand(app, args)) return 0;
+
   RenderJob job;
-  if (!a.from.empty()) {
-    if (!a.positional.empty()) throw InputError("render --from takes no step: the figure's metadata names it");
-    if (a.out.empty()) throw InputError("render: no output given; add -o PATH (writes PATH.png)");
-    const Metadata m = readMetadata(a.from);
-    if (m.count("cglab.figure") && a.sets.empty() && a.size.empty()) {  // an exported figure, as it was made
-      renderFigure(FigureSpec::fromJsonText(m.at("cglab.figure"), a.from), a.out);
-      return std::printf("wrote %s.png\n", a.out.c_str()), 0;
+  if (!from.empty()) {
+    if (!stepArgs.empty()) throw InputError("render --from takes no step: the figure's metadata names it");
+    if (out.empty()) throw InputError("render: no output given; add -o PATH (writes PATH.png)");
+    const Metadata m = readMetadata(from);
+    if (m.count("cglab.figure") && sets.empty() && size.empty()) {  // an exported figure, as it was made
+      renderFigure(FigureSpec::fromJsonText(m.at("cglab.figure"), from), out);
+      return std::printf("wrote %s.png\n", out.c_str()), 0;
     }
     job = jobFromMetadata(m);
-    job.sets.insert(job.sets.end(), a.sets.begin(), a.sets.end());  // explicit --set wins
+    job.sets.insert(job.sets.end(), sets.begin(), sets.end());  // explicit --set wins
   } else {
-    job.step = oneStep(a, "render");
-    job.sets = a.sets;
+    job.step = oneStep(stepArgs, "render");
+    job.sets = sets;
   }
-  if (!a.size.empty()) parseSize(a.size, job.width, job.height);
-  job.aovs = a.aovs;
-  job.out = a.out;
-  job.frames = a.frames;
-  job.dt = a.dt;
-  if ((a.filmstrip || a.mp4) && job.frames < 2)
+  if (!size.empty()) parseSize(size, job.width, job.height);
+  job.aovs.clear();  // the buffers, the frames and their step as given here, not as a figure's metadata says
+  for (size_t s = 0, c; s <= aovList.size(); s = c + 1) {
+    c = aovList.find(',', s);
+    if (c == std::string::npos) c = aovList.size();
+    if (c > s) job.aovs.push_back(aovList.substr(s, c - s));
+  }
+  job.out = out;
+  job.frames = frames.empty() ? 0 : frameCount(frames);
+  job.dt = dt.empty() ? 1.0 / 30 : positiveSeconds("--dt", dt, "a positive time step in seconds, e.g. --dt 0.04");
+  if ((filmstrip || mp4) && job.frames < 2)
     throw InputError("--filmstrip and --mp4 need a sequence: add --frames N (N >= 2)");
-  if (a.mp4 && !haveFfmpeg()) throw InputError("--mp4 needs ffmpeg: apt-get install ffmpeg (or drop --mp4)");
-  if (a.filmstrip) checkFilmstrip(job.frames, job.width, job.height, FilmstripSpec{});  // before any frame exists
+  if (mp4 && !haveFfmpeg()) throw InputError("--mp4 needs ffmpeg: apt-get install ffmpeg (or drop --mp4)");
+  if (filmstrip) checkFilmstrip(job.frames, job.width, job.height, FilmstripSpec{});  // before any frame exists
   std::vector<std::string> written = render(job);
   if (job.frames > 0) {
     try {  // a strip or film that fails takes the frames with it: a failed sequence leaves nothing
-      if (a.filmstrip) {
+      if (filmstrip) {
         written.push_back(job.out + ".filmstrip.png");
         writeFilmstrip(job.out, job.frames, FilmstripSpec{}, written.back());
       }
-      if (a.mp4) {
+      if (mp4) {
         written.push_back(job.out + ".mp4");
         writeMp4(job.out, job.frames, 1 / job.dt, written.back());
       }
@@ -186,8 +185,8 @@ int renderCmd(const Args& a) {
       throw;
     }
     std::printf("wrote %s.0000.png ... %s.%04d.png\n", job.out.c_str(), job.out.c_str(), job.frames - 1);
-    if (a.filmstrip) std::printf("wrote %s.filmstrip.png\n", job.out.c_str());
-    if (a.mp4) std::printf("wrote %s.mp4\n", job.out.c_str());
+    if (filmstrip) std::printf("wrote %s.filmstrip.png\n", job.out.c_str());
+    if (mp4) std::printf("wrote %s.mp4\n", job.out.c_str());
     return 0;
   }
   std::printf("wrote %s.png", job.out.c_str());
@@ -196,13 +195,86 @@ int renderCmd(const Args& a) {
   return 0;
 }
 
+int exportCmd(const std::vector<std::string>& args) {
+  CLI::App app("Every figure a manifest names (slides/figures.toml), rendered headless into DIR.", "cglab export");
+  describeCommand(app);
+  std::vector<std::string> manifests;
+  std::string out = "figures";
+  app.add_option("manifest", manifests, "the figure manifest, e.g. slides/figures.toml")->type_name("MANIFEST");
+  app.add_option("-o,--output", out, "the folder the figures go into (default: figures)")->type_name("DIR");
+  if (!parseCommand(app, args)) return 0;
+  if (manifests.size() != 1) throw InputError("export takes one manifest, e.g. cglab export slides/figures.toml -o figures");
+  return runExport(manifests[0], out);
+}
+
+int slidesCmd(const std::vector<std::string>& args) {
+  CLI::App app("The figures, the benches the deck names, the plots, and the HTML and PDF deck, into DIR.", "cglab slides");
+  describeCommand(app);
+  std::string out = "slides-out";
+  app.add_option("-o,--output", out, "the folder everything goes into (default: slides-out)")->type_name("DIR");
+  if (!parseCommand(app, args)) return 0;
+  return runSlides(out);
+}
+
+int benchCmd(const std::vector<std::string>& args) {
+  CLI::App app("Speed and accuracy tables (not a test): every benchmark, or those named.", "cglab bench");
+  describeCommand(app);
+  std::vector<std::string> names;
+  std::string series;
+  bool json = false;
+  app.add_option("bench", names, "a step (id or slug) or a benchmark's name (speed, export, grade)")->type_name("STEP");
+  app.add_option("-o,--output", series, "the measured series as JSON into FILE (slides/plots.py draws them)")
+      ->type_name("FILE");
+  app.add_flag("--json", json, "print the measured series as JSON on stdout instead of the text tables");
+  if (!parseCommand(app, args)) return 0;
+  return runBench(names, series, json);
+}
+
 // ctest's exit status is the command's
-int testCmd() {
+int testCmd(const std::vector<std::string>& args) {
+  CLI::App app("The whole test suite (ctest in the build folder).", "cglab test");
+  describeCommand(app);
+  if (!parseCommand(app, args)) return 0;
   std::fflush(stdout);
   const Finished ctest = runProcess({.argv = {"ctest", "--test-dir", CGLAB_BUILD_DIR, "--output-on-failure", "-j2"}});
   if (ctest.ending == Finished::Exited) return ctest.code;
   std::fprintf(stderr, "cglab test: %s\n", ctest.ending == Finished::NotStarted ? "cannot run ctest" : "ctest was killed");
   return 1;
+}
+
+struct Command {
+  const char* name;
+  const char* summary;
+  std::function<int(const std::vector<std::string>&)> run;  // the arguments after the command's name
+};
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> c = {
+      {"list", "the steps: id, slug, title", listCmd},
+      {"params", "a step's parameters (--json: the declarations)", paramsCmd},
+      {"run", "a step in a window", runCmd},
+      {"render", "a step rendered headless into PNG (and EXR buffers, sequences)", renderCmd},
+      {"export", "every figure a manifest names", exportCmd},
+      {"slides", "figures, benches, plots and the HTML and PDF deck", slidesCmd},
+      {"bench", "speed / accuracy tables; the measured series as JSON for the plots", benchCmd},
+      {"normalmap", "a height map to a tangent-space normal map", runNormalmapCmd},
+      {"tangents", "the generated tangents of every face corner of a mesh", runTangentsCmd},
+      {"grade", "a student's shaders scored into Gradescope's results.json", grade::runGradeCmd},
+      {"assignment", "the assignments, for staff: list, make, solution, variant, check", grade::runAssignmentCmd},
+      {"test", "the whole test suite", testCmd},
+  };
+  return c;
+}
+
+int topHelp() {
+  CLI::App top("CG Lab. Without a command: the launcher window with a display, the figures exported headless "
+               "into ./figures without one. `cglab COMMAND --help` gives a command's options.",
+               "cglab");
+  top.footer("Any command takes --lang zh|en: the language of the panel, its notes and messages (default: the locale's).\n"
+             "Exit status: 0 done, 2 bad input, 1 internal failure.");
+  for (const Command& c : commands()) top.add_subcommand(c.name, c.summary);
+  std::printf("%s", top.help().c_str());
+  return 0;
 }
 
 bool haveDisplay() {
@@ -235,33 +307,17 @@ int runCli(const std::vector<std::string>& args) {
     }
     if (argv.empty()) {
       if (haveDisplay()) return runWindow({});
-      std::vector<std::string> exportArgs = {"export", CGLAB_SOURCE_DIR "/slides/figures.toml", "-o", "figures"};
       std::printf("no display: exporting the chapter's figures headless into ./figures\n");
-      return runCli(exportArgs);
+      return runCli({"export", CGLAB_SOURCE_DIR "/slides/figures.toml", "-o", "figures"});
     }
     const std::string& cmd = argv[0];
-    if (cmd == "-h" || cmd == "--help" || cmd == "help") return std::printf("%s", kUsage), 0;
-    if (cmd == "normalmap") return runNormalmapCmd({argv.begin() + 1, argv.end()});  // has its own options
-    if (cmd == "tangents") return runTangentsCmd({argv.begin() + 1, argv.end()});
-    if (cmd == "grade") return grade::runGradeCmd({argv.begin() + 1, argv.end()});
-    if (cmd == "assignment") return grade::runAssignmentCmd({argv.begin() + 1, argv.end()});
-    const Args a = parseArgs(argv, 1);
-    if (cmd == "list") return list();
-    if (cmd == "params") return params(a);
-    if (cmd == "render") return renderCmd(a);
-    if (cmd == "run") {
-      if (a.frames > 0 && a.screenshot.empty() == false && a.screenshot.size() < 5)
-        throw InputError("--screenshot '" + a.screenshot + "': give a file name ending in .png");
-      return runWindow({oneStep(a, "run"), a.sets, a.frames, a.screenshot, a.seconds, a.frameLog});
+    if (cmd == "-h" || cmd == "--help" || cmd == "help") return topHelp();
+    std::string names;
+    for (const Command& c : commands()) {
+      if (cmd == c.name) return c.run({argv.begin() + 1, argv.end()});
+      names += (names.empty() ? "" : ", ") + std::string(c.name);
     }
-    if (cmd == "bench") return runBench(a.positional, a.jsonFile);
-    if (cmd == "slides") return runSlides(a.out.empty() ? "slides-out" : a.out);
-    if (cmd == "export") {
-      if (a.positional.size() != 1) throw InputError("export takes one manifest, e.g. cglab export slides/figures.toml -o figures");
-      return runExport(a.positional[0], a.out.empty() ? "figures" : a.out);
-    }
-    if (cmd == "test") return testCmd();
-    throw InputError("unknown command '" + cmd + "'; commands: list, params, run, render, export, slides, bench, normalmap, tangents, grade, assignment, test");
+    throw InputError("unknown command '" + cmd + "'; commands: " + names + " (cglab --help)");
   } catch (const InputError& e) {
     std::fprintf(stderr, "cglab: %s\n", e.what());
     return 2;

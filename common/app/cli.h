@@ -18,7 +18,9 @@ struct WindowOptions {
   std::string frameLog;    // every frame drawn as JSON, written at exit (FrameLogEntry in window.cpp)
 };
 int runWindow(const WindowOptions& options);  // app/window.cpp
-int runBench(const std::vector<std::string>& steps, const std::string& jsonPath = "");  // measure/bench.cpp
+// The benchmarks named (all when none); their measured series into `seriesPath` when given, and with `json` on
+// standard output instead of the tables.
+int runBench(const std::vector<std::string>& steps, const std::string& seriesPath = "", bool json = false);  // measure/bench.cpp
 int runExport(const std::string& manifest, const std::string& dir);  // app/export.cpp
 
 // Parses "WxH"; throws InputError naming the option.

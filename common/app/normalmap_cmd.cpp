@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "common/app/command_line.h"
 #include "common/image/image_io.h"
 #include "common/image/normalmap.h"
 #include "common/params/params.h"
@@ -16,15 +17,6 @@ namespace cglab {
 namespace {
 
 namespace fs = std::filesystem;
-
-const char* kUsage =
-    "usage: cglab normalmap --from-height H.png -o N.png [--scale S] [--method central|sobel|forward]\n"
-    "                       [--bits 8|16] [--convention gl|dx] [--wrap]\n"
-    "  --scale S       height of a full-white texel in texel widths (default 1; negative inverts the relief)\n"
-    "  --method        slope estimate: central (2nd order, default), sobel (smoothed), forward (1st order)\n"
-    "  --bits          8 (default) or 16 bits a channel\n"
-    "  --convention    gl: green = +v (default), dx: green = -v\n"
-    "  --wrap          the height map is periodic in u (equirectangular maps); v is never wrapped\n";
 
 // A 16-bit step (1/65535) at this scale already rises 15 texel widths per texel: normals within 4° of the
 // horizon, nothing left to resolve. The bound keeps every slope far from overflow.
@@ -50,35 +42,30 @@ double parseScale(const std::string& text) {
   return v;
 }
 
-Options parse(const std::vector<std::string>& args) {
-  Options o;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    const auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw InputError(a + " needs a value; see cglab normalmap --help");
-      return args[++i];
-    };
-    if (a == "--from-height") o.height = value();
-    else if (a == "-o" || a == "--output") o.out = value();
-    else if (a == "--scale") o.recipe.scale = parseScale(value());
-    else if (a == "--method") {
-      const std::string& m = value();
-      if (m == "central") o.recipe.method = SlopeMethod::Central;
-      else if (m == "sobel") o.recipe.method = SlopeMethod::Sobel;
-      else if (m == "forward") o.recipe.method = SlopeMethod::Forward;
-      else throw InputError("--method '" + m + "': give central, sobel or forward");
-    } else if (a == "--bits") {
-      const std::string& b = value();
-      if (b != "8" && b != "16") throw InputError("--bits '" + b + "': give 8 or 16");
-      o.recipe.bits = std::stoi(b);
-    } else if (a == "--convention") {
-      const std::string& c = value();
-      if (c == "gl") o.recipe.convention = NormalConvention::OpenGL;
-      else if (c == "dx") o.recipe.convention = NormalConvention::DirectX;
-      else throw InputError("--convention '" + c + "': give gl (green = +v) or dx (green = -v)");
-    } else if (a == "--wrap") o.recipe.wrapU = true;
-    else throw InputError("normalmap: unexpected '" + a + "'; see cglab normalmap --help");
-  }
+// false: --help was printed
+bool parse(const std::vector<std::string>& args, Options& o) {
+  CLI::App app("A tangent-space normal map from a grey height map.", "cglab normalmap");
+  describeCommand(app);
+  std::string scale, method, bits, convention;
+  app.add_option("--from-height", o.height, "the height map to convert (grey; 8 or 16 bits)")->type_name("H.png");
+  app.add_option("-o,--output", o.out, "the normal map to write")->type_name("N.png");
+  app.add_option("--scale", scale, "height of a full-white texel in texel widths (default 1; negative inverts the relief)")
+      ->type_name("S");
+  app.add_option("--method", method, "slope estimate: central (2nd order, default), sobel (smoothed), forward (1st order)")
+      ->type_name("central|sobel|forward");
+  app.add_option("--bits", bits, "8 (default) or 16 bits a channel")->type_name("8|16");
+  app.add_option("--convention", convention, "gl: green = +v (default), dx: green = -v")->type_name("gl|dx");
+  app.add_flag("--wrap", o.recipe.wrapU, "the height map is periodic in u (equirectangular maps); v is never wrapped");
+  if (!parseCommand(app, args)) return false;
+  if (!scale.empty()) o.recipe.scale = parseScale(scale);
+  if (method == "sobel") o.recipe.method = SlopeMethod::Sobel;
+  else if (method == "forward") o.recipe.method = SlopeMethod::Forward;
+  else if (!method.empty() && method != "central") throw InputError("--method '" + method + "': give central, sobel or forward");
+  if (!bits.empty() && bits != "8" && bits != "16") throw InputError("--bits '" + bits + "': give 8 or 16");
+  if (!bits.empty()) o.recipe.bits = std::stoi(bits);
+  if (convention == "dx") o.recipe.convention = NormalConvention::DirectX;
+  else if (!convention.empty() && convention != "gl")
+    throw InputError("--convention '" + convention + "': give gl (green = +v) or dx (green = -v)");
   if (o.height.empty()) throw InputError("normalmap needs --from-height H.png, the grey height map to convert");
   if (o.out.empty()) throw InputError("normalmap needs -o N.png, the normal map to write");
   if (fs::path(o.out).extension() != ".png") throw InputError("-o '" + o.out + "': give a file name ending in .png");
@@ -88,15 +75,14 @@ Options parse(const std::vector<std::string>& args) {
   std::error_code ec;
   if (fs::equivalent(o.height, o.out, ec))
     throw InputError("-o '" + o.out + "' is the height map itself; give another file name");
-  return o;
+  return true;
 }
 
 }  // namespace
 
 int runNormalmapCmd(const std::vector<std::string>& args) {
-  for (const auto& a : args)
-    if (a == "-h" || a == "--help") return std::printf("%s", kUsage), 0;
-  const Options o = parse(args);
+  Options o;
+  if (!parse(args, o)) return 0;
   const glm::ivec2 size = writeNormalMapFromHeight(o.height, o.out, o.recipe);
   const char* methods[] = {"central", "sobel", "forward"};
   std::printf("wrote %s (%dx%d, RGB%d, %s, scale %s, %s convention)\n", o.out.c_str(), size.x, size.y,

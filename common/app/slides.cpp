@@ -330,7 +330,7 @@ int runSlides(const std::string& outDir) {
     std::printf("[bench %zu/%zu] cglab bench %-6s ", k + 1, benches.size(), id.c_str());
     std::fflush(stdout);
     const auto t0 = bench::Clock::now();
-    if (!runProcess({.argv = {CGLAB_BUILD_DIR "/cglab", "bench", id, "--json", part}, .stdoutFile = log}).succeeded())
+    if (!runProcess({.argv = {CGLAB_BUILD_DIR "/cglab", "bench", id, "-o", part}, .stdoutFile = log}).succeeded())
       throw std::runtime_error("cglab bench " + id + " failed; its output is in " + log);
     std::printf("ok  %.0f s, tables in %s\n", bench::msSince(t0) / 1000, log.c_str());
     std::fflush(stdout);  // before plots.py writes to the same output

@@ -20,7 +20,7 @@ namespace cglab {
 // `figureIds` lists the figures the manifest defines.
 // Plots are looked for in `plotDir` (inlined) or, without inlining, must be series slides/plots.py draws.
 // A measured number, {{10.4_mip_bias[mip=toksvig].bias_percent:%.1f}}, is printed from `measured` (what
-// `cglab bench --json` recorded); without it the placeholder stays, its form checked.
+// `cglab bench -o FILE` recorded); without it the placeholder stays, its form checked.
 std::string resolveDeck(const std::string& deckPath, const std::string& figureDir, const std::string& plotDir,
                         const std::vector<std::string>& figureIds, bool inlineFigures,
                         const nlohmann::json* measured = nullptr);

@@ -6,31 +6,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/app/command_line.h"
 #include "common/params/params.h"
 #include "common/scene/mesh_file.h"
 
 namespace cglab {
 
 namespace {
-
-const char* kUsage = "usage: cglab tangents FILE.obj|FILE.gltf|FILE.glb [--json]";
-
-struct TangentsArgs {
-  std::string file;
-  bool json = false;
-};
-
-TangentsArgs parseTangentsArgs(const std::vector<std::string>& args) {
-  TangentsArgs r;
-  for (const std::string& a : args) {
-    if (a == "--json") r.json = true;
-    else if (a.size() > 1 && a[0] == '-') throw InputError("tangents: unknown option '" + a + "'; " + kUsage);
-    else if (r.file.empty()) r.file = a;
-    else throw InputError("tangents takes one mesh file, got '" + r.file + "' and '" + a + "'; " + kUsage);
-  }
-  if (r.file.empty()) throw InputError(std::string("tangents needs a mesh file; ") + kUsage);
-  return r;
-}
 
 // The shortest decimal that reads back as the float, so the JSON shows 0.1 rather than 0.10000000149011612.
 double shortest(float x) {
@@ -88,9 +70,18 @@ void printTable(const FileMesh& obj) {
 }  // namespace
 
 int runTangentsCmd(const std::vector<std::string>& args) {
-  const TangentsArgs a = parseTangentsArgs(args);
-  const FileMesh obj = loadMeshFile(a.file, Position | Normal | UV | Tangent);
-  if (a.json) printJson(obj);
+  CLI::App app("The tangent frame generated for every face corner of a mesh, in file order.", "cglab tangents");
+  describeCommand(app);
+  std::vector<std::string> files;
+  bool json = false;
+  app.add_option("file", files, "the mesh: .obj, .gltf or .glb")->type_name("FILE");
+  addJsonFlag(app, json);
+  if (!parseCommand(app, args)) return 0;
+  if (files.empty()) throw InputError("tangents needs a mesh file; see cglab tangents --help");
+  if (files.size() > 1)
+    throw InputError("tangents takes one mesh file, got '" + files[0] + "' and '" + files[1] + "'; see cglab tangents --help");
+  const FileMesh obj = loadMeshFile(files[0], Position | Normal | UV | Tangent);
+  if (json) printJson(obj);
   else printTable(obj);
   return 0;
 }

@@ -1,9 +1,11 @@
 #include "common/grade/grade_cmd.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 
+#include "common/app/command_line.h"
 #include "common/grade/calibration.h"
 #include "common/os/atomic_file.h"
 #include "common/params/params.h"
@@ -14,45 +16,19 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct CmdArgs {
-  std::vector<std::string> positional;
-  std::string out;
-  double timeLimitS = 0;
-  bool help = false;
-};
-
-CmdArgs parse(const std::vector<std::string>& args, const char* cmd) {
-  CmdArgs a;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& o = args[i];
-    auto value = [&] {
-      if (i + 1 >= args.size()) throw InputError(std::string(cmd) + ": " + o + " needs a value; see cglab " + cmd + " --help");
-      return args[++i];
-    };
-    if (o == "-h" || o == "--help") a.help = true;
-    else if (o == "-o" || o == "--output") a.out = value();
-    else if (o == "--time-limit") {
-      const std::string v = value();
-      char* end = nullptr;
-      a.timeLimitS = std::strtod(v.c_str(), &end);
-      if (v.empty() || *end || !(a.timeLimitS > 0 && a.timeLimitS <= 600))
-        throw InputError("--time-limit '" + v + "': give seconds per render, 0 < S <= 600, e.g. --time-limit 10");
-    } else if (o.size() > 1 && o[0] == '-') throw InputError(std::string(cmd) + ": unknown option '" + o + "'; see cglab " + cmd + " --help");
-    else a.positional.push_back(o);
-  }
-  return a;
+void addTimeLimit(CLI::App& app, std::string& text) {
+  app.add_option("--time-limit", text, "seconds a render may take, 0 < S <= 600 (default: the assignment's time_limit_s)")
+      ->type_name("S");
 }
 
-const char* kGradeUsage =
-    "usage: cglab grade ASSIGNMENT SUBMISSION_DIR -o results.json [--time-limit S]\n"
-    "  ASSIGNMENT: an id (cglab assignment list) or a folder with assignment.toml. Writes results.json\n"
-    "  (Gradescope's format), results.report.txt and results.TEST.diff.png for every test that lost credit.\n";
-const char* kAssignmentUsage =
-    "usage: cglab assignment list\n"
-    "       cglab assignment make ID -o DIR       the student's starter kit\n"
-    "       cglab assignment solution ID -o DIR   the reference submission, for staff\n"
-    "       cglab assignment variant ID NAME -o DIR   a calibration rewrite or mutant as a submission\n"
-    "       cglab assignment check ID [--time-limit S]   the solution, equivalents and mutants graded\n";
+double timeLimit(const std::string& v) {
+  if (v.empty()) return 0;  // the assignment's
+  char* end = nullptr;
+  const double s = std::strtod(v.c_str(), &end);
+  if (*end || !(s > 0 && s <= 600))
+    throw InputError("--time-limit '" + v + "': give seconds per render, 0 < S <= 600, e.g. --time-limit 10");
+  return s;
+}
 
 // The running executable (/proc/self/exe): the CLI's renders run the binary that grades, not the build tree's.
 std::string selfBinary() {
@@ -71,16 +47,28 @@ int runGradeCmd(const std::vector<std::string>& args) {
     if (args[i] == "-o" || args[i] == "--output") results = args[i + 1];
   GradeResult failed;  // what results.json says when the grade cannot even start
   try {
-    const CmdArgs a = parse(args, "grade");
-    if (a.help) return std::printf("%s", kGradeUsage), 0;
-    if (a.out.empty()) throw InputError("grade: no output given; add -o results.json");
-    failed.assignment = a.positional.empty() ? "" : a.positional[0];
-    if (a.positional.size() != 2)
+    CLI::App app("A student's shaders scored: written as results.json (Gradescope's format), RESULTS.report.txt and "
+                 "RESULTS.TEST.diff.png for every test that lost credit.",
+                 "cglab grade");
+    describeCommand(app);
+    std::vector<std::string> positional;
+    std::string out, limit;
+    app.add_option("assignment", positional,
+                   "the assignment, an id (cglab assignment list) or a folder with assignment.toml; then the folder "
+                   "holding the student's files")
+        ->type_name("ASSIGNMENT SUBMISSION_DIR");
+    app.add_option("-o,--output", out, "the results file, e.g. results.json")->type_name("RESULTS");
+    addTimeLimit(app, limit);
+    if (!parseCommand(app, args)) return 0;
+    const double limitS = timeLimit(limit);
+    if (out.empty()) throw InputError("grade: no output given; add -o results.json");
+    failed.assignment = positional.empty() ? "" : positional[0];
+    if (positional.size() != 2)
       throw InputError("grade takes an assignment and a submission folder: cglab grade bump submission/ -o results.json");
-    if (!fs::is_directory(a.positional[1]))
-      throw InputError("submission folder '" + a.positional[1] + "' does not exist; give the folder holding the student's files");
-    Grader grader(loadAssignment(a.positional[0]), {.binary = selfBinary(), .timeLimitS = a.timeLimitS});
-    const GradeResult r = grader.grade(a.positional[1], results);
+    if (!fs::is_directory(positional[1]))
+      throw InputError("submission folder '" + positional[1] + "' does not exist; give the folder holding the student's files");
+    Grader grader(loadAssignment(positional[0]), {.binary = selfBinary(), .timeLimitS = limitS});
+    const GradeResult r = grader.grade(positional[1], results);
     std::printf("%s", reportText(r).c_str());
     std::printf("wrote %s\n", results.c_str());
     return r.internalError ? 1 : 0;
@@ -96,10 +84,29 @@ int runGradeCmd(const std::vector<std::string>& args) {
 }
 
 int runAssignmentCmd(const std::vector<std::string>& args) {
-  const CmdArgs a = parse(args, "assignment");
-  if (a.help || a.positional.empty()) return std::printf("%s", kAssignmentUsage), a.help ? 0 : 2;
-  const std::string& what = a.positional[0];
-  if (what == "list") {
+  CLI::App app("The assignments, for staff (docs/grading.md).", "cglab assignment");
+  describeCommand(app);
+  app.require_subcommand(0, 1);
+  std::vector<std::string> ids;  // the assignment's id (and, for variant, the variant's name)
+  std::string out, limit;
+  CLI::App* list = app.add_subcommand("list", "every assignment: id, step, tests, points, title");
+  CLI::App* make = app.add_subcommand("make", "the student's starter kit into DIR");
+  CLI::App* solution = app.add_subcommand("solution", "the reference submission into DIR, for staff");
+  CLI::App* variant = app.add_subcommand("variant", "a calibration rewrite or mutant (variants.toml) as a submission into DIR");
+  CLI::App* check = app.add_subcommand("check", "the solution, the starter kit, the rewrites and the mutants graded");
+  CLI::App* const actions[] = {list, make, solution, variant, check};
+  for (CLI::App* s : {make, solution, check})
+    s->add_option("id", ids, "the assignment's id (cglab assignment list)")->type_name("ID");
+  variant->add_option("id", ids, "the assignment's id, then the variant's name")->type_name("ID NAME");
+  for (CLI::App* s : {make, solution, variant}) s->add_option("-o,--output", out, "the folder to write")->type_name("DIR");
+  addTimeLimit(*check, limit);
+  const auto action = [&](const CLI::App* s) { return s->get_name() == args[0]; };
+  if (!args.empty() && args[0][0] != '-' && std::none_of(std::begin(actions), std::end(actions), action))
+    throw InputError("assignment: unknown action '" + args[0] + "'; give list, make, solution, variant or check");
+  if (!parseCommand(app, args)) return 0;
+  if (app.get_subcommands().empty()) return std::printf("%s", app.help().c_str()), 2;
+  const std::string what = app.get_subcommands().front()->get_name();
+  if (list->parsed()) {
     bool allLoad = true;
     for (const auto& id : assignmentIds()) {
       try {
@@ -113,23 +120,23 @@ int runAssignmentCmd(const std::vector<std::string>& args) {
     }
     return allLoad ? 0 : 2;
   }
-  if (what == "variant") {
-    if (a.positional.size() != 3) throw InputError("assignment variant takes an assignment id and a variant name: cglab assignment variant bump cosine -o DIR");
-    if (a.out.empty()) throw InputError("assignment variant: no output folder given; add -o DIR");
-    const Assignment as = loadAssignment(a.positional[1]);
-    const Variant& v = findVariant(as, a.positional[2]);
-    writeVariant(as, v, a.out);
-    return std::printf("wrote the %s %s into %s\n", v.mutant ? "mutant" : "rewrite", v.id.c_str(), a.out.c_str()), 0;
+  if (variant->parsed()) {
+    if (ids.size() != 2) throw InputError("assignment variant takes an assignment id and a variant name: cglab assignment variant bump cosine -o DIR");
+    if (out.empty()) throw InputError("assignment variant: no output folder given; add -o DIR");
+    const Assignment as = loadAssignment(ids[0]);
+    const Variant& v = findVariant(as, ids[1]);
+    writeVariant(as, v, out);
+    return std::printf("wrote the %s %s into %s\n", v.mutant ? "mutant" : "rewrite", v.id.c_str(), out.c_str()), 0;
   }
-  if (a.positional.size() != 2) throw InputError("assignment " + what + " takes one assignment id; see cglab assignment list");
-  const Assignment as = loadAssignment(a.positional[1]);
-  if (what == "make" || what == "solution") {
-    if (a.out.empty()) throw InputError("assignment " + what + ": no output folder given; add -o DIR");
-    (what == "make" ? writeKit : writeSolution)(as, a.out);
-    return std::printf("wrote %s %s\n", what == "make" ? "the starter kit into" : "the reference submission into", a.out.c_str()), 0;
+  if (ids.size() != 1) throw InputError("assignment " + what + " takes one assignment id; see cglab assignment list");
+  const double limitS = timeLimit(limit);
+  const Assignment as = loadAssignment(ids[0]);
+  if (make->parsed() || solution->parsed()) {
+    if (out.empty()) throw InputError("assignment " + what + ": no output folder given; add -o DIR");
+    (make->parsed() ? writeKit : writeSolution)(as, out);
+    return std::printf("wrote %s %s\n", make->parsed() ? "the starter kit into" : "the reference submission into", out.c_str()), 0;
   }
-  if (what != "check") throw InputError("assignment: unknown action '" + what + "'; give list, make, solution, variant or check");
-  Grader grader(as, {.binary = selfBinary(), .timeLimitS = a.timeLimitS});
+  Grader grader(as, {.binary = selfBinary(), .timeLimitS = limitS});
   const auto rows = checkAssignment(grader);
   std::printf("%-11s %-24s %8s", "kind", "submission", "score");
   for (const auto& t : as.tests) std::printf(" %10.10s", t.id.c_str());

@@ -1,5 +1,6 @@
 #include "common/measure/bench.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -7,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <thread>
 
 #include "common/app/cli.h"
@@ -90,11 +92,39 @@ std::vector<std::string> plottedBenches() { return plotted(); }
 
 using namespace bench;
 
-int runBench(const std::vector<std::string>& names, const std::string& jsonPath) {
+namespace {
+
+// With --json the tables go nowhere while the benches run, so that standard output carries the JSON alone.
+class TablesHidden {
+ public:
+  explicit TablesHidden(bool hide) {
+    if (!hide) return;
+    std::fflush(stdout);
+    tables_ = dup(STDOUT_FILENO);
+    const int null = open("/dev/null", O_WRONLY);
+    if (tables_ < 0 || null < 0 || dup2(null, STDOUT_FILENO) < 0) throw std::runtime_error("bench --json: cannot set the tables aside");
+    close(null);
+  }
+  ~TablesHidden() {
+    if (tables_ < 0) return;
+    std::fflush(stdout);
+    dup2(tables_, STDOUT_FILENO);
+    close(tables_);
+  }
+  TablesHidden(const TablesHidden&) = delete;
+  TablesHidden& operator=(const TablesHidden&) = delete;
+
+ private:
+  int tables_ = -1;  // the real standard output, while hidden
+};
+
+}  // namespace
+
+int runBench(const std::vector<std::string>& names, const std::string& seriesPath, bool json) {
   std::vector<std::string> ids;  // every name is checked before any GL work
-  if (!jsonPath.empty() && std::filesystem::path(jsonPath).has_parent_path() &&
-      !std::filesystem::is_directory(std::filesystem::path(jsonPath).parent_path()))
-    throw InputError("--json " + jsonPath + ": its folder does not exist; create it");
+  if (!seriesPath.empty() && std::filesystem::path(seriesPath).has_parent_path() &&
+      !std::filesystem::is_directory(std::filesystem::path(seriesPath).parent_path()))
+    throw InputError("-o " + seriesPath + ": its folder does not exist; create it");
   if (names.empty())
     for (const auto& [id, fn] : registry()) ids.push_back(id);
   for (const auto& name : names) {
@@ -106,6 +136,7 @@ int runBench(const std::vector<std::string>& names, const std::string& jsonPath)
     }
     ids.push_back(id);
   }
+  std::optional<TablesHidden> hidden(std::in_place, json);
   const bool firstGlUse = !GLAD_GL_VERSION_4_5;  // glad loads GL with the process's first context
   const auto t0 = Clock::now();
   Headless::get();
@@ -118,9 +149,11 @@ int runBench(const std::vector<std::string>& names, const std::string& jsonPath)
     registry().at(id)(id == ids.front() ? contextMs : -1);
     std::fflush(stdout);
   }
-  if (!jsonPath.empty()) {
-    writeTextAtomically(jsonPath, records().dump(1) + "\n");
-    std::printf("\nwrote %s\n", jsonPath.c_str());
+  hidden.reset();
+  if (json) std::printf("%s\n", records().dump(1).c_str());
+  if (!seriesPath.empty()) {
+    writeTextAtomically(seriesPath, records().dump(1) + "\n");
+    std::fprintf(json ? stderr : stdout, "\nwrote %s\n", seriesPath.c_str());
   }
   return 0;
 }

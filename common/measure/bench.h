@@ -48,7 +48,7 @@ bool registerBench(const std::string& name, std::function<void(double contextMs)
 bool hasBench(const std::string& name);
 std::vector<std::string> plottedBenches();  // in name order
 
-// A measured series for `cglab bench --json FILE` (the plots of slides/plots.py read it): key -> value.
+// A measured series for `cglab bench -o FILE` (the plots of slides/plots.py read it) and `--json`: key -> value.
 void record(const std::string& key, nlohmann::json value);
 
 }  // namespace cglab::bench

@@ -116,6 +116,14 @@ TEST(Cli, BadInputExitsTwoWithOneLineAndNoFile) {
       {"render 10.1 --set a -o " + out, "expected name=value"},
       {"render 10.1 --size 0x10 -o " + out, "--size '0x10'"},
       {"render 10.1 --size big -o " + out, "WIDTHxHEIGHT"},
+      {"render 10.1 --size 10 -o " + out, "--size '10': give WIDTHxHEIGHT, each 1..16384"},
+      {"render 10.4 --frames 0 -o " + out, "--frames '0': give a whole number of frames, 1..1000000"},
+      {"render 10.4 --frames 1000001 -o " + out, "--frames '1000001': give a whole number of frames, 1..1000000"},
+      {"render 10.4 --frames 2 --dt 0 -o " + out, "--dt '0': give a positive time step in seconds"},
+      {"run 10.1 --seconds -1", "--seconds '-1': give how long the window stays open"},
+      {"run 10.1 --seconds inf", "--seconds 'inf': give how long the window stays open"},
+      {"grade bump sub --time-limit 700", "--time-limit '700': give seconds per render, 0 < S <= 600"},
+      {"assignment check bump --time-limit 0", "--time-limit '0': give seconds per render, 0 < S <= 600"},
       {"render 10.1 --aov tangent -o " + out, "--aov tangent: step 10.1 does not write it"},
       {"render 10.1 --aov shiny -o " + out, "does not write it"},
       {"render 10.1", "no output given; add -o PATH"},
@@ -321,4 +329,107 @@ TEST(Cli, TangentsReadsGltfAndRejectsBrokenOnes) {
   EXPECT_EQ(range.status, 2);
   EXPECT_EQ(lines(range.err), 1u) << range.err;
   EXPECT_NE(range.err.find("IndexOutOfRange.gltf"), std::string::npos) << range.err;
+}
+
+// `cglab --help` lists every command; every command and subcommand answers --help and -h with its options
+// and their meaning, on stdout, exit 0, and does nothing else (no render, no test run, no file).
+TEST(Cli, EveryCommandAnswersHelpWithItsOptions) {
+  const Result top = runCglab("--help");
+  EXPECT_EQ(top.status, 0) << top.err;
+  for (const char* cmd : {"list", "params", "run", "render", "export", "slides", "bench", "normalmap", "tangents", "grade",
+                          "assignment", "test", "--lang"})
+    EXPECT_NE(top.out.find(cmd), std::string::npos) << cmd << " missing from\n" << top.out;
+  const std::pair<std::string, std::vector<std::string>> commands[] = {
+      {"list", {}},
+      {"params", {"--json"}},
+      {"run", {"--set", "--frames", "--screenshot", "--seconds", "--frame-log", "--debug"}},
+      {"render", {"--set", "--output", "--size", "--aov", "--frames", "--dt", "--filmstrip", "--mp4", "--from"}},
+      {"export", {"--output"}},
+      {"slides", {"--output"}},
+      {"bench", {"--output", "--json"}},
+      {"normalmap", {"--from-height", "--output", "--scale", "--method", "--bits", "--convention", "--wrap"}},
+      {"tangents", {"--json"}},
+      {"grade", {"--output", "--time-limit"}},
+      {"assignment", {"list", "make", "solution", "variant", "check"}},
+      {"assignment make", {"--output"}},
+      {"assignment variant", {"--output"}},
+      {"assignment check", {"--time-limit"}},
+      {"test", {}},
+  };
+  fs::create_directories(testDir());
+  for (const auto& [cmd, options] : commands)
+    for (const char* help : {"--help", "-h"}) {
+      SCOPED_TRACE(cmd + " " + help);
+      const Result r = runCglab("--lang en " + cmd + " " + help + " -o " + (testDir() / "written").string());
+      EXPECT_EQ(r.status, 0) << r.err;
+      EXPECT_EQ(r.err, "");
+      EXPECT_NE(r.out.find("Usage: cglab " + cmd), std::string::npos) << r.out;
+      EXPECT_NE(r.out.find("--help"), std::string::npos) << r.out;
+      for (const auto& o : options) EXPECT_NE(r.out.find(o), std::string::npos) << o << " missing from\n" << r.out;
+      EXPECT_FALSE(fs::exists(testDir() / "written"));
+    }
+}
+
+// An unknown option or an option without its value: exit 2, one line on stderr, `cglab: ` first, naming the
+// option and pointing to the command's --help; nothing run, nothing written.
+TEST(Cli, UnknownOptionOrMissingValueExitsTwoNamingIt) {
+  fs::create_directories(testDir());
+  const std::string out = (testDir() / "out").string();
+  struct Case {
+    std::string args, option, help;
+  };
+  const Case cases[] = {
+      {"list --frobnicate", "unknown option '--frobnicate'", "cglab list --help"},
+      {"params 10.1 --frobnicate", "unknown option '--frobnicate'", "cglab params --help"},
+      {"run 10.1 --frobnicate", "unknown option '--frobnicate'", "cglab run --help"},
+      {"render 10.1 -x -o " + out, "unknown option '-x'", "cglab render --help"},
+      {"export slides/figures.toml --frobnicate", "unknown option '--frobnicate'", "cglab export --help"},
+      {"slides --frobnicate", "unknown option '--frobnicate'", "cglab slides --help"},
+      {"bench --frobnicate", "unknown option '--frobnicate'", "cglab bench --help"},
+      {"normalmap --frobnicate", "unknown option '--frobnicate'", "cglab normalmap --help"},
+      {"tangents x.obj --frobnicate", "unknown option '--frobnicate'", "cglab tangents --help"},
+      {"grade bump sub --frobnicate", "unknown option '--frobnicate'", "cglab grade --help"},
+      {"assignment make bump --frobnicate", "unknown option '--frobnicate'", "cglab assignment --help"},
+      {"test --frobnicate", "unknown option '--frobnicate'", "cglab test --help"},
+      {"render 10.1 -o", "--output needs a value", "cglab render --help"},
+      {"render 10.1 --size", "--size needs a value", "cglab render --help"},
+      {"run 10.1 --frames", "--frames needs a value", "cglab run --help"},
+      {"bench 10.1 -o", "--output needs a value", "cglab bench --help"},
+      {"export slides/figures.toml -o", "--output needs a value", "cglab export --help"},
+      {"normalmap --from-height", "--from-height needs a value", "cglab normalmap --help"},
+      {"grade bump sub --time-limit", "--time-limit needs a value", "cglab grade --help"},
+      {"assignment check bump --time-limit", "--time-limit needs a value", "cglab assignment --help"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.args);
+    const Result r = runCglab(c.args);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(lines(r.err), 1u) << r.err;
+    EXPECT_EQ(r.err.rfind("cglab: ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(c.option), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(c.help), std::string::npos) << r.err;
+    EXPECT_EQ(r.out, "");
+  }
+  for (const auto& e : fs::directory_iterator(testDir())) EXPECT_TRUE(e.is_directory()) << e.path() << " was written";
+}
+
+// --json is a flag wherever it is offered, the same in every command: JSON on stdout instead of the table,
+// whatever comes after it.
+TEST(Cli, JsonIsAFlagThatPrintsJsonInsteadOfTheTable) {
+  fs::create_directories(testDir());
+  std::ofstream(testDir() / "tri.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nf 1/1 2/2 3/3\n";
+  const std::string mesh = (testDir() / "tri.obj").string();
+  for (const std::string& args : {std::string("params --json 10.1"), "tangents --json " + mesh, std::string("bench --json 10.2")}) {
+    SCOPED_TRACE(args);
+    const Result r = runCglab(args);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);  // all of stdout, no table around it
+    EXPECT_FALSE(j.empty()) << r.out;
+  }
+  // bench -o FILE writes the same series, and prints its tables
+  const std::string series = (testDir() / "series.json").string();
+  const Result tables = runCglab("bench 10.2 -o " + series);
+  ASSERT_EQ(tables.status, 0) << tables.err;
+  EXPECT_NE(tables.out.find("GL renderer"), std::string::npos) << tables.out;
+  EXPECT_FALSE(nlohmann::json::parse(slurp(series)).empty());
 }
