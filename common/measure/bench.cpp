@@ -1,22 +1,20 @@
 #include "common/measure/bench.h"
 
 #include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
+#include <optional>
 #include <thread>
 
 #include "common/app/cli.h"
 #include "common/app/headless.h"
-
-extern char** environ;
+#include "common/os/atomic_file.h"
+#include "common/os/process.h"
 
 namespace cglab {
 namespace bench {
@@ -45,40 +43,18 @@ void timePipelined(int frames, Timing& t, const std::function<void()>& submit) {
   t.pipelinedMs.push_back(msSince(t0) / frames);
 }
 
-int runChild(const std::vector<std::string>& args, const std::vector<std::string>& extraEnv,
-             const std::string& stdoutFile) {
-  std::vector<std::string> argvText = args, env;
-  for (char** e = environ; *e; ++e) env.emplace_back(*e);
-  env.insert(env.end(), extraEnv.begin(), extraEnv.end());
-  auto pointers = [](std::vector<std::string>& v) {
-    std::vector<char*> p;
-    for (auto& s : v) p.push_back(s.data());
-    p.push_back(nullptr);
-    return p;
-  };
-  auto argv = pointers(argvText), envp = pointers(env);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  if (!stdoutFile.empty())
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, stdoutFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  pid_t pid = 0;
-  int status = -1;
-  if (posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), envp.data()) == 0) waitpid(pid, &status, 0);
-  posix_spawn_file_actions_destroy(&actions);
-  return status == -1 ? -1 : WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
-
 double timeFreshRender(const std::string& step, bool shaderCache) {
   const std::string out = (std::filesystem::temp_directory_path() / ("cglab-bench-" + std::to_string(getpid()))).string();
   const std::string size = std::to_string(kWidth) + "x" + std::to_string(kHeight);
   const auto t0 = Clock::now();
   // the child's "wrote ..." line would break the table
-  const int status = runChild({CGLAB_BUILD_DIR "/cglab", "render", step, "--size", size, "-o", out},
-                              shaderCache ? std::vector<std::string>{} : std::vector<std::string>{"MESA_SHADER_CACHE_DISABLE=true"},
-                              "/dev/null");
+  const Finished child = runProcess({.argv = {CGLAB_BUILD_DIR "/cglab", "render", step, "--size", size, "-o", out},
+                                     .env = shaderCache ? std::vector<std::string>{}
+                                                        : std::vector<std::string>{"MESA_SHADER_CACHE_DISABLE=true"},
+                                     .stdoutFile = "/dev/null"});
   const double ms = msSince(t0);
   std::filesystem::remove(out + ".png");
-  if (status != 0) throw std::runtime_error("bench: the child `cglab render " + step + "` failed");
+  if (!child.succeeded()) throw std::runtime_error("bench: the child `cglab render " + step + "` failed");
   return ms;
 }
 
@@ -116,11 +92,39 @@ std::vector<std::string> plottedBenches() { return plotted(); }
 
 using namespace bench;
 
-int runBench(const std::vector<std::string>& names, const std::string& jsonPath) {
+namespace {
+
+// With --json the tables go nowhere while the benches run, so that standard output carries the JSON alone.
+class TablesHidden {
+ public:
+  explicit TablesHidden(bool hide) {
+    if (!hide) return;
+    std::fflush(stdout);
+    tables_ = dup(STDOUT_FILENO);
+    const int null = open("/dev/null", O_WRONLY);
+    if (tables_ < 0 || null < 0 || dup2(null, STDOUT_FILENO) < 0) throw std::runtime_error("bench --json: cannot set the tables aside");
+    close(null);
+  }
+  ~TablesHidden() {
+    if (tables_ < 0) return;
+    std::fflush(stdout);
+    dup2(tables_, STDOUT_FILENO);
+    close(tables_);
+  }
+  TablesHidden(const TablesHidden&) = delete;
+  TablesHidden& operator=(const TablesHidden&) = delete;
+
+ private:
+  int tables_ = -1;  // the real standard output, while hidden
+};
+
+}  // namespace
+
+int runBench(const std::vector<std::string>& names, const std::string& seriesPath, bool json) {
   std::vector<std::string> ids;  // every name is checked before any GL work
-  if (!jsonPath.empty() && std::filesystem::path(jsonPath).has_parent_path() &&
-      !std::filesystem::is_directory(std::filesystem::path(jsonPath).parent_path()))
-    throw InputError("--json " + jsonPath + ": its folder does not exist; create it");
+  if (!seriesPath.empty() && std::filesystem::path(seriesPath).has_parent_path() &&
+      !std::filesystem::is_directory(std::filesystem::path(seriesPath).parent_path()))
+    throw InputError("-o " + seriesPath + ": its folder does not exist; create it");
   if (names.empty())
     for (const auto& [id, fn] : registry()) ids.push_back(id);
   for (const auto& name : names) {
@@ -132,6 +136,7 @@ int runBench(const std::vector<std::string>& names, const std::string& jsonPath)
     }
     ids.push_back(id);
   }
+  std::optional<TablesHidden> hidden(std::in_place, json);
   const bool firstGlUse = !GLAD_GL_VERSION_4_5;  // glad loads GL with the process's first context
   const auto t0 = Clock::now();
   Headless::get();
@@ -144,11 +149,11 @@ int runBench(const std::vector<std::string>& names, const std::string& jsonPath)
     registry().at(id)(id == ids.front() ? contextMs : -1);
     std::fflush(stdout);
   }
-  if (!jsonPath.empty()) {  // atomically, like every output
-    const std::string tmp = jsonPath + ".tmp" + std::to_string(getpid());
-    std::ofstream(tmp) << records().dump(1) << "\n";
-    std::filesystem::rename(tmp, jsonPath);
-    std::printf("\nwrote %s\n", jsonPath.c_str());
+  hidden.reset();
+  if (json) std::printf("%s\n", records().dump(1).c_str());
+  if (!seriesPath.empty()) {
+    writeTextAtomically(seriesPath, records().dump(1) + "\n");
+    std::fprintf(json ? stderr : stdout, "\nwrote %s\n", seriesPath.c_str());
   }
   return 0;
 }
