@@ -21,7 +21,6 @@ namespace {
 constexpr unsigned kAll = Position | Normal | UV | Tangent;
 const fs::path kModels = "/usr/share/assimp/models";
 
-fs::path scratch() { return test::scratchDir("mesh_file"); }
 std::string writeFile(const std::string& name, const std::string& text) {
   return test::writeScratchFile("mesh_file", name, text);
 }
