@@ -2,7 +2,6 @@
 // grader each time, so the reference renders are part of the cost. Goal (the issue): under 30 s here.
 #include <unistd.h>
 
-#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -59,10 +58,14 @@ void benchGrade(double) {
     grade::writeSolution(a, tmp / id / "broken");
     std::ofstream(tmp / id / "broken/shaders" / a.files.front(), std::ios::app) << "\nthis is not GLSL\n";
     std::vector<std::pair<std::string, fs::path>> subs = {{"solution", tmp / id / "solution"}};
-    std::vector<fs::path> mutants;
-    for (const auto& e : fs::directory_iterator(a.dir / "mutants")) mutants.push_back(e.path());
-    std::sort(mutants.begin(), mutants.end());
-    if (!mutants.empty()) subs.emplace_back("mutant " + mutants.front().filename().string(), mutants.front());
+    // the first mutant of variants.toml by id, written out as a submission
+    const grade::Variant* mutant = nullptr;
+    for (const auto& v : a.variants)
+      if (v.mutant && (!mutant || v.id < mutant->id)) mutant = &v;
+    if (mutant) {
+      grade::writeVariant(a, *mutant, tmp / id / "mutant");
+      subs.emplace_back("mutant " + mutant->id, tmp / id / "mutant");
+    }
     subs.emplace_back("compile error", tmp / id / "broken");
     for (size_t k = 0; k < subs.size(); ++k) {
       const Graded g = gradeOnce(a, subs[k].second);
