@@ -5,8 +5,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
+#include "common/grade/assignment.h"
 #include "common/image/image_io.h"
 #include "tests/huge_png.h"
 
@@ -432,4 +434,35 @@ TEST(Cli, JsonIsAFlagThatPrintsJsonInsteadOfTheTable) {
   ASSERT_EQ(tables.status, 0) << tables.err;
   EXPECT_NE(tables.out.find("GL renderer"), std::string::npos) << tables.out;
   EXPECT_FALSE(nlohmann::json::parse(slurp(series)).empty());
+}
+
+// `cglab bench grade` grades three submissions of every assignment, each with a fresh grader: the reference
+// solution gets full marks, its first mutant of variants.toml less, a copy that does not compile nothing.
+TEST(Cli, BenchGradeGradesEveryAssignmentsSolutionMutantAndBrokenCopy) {
+  const Result r = runCglab("bench grade");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::map<std::string, std::map<std::string, double>> scores;  // assignment -> submission kind -> score
+  std::istringstream in(r.out);
+  std::string id;
+  for (std::string line; std::getline(in, line);) {
+    const size_t bar = line.find(" | ");
+    if (bar == std::string::npos || line.rfind("assignment", 0) == 0) continue;
+    if (line[0] != ' ') id = line.substr(0, line.find(' '));
+    std::istringstream row(line.substr(bar + 3));
+    std::string kind;
+    row >> kind;
+    std::string word;  // the mutant's id, or "error"
+    if (kind == "mutant" || kind == "compile") row >> word;
+    double score = -1;
+    row >> score;
+    scores[id][kind] = score;
+  }
+  for (const auto& a : grade::assignmentIds()) {
+    SCOPED_TRACE(a);
+    ASSERT_EQ(scores[a].size(), 3u) << r.out;
+    EXPECT_DOUBLE_EQ(scores[a]["solution"], 100);
+    EXPECT_GE(scores[a]["mutant"], 0);
+    EXPECT_LT(scores[a]["mutant"], 100);
+    EXPECT_DOUBLE_EQ(scores[a]["compile"], 0);
+  }
 }
