@@ -5,26 +5,15 @@
 #include <GLFW/glfw3.h>
 
 #include <chrono>
-#include <cstring>
 #include <thread>
 
 namespace cglab {
 
-namespace {
-bool hasExtension(Display* d, const char* name) {
-  const char* list = glXQueryExtensionsString(d, DefaultScreen(d));
-  const size_t n = std::strlen(name);
-  for (const char* p = list; p && (p = std::strstr(p, name)); p += n)
-    if ((p == list || p[-1] == ' ') && (p[n] == ' ' || p[n] == '\0')) return true;
-  return false;
-}
-}  // namespace
-
 Presenter::Presenter(GLFWwindow* window, bool vsync) : window_(window) {
-  Display* d = glXGetCurrentContext() ? glXGetCurrentDisplay() : nullptr;  // none: not GLX (Wayland, EGL)
-  if (d && hasExtension(d, "GLX_MESA_copy_sub_buffer")) {
-    copySubBuffer_ = glXGetProcAddress(reinterpret_cast<const GLubyte*>("glXCopySubBufferMESA"));
-    display_ = d, drawable_ = glXGetCurrentDrawable();
+  // GLFW looks in the context-creation API's extensions too: false where that is not GLX (Wayland, EGL)
+  if (glfwExtensionSupported("GLX_MESA_copy_sub_buffer")) {
+    copySubBuffer_ = glfwGetProcAddress("glXCopySubBufferMESA");
+    display_ = glXGetCurrentDisplay(), drawable_ = glXGetCurrentDrawable();
   }
   const GLFWvidmode* mode = vsync && glfwGetPrimaryMonitor() ? glfwGetVideoMode(glfwGetPrimaryMonitor()) : nullptr;
   if (vsync) period_ = 1.0 / (mode && mode->refreshRate > 0 ? mode->refreshRate : 60);
