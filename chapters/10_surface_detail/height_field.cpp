@@ -177,25 +177,23 @@ double nearestDistance(glm::dvec3 eye, const HeightField& f, double s, bool moon
 
 const HeightField& HeightMapCache::field(const gl::Texture& t, const std::string& param, const std::string& value,
                                          bool moon) {
-  const std::string key = value + (moon ? " (moon)" : "");
-  if (key_ == key) return field_;
+  if (label_ && value_ == value && moon_ == moon) return field_;
   HeightField f = readHeightField(t, moon);
   if (f.width() < 2 || f.height() < 2)
     throw InputError(param + "=" + value + ": a " + std::to_string(f.width()) + "x" + std::to_string(f.height()) +
                      " map has no relief between texels; give an image of at least 2x2 texels");
-  key_ = key, field_ = std::move(f), table_.reset(), viewKey_.clear();
+  value_ = value, moon_ = moon, field_ = std::move(f), table_.reset(), viewKey_.clear();
   const Metadata meta = readMetadata(resolveImage(param, value));
-  size_ = {t.width, t.height};
-  range_ = meta.count("cglab.height.min")  // a converted DEM
-               ? std::array<std::string, 3>{meta.at("cglab.height.min"), meta.at("cglab.height.max"),
-                                            meta.at("cglab.height.unit")}
-               : std::array<std::string, 3>{};
+  Label label{{t.width, t.height}, {}};
+  if (meta.count("cglab.height.min"))  // a converted DEM
+    label.range = {meta.at("cglab.height.min"), meta.at("cglab.height.max"), meta.at("cglab.height.unit")};
+  label_ = std::make_shared<const Label>(std::move(label));
   return field_;
 }
 
-std::string HeightMapCache::label() const {
-  std::string s = trf("%d×%d texels", size_[0], size_[1]);
-  if (!range_[0].empty()) s += trf(", %s–%s %s as 0–1", range_[0].c_str(), range_[1].c_str(), range_[2].c_str());
+std::string HeightMapCache::Label::text() const {
+  std::string s = trf("%d×%d texels", size[0], size[1]);
+  if (!range[0].empty()) s += trf(", %s–%s %s as 0–1", range[0].c_str(), range[1].c_str(), range[2].c_str());
   return s;
 }
 
@@ -206,7 +204,7 @@ const ErrorTable& HeightMapCache::table() {
 
 MeshPlan moonMesh(int prec, const HeightField& hf) {
   const double lod = std::max(0.0, std::log2(double(std::max(hf.width(), hf.height())) / prec));
-  return {"moon " + std::to_string(prec), trf("sphere prec %d", prec), prec, prec, lod};
+  return {true, false, prec, prec, lod};
 }
 
 MeshPlan HeightMapCache::terrainMesh(const ParamSet& p, const HeightField& hf, glm::dvec3 eye, double focalPx, bool tess) {
@@ -227,8 +225,12 @@ MeshPlan HeightMapCache::terrainMesh(const ParamSet& p, const HeightField& hf, g
     grid = view_.grid, px = view_.px;
   }
   const GridSize n = gridSize(hf, grid);
-  const std::string size = std::to_string(n.nu) + " × " + std::to_string(n.nv);
-  return {"terrain " + size, size + (derived ? tr(" derived") : ""), n.nu, n.nv, gridLod(hf, n), px};
+  return {false, derived, n.nu, n.nv, gridLod(hf, n), px};
+}
+
+std::string MeshPlan::label() const {
+  if (sphere) return trf("sphere prec %d", nu);
+  return std::to_string(nu) + " × " + std::to_string(nv) + (derived ? tr(" derived") : "");
 }
 
 std::vector<CounterDecl> heightCounters() {

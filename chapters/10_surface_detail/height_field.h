@@ -81,12 +81,14 @@ double gridScreenError(const HeightField& f, GridSize n, int stride, glm::dvec3 
 int coarsestGridOnScreen(const HeightField& f, const ErrorTable& t, glm::dvec3 eye, double s, double focalPx,
                          double pixelError);
 
-// The mesh a frame of step 10.5 draws: sphere prec nu, or an nu × nv terrain grid.
+// The mesh a frame of step 10.5 draws: sphere prec nu, or an nu × nv terrain grid (numbers only: a frame
+// records it for its notes without allocating).
 struct MeshPlan {
-  std::string key, label;
+  bool sphere = false, derived = false;  // derived: the grid found from pixel_error (grid = 0)
   int nu = 2, nv = 2;
   double lod = 0;
   double predictedPx = -1;  // the grid's largest height error at the posts, px on the screen; -1: not estimated
+  std::string label() const;  // "sphere prec 48", "64 × 55 derived", in the panel's language
 };
 // The lecture's sphere: prec segments around and pole to pole, sampled at the level of their texel spacing.
 MeshPlan moonMesh(int prec, const HeightField& hf);
@@ -97,7 +99,14 @@ class HeightMapCache {
  public:
   const HeightField& field(const gl::Texture& t, const std::string& param, const std::string& value, bool moon);
   const ErrorTable& table();
-  std::string label() const;  // "403×344 texels, 236–1076 m as 0–1", in the panel's language
+  // What the panel says of the map: its size and, for a converted DEM, the heights 0 and 1 stand for (min,
+  // max, unit; empty otherwise), kept until the map changes
+  struct Label {
+    std::array<int, 2> size{};
+    std::array<std::string, 3> range;
+    std::string text() const;  // "403×344 texels, 236–1076 m as 0–1", in the panel's language
+  };
+  const std::shared_ptr<const Label>& label() const { return label_; }
   // The terrain grid of `p` (grid, height_scale, pixel_error, max_tess_level) seen from `eye` at `focalPx` px
   // per unit at distance 1: `grid`, or derived: for the vertex variant the coarsest grid whose height error
   // stays within pixel_error pixels on the screen at every post, each seen from where it lies (derived from
@@ -111,9 +120,9 @@ class HeightMapCache {
     int grid = 0;
     double px = 0;  // its height error on the screen
   };
-  std::string key_, viewKey_;
-  std::array<int, 2> size_{};
-  std::array<std::string, 3> range_;  // a converted DEM's min, max, unit; empty otherwise
+  std::string value_, viewKey_;  // the map's parameter value; the view its grid was found for
+  bool moon_ = false;
+  std::shared_ptr<const Label> label_;
   HeightField field_;
   std::unique_ptr<ErrorTable> table_;
   ViewGrid view_;

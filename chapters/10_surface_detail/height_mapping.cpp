@@ -5,7 +5,10 @@
 // Tweak: `height_scale` (small and large relief; negative pushes the surface in, white lowest), `grid` and
 // `prec` (too few vertices and the relief melts), `normals` (the lecture's: lighting ignores the relief),
 // `variant`, `view` (the error against the full-resolution surface), `heightmap` (any grey image).
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <span>
 
 #include "common/assets/dem.h"
 #include "common/scene/lighting.h"
@@ -68,7 +71,9 @@ class HeightMapping : public Step {
     const Shown shown = {hf.colour, tess, focal / nearestDistance(f.camera.eye, hf, s, moon), std::abs(s) * (hf.maxH - hf.minH)};
     const MeshPlan m = moon ? moonMesh(p.i("prec"), hf) : map_.terrainMesh(p, hf, f.camera.eye, focal, tess);
     f.drawn = Drawn{shown, m, map_.label()};
-    const gl::Mesh& mesh = f.gpu.mesh(m.key + (tess ? " patches" : ""), [&] {
+    char key[64];
+    std::snprintf(key, sizeof key, "%s %d × %d%s", moon ? "moon" : "terrain", m.nu, m.nv, tess ? " patches" : "");
+    const gl::Mesh& mesh = f.gpu.mesh(key, [&] {
       const unsigned attrs = tess ? UV : Position | Normal | UV;  // patches carry only uv
       MeshData d = moon ? sphere(m.nu, attrs) : planeGrid(2.0f, m.nu, m.nv, attrs);
       d.closed = false;  // displaced, the surface can fold over and show the back of its triangles
@@ -91,11 +96,11 @@ class HeightMapping : public Step {
     heights.bind(1);
     if (!tess) return mesh.draw();
     const ErrorTable& t = map_.table();
-    const size_t entries = std::min<size_t>(t.spacing.size(), 48);  // TABLE_SIZE in tess_error.glsl
-    for (size_t k = 0; k < entries; ++k) {
-      prog.set("tableSpacing[" + std::to_string(k) + "]", float(t.spacing[k]));
-      prog.set("tableError[" + std::to_string(k) + "]", float(t.maxError[k]));
-    }
+    std::array<float, 48> spacing{}, error{};  // TABLE_SIZE in tess_error.glsl
+    const size_t entries = std::min(t.spacing.size(), spacing.size());
+    for (size_t k = 0; k < entries; ++k) spacing[k] = float(t.spacing[k]), error[k] = float(t.maxError[k]);
+    prog.set("tableSpacing", std::span<const float>(spacing.data(), entries));
+    prog.set("tableError", std::span<const float>(error.data(), entries));
     prog.set("tableEntries", int(entries));
     prog.set("focalPx", float(focal));
     prog.set("viewport", glm::vec2(f.width, f.height));
@@ -103,17 +108,21 @@ class HeightMapping : public Step {
     mesh.drawPatches();
   }
 
-  std::vector<CounterDecl> counters() const override { return heightCounters(); }
+  const std::vector<CounterDecl>& counters() const override {
+    static const std::vector<CounterDecl> declared = heightCounters();
+    return declared;
+  }
 
   std::vector<Note> notes(const ParamSet& p, const Measured& c) const override {
     const Drawn* d = c.drawn<Drawn>();
     if (!d) return {};  // no frame yet: no mesh chosen, no map read
     const MeshPlan& mesh = d->mesh;
     const Shown& shown = d->shown;
+    const std::string meshLabel = mesh.label();
     std::vector<Note> n = {
-        {"mesh", shown.tess ? trf("%s patches, up to level %d, mip level by distance", mesh.label.c_str(), p.i("max_tess_level"))
-                            : trf("%s vertices, mip level %.2f", mesh.label.c_str(), mesh.lod)},
-        {"height map", d->mapLabel}};
+        {"mesh", shown.tess ? trf("%s patches, up to level %d, mip level by distance", meshLabel.c_str(), p.i("max_tess_level"))
+                            : trf("%s vertices, mip level %.2f", meshLabel.c_str(), mesh.lod)},
+        {"height map", d->map->text()}};
     const MeasuredError m = measuredError(c);
     if (shown.tess) n.push_back({"tessellated vertices", trf("%u evaluation-shader runs", m.tesRuns)});
     if (mesh.predictedPx >= 0)
@@ -151,7 +160,7 @@ class HeightMapping : public Step {
   struct Drawn {  // Frame::drawn: what the notes tell of a frame
     Shown shown;
     MeshPlan mesh;
-    std::string mapLabel;
+    std::shared_ptr<const HeightMapCache::Label> map;
   };
   static inline const std::vector<std::string> kVertexStages = {"10_surface_detail/height_mapping.vert",
                                                                  "10_surface_detail/height_mapping.frag"};

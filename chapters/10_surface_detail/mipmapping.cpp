@@ -70,19 +70,22 @@ class Mipmapping : public Step {
   // The scene once, or twice side by side: the same view, `mip` left of the divider, `mip_right` right of it.
   void draw(const ParamSet& p, Frame& f) override {
     if (p.b("measure") && f.aov == 0) f.drawn = measureModes(p, f);
-    ParamSet right = p;
-    right.set("mip", p.choice("mip_right"));
-    f.split(int(std::lround(p.f("split") * f.width)), [&] { drawScene(p, f); }, [&] { drawScene(right, f); });
+    right_ = p;  // assigned over the last frame's copy: the same step's parameters reuse its memory
+    right_.setValue("mip", p.value("mip_right"));  // the same choices
+    f.split(int(std::lround(p.f("split") * f.width)), [&] { drawScene(p, f); }, [&] { drawScene(right_, f); });
   }
 
   // Means over the frame (both sides of the divider), then with `measure` a line per mode.
-  std::vector<CounterDecl> counters() const override {
-    return {{"fragments", CounterDecl::Events, "fragments shaded"},
-            tangentFallbackCounter(),
-            {"level", CounterDecl::Sum, "Σ mip level read from the normal map"},
-            {"length", CounterDecl::Sum, "Σ |N| of the filtered map before normalizing"},
-            {"toksvig", CounterDecl::Events, "fragments shaded with Toksvig's factor"},
-            {"factor", CounterDecl::Sum, "Σ Toksvig's factor ft"}};
+  const std::vector<CounterDecl>& counters() const override {
+    static const std::vector<CounterDecl> declared = {
+        {"fragments", CounterDecl::Events, "fragments shaded"},
+        tangentFallbackCounter(),
+        {"level", CounterDecl::Sum, "Σ mip level read from the normal map"},
+        {"length", CounterDecl::Sum, "Σ |N| of the filtered map before normalizing"},
+        {"toksvig", CounterDecl::Events, "fragments shaded with Toksvig's factor"},
+        {"factor", CounterDecl::Sum, "Σ Toksvig's factor ft"},
+    };
+    return declared;
   }
 
   std::vector<Note> notes(const ParamSet& p, const Measured& m) const override {
@@ -118,11 +121,11 @@ class Mipmapping : public Step {
   }
 
   void drawScene(const ParamSet& p, Frame& f) {
-    const std::string mode = p.choice("tangents");
-    const gl::Mesh& plane = f.gpu.mesh("mip-plane" + mode, [&] {
+    const std::string& mode = p.choice("tangents");
+    const gl::Mesh& plane = f.gpu.mesh({"mip-plane", mode}, [&] {
       return withTangents(planeGrid(kPlaneSize, 2, Position | Normal | UV | Tangent), mode);
     });
-    const gl::Mesh& moon = f.gpu.mesh("mip-moon" + mode, [&] { return sphereWithTangents(96, mode); });
+    const gl::Mesh& moon = f.gpu.mesh({"mip-moon", mode}, [&] { return sphereWithTangents(96, mode); });
     gl::Program& prog =
         f.gpu.program({"10_surface_detail/normal_mapping.vert", "10_surface_detail/mipmapping.frag"}, p);
     if (!prog.ok()) return;
@@ -166,6 +169,7 @@ class Mipmapping : public Step {
     return latest_ = std::move(m);
   }
   std::shared_ptr<const ModesMeasured> latest_;
+  ParamSet right_;  // the frame's parameters with mip = mip_right: the right of the divider
 };
 
 CGLAB_STEP(Mipmapping);

@@ -126,11 +126,13 @@ class Moon : public Step {
     mesh.draw();
   }
 
-  std::vector<CounterDecl> counters() const override {
-    return {{"fragments", CounterDecl::Events, "fragments shaded"},
-            {"bend", CounterDecl::Sum, "Σ angle by which the map bends the normal, °"},
-            {"max_bend", CounterDecl::Max, "the largest such angle, °"},
-            tangentFallbackCounter()};
+  const std::vector<CounterDecl>& counters() const override {
+    static const std::vector<CounterDecl> declared = {
+        {"fragments", CounterDecl::Events, "fragments shaded"},
+        {"bend", CounterDecl::Sum, "Σ angle by which the map bends the normal, °"},
+        {"max_bend", CounterDecl::Max, "the largest such angle, °"},
+        tangentFallbackCounter()};
+    return declared;
   }
 
   std::vector<Note> notes(const ParamSet& p, const Measured& m) const override {

@@ -78,11 +78,13 @@ class NormalMapping : public Step {
     if (p.f("frames") > 0 && f.aov == 0 && mode != "derivative") drawFrames(p, f, mesh, model);
   }
 
-  std::vector<CounterDecl> counters() const override {
-    return {{"fragments", CounterDecl::Events, "fragments shaded"},
-            {"max_error", CounterDecl::Max, "largest angle between the tangent used and the sphere's exact one, °"},
-            {"max_cap_error", CounterDecl::Max, "the same in the polar-cap triangles, °"},
-            tangentFallbackCounter()};
+  const std::vector<CounterDecl>& counters() const override {
+    static const std::vector<CounterDecl> declared = {
+        {"fragments", CounterDecl::Events, "fragments shaded"},
+        {"max_error", CounterDecl::Max, "largest angle between the tangent used and the sphere's exact one, °"},
+        {"max_cap_error", CounterDecl::Max, "the same in the polar-cap triangles, °"},
+        tangentFallbackCounter()};
+    return declared;
   }
 
   std::vector<Note> notes(const ParamSet& p, const Measured& m) const override {

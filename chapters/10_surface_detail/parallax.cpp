@@ -75,12 +75,15 @@ class Parallax : public Step {
     mesh.draw();
   }
 
-  std::vector<CounterDecl> counters() const override {
-    return {{"fragments", CounterDecl::Events, "fragments shaded"},
-            {"lookups", CounterDecl::Sum, "height lookups of the march"},
-            {"max_lookups", CounterDecl::Max, "most height lookups in one fragment"},
-            {"shift", CounterDecl::Sum, "uv shift, texels"},
-            {"max_shift", CounterDecl::Max, "largest uv shift, texels"}};
+  const std::vector<CounterDecl>& counters() const override {
+    static const std::vector<CounterDecl> declared = {
+        {"fragments", CounterDecl::Events, "fragments shaded"},
+        {"lookups", CounterDecl::Sum, "height lookups of the march"},
+        {"max_lookups", CounterDecl::Max, "most height lookups in one fragment"},
+        {"shift", CounterDecl::Sum, "uv shift, texels"},
+        {"max_shift", CounterDecl::Max, "largest uv shift, texels"},
+    };
+    return declared;
   }
 
   std::vector<Note> notes(const ParamSet& p, const Measured& m) const override {

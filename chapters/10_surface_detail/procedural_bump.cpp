@@ -51,10 +51,13 @@ class ProceduralBump : public Step {
     mesh.draw();
   }
 
-  std::vector<CounterDecl> counters() const override {
-    return {{"fragments", CounterDecl::Events, "fragments shaded"},
-            {"flipped", CounterDecl::Events, "perturbed normals facing away from the geometric normal"},
-            {"fallback", CounterDecl::Events, "perturbed normals too short to normalize"}};
+  const std::vector<CounterDecl>& counters() const override {
+    static const std::vector<CounterDecl> declared = {
+        {"fragments", CounterDecl::Events, "fragments shaded"},
+        {"flipped", CounterDecl::Events, "perturbed normals facing away from the geometric normal"},
+        {"fallback", CounterDecl::Events, "perturbed normals too short to normalize"},
+    };
+    return declared;
   }
 
   std::vector<Note> notes(const ParamSet& p, const Measured& m) const override {

@@ -15,7 +15,7 @@ Renderer::~Renderer() {
   glDeleteBuffers(1, &counterBuffer_);
 }
 
-std::any Renderer::pass(Step& step, const ParamSet& p, gl::Framebuffer& fb, int aov, bool measure) {
+FrameRecord Renderer::pass(Step& step, const ParamSet& p, gl::Framebuffer& fb, int aov, bool measure) {
   res_.beginFrame(measure, aov != 0, step.counters());
   fb.bind(aov != 0);
   fb.clear();
@@ -36,7 +36,7 @@ FrameStats Renderer::drawFrame(Step& step, const ParamSet& p, gl::Framebuffer& f
   const bool measure = m != Measure::None;
   if (measure && pending_) collect();  // one measured frame in flight at a time: the older one is dropped
   if (measure) timer_.begin();
-  std::any drawn;
+  FrameRecord drawn;
   try {
     drawn = pass(step, p, fb, 0, measure);
   } catch (...) {  // a step that throws (a broken asset, say) must not leave the timer query running

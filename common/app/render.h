@@ -46,7 +46,7 @@ class Renderer {
   Resources& resources() { return res_; }
 
  private:
-  std::any pass(Step& step, const ParamSet& p, gl::Framebuffer& fb, int aov, bool measure);  // -> Frame::drawn
+  FrameRecord pass(Step& step, const ParamSet& p, gl::Framebuffer& fb, int aov, bool measure);  // -> Frame::drawn
   Measurement collect();  // reads the counters and the timer of the pending frame (waits for it)
   Resources res_;
   gl::GpuTimer timer_;
@@ -55,7 +55,7 @@ class Renderer {
     void* fence;
     std::vector<CounterDecl> decls;
     ParamSet params;
-    std::any drawn;
+    FrameRecord drawn;
   };
   std::optional<Pending> pending_;
 };

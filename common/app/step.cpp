@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -26,11 +27,22 @@ int aovIndex(const std::string& name) {
 }
 
 namespace {
-std::string defineLine(std::string name, const std::string& value) {  // "#define NAME value", the name in upper case
-  std::transform(name.begin(), name.end(), name.begin(), [](unsigned char ch) { return std::toupper(ch); });
-  return "#define " + name + " " + value + "\n";
+// Appends "#define NAME value\n", NAME being the parts joined by '_' in upper case: into a string whose
+// capacity stays from frame to frame, so that a cache key costs no allocation
+void appendDefine(std::string& out, std::initializer_list<std::string_view> name, std::string_view value) {
+  out += "#define ";
+  for (auto part = name.begin(); part != name.end(); ++part) {
+    if (part != name.begin()) out += '_';
+    for (char ch : *part) out += char(std::toupper(static_cast<unsigned char>(ch)));
+  }
+  out += ' ';
+  out += value;
+  out += '\n';
 }
-std::string defineLine(const std::string& name, size_t value) { return defineLine(name, std::to_string(value)); }
+void appendDefine(std::string& out, std::initializer_list<std::string_view> name, long long value) {
+  char digits[24];
+  appendDefine(out, name, std::string_view(digits, size_t(std::to_chars(digits, digits + sizeof digits, value).ptr - digits)));
+}
 }  // namespace
 
 std::vector<size_t> Measured::slots(const std::vector<CounterDecl>& decls) {
@@ -73,44 +85,56 @@ double Measured::mean(const std::string& sumName, const std::string& eventsName)
   return n ? sum(sumName) / n : 0.0;
 }
 
-const gl::Mesh& Resources::mesh(const std::string& key, const std::function<MeshData()>& build) {
-  CachedMesh& c = meshes_[key];
-  if (!c.mesh) c.mesh = std::make_unique<gl::Mesh>(build());
-  c.used = true;
-  return *c.mesh;
+Resources::CachedMesh& Resources::cachedMesh(std::string_view key) {
+  auto it = meshes_.find(key);
+  return it != meshes_.end() ? it->second : meshes_[std::string(key)];
 }
 
-gl::Program& Resources::program(const std::vector<std::string>& stages, const ParamSet& params) {
-  std::string key, preamble;
-  for (const auto& s : stages) key += s + ";";
-  for (size_t k = 1; k < aovNames().size(); ++k) preamble += defineLine("AOV_" + aovNames()[k], k);
+// The key: the stages, then the preamble; a program is built only for a key not seen before.
+template <class Stages>
+gl::Program& Resources::cachedProgram(const Stages& stages, const ParamSet& params) {
+  key_.clear();
+  for (std::string_view s : stages) key_ += s, key_ += ';';
+  const size_t preamble = key_.size();
+  for (size_t k = 1; k < aovNames().size(); ++k) appendDefine(key_, {"aov", aovNames()[k]}, (long long)k);
   for (const auto& d : params.decls()) {
-    for (size_t k = 0; k < d.choices.size(); ++k) preamble += defineLine(d.name + "_" + d.choices[k], k);
+    for (size_t k = 0; k < d.choices.size(); ++k) appendDefine(key_, {d.name, d.choices[k]}, (long long)k);
     // the value under the name in upper case (VIEW beside VIEW_SHADED; a student's `vec2 uv` stays a name): a
     // flag as a GLSL bool, a choice as its index, compared with its names' defines
-    if (d.compiled)
-      preamble += defineLine(d.name, d.type == ParamType::Bool ? (params.b(d.name) ? "true" : "false")
-                                                               : std::to_string(params.i(d.name)));
+    if (!d.compiled) continue;
+    if (d.type == ParamType::Bool) appendDefine(key_, {d.name}, params.b(d.name) ? "true" : "false");
+    else appendDefine(key_, {d.name}, (long long)params.i(d.name));
   }
-  preamble += frameDefines_;
-  CachedProgram& c = programs_[key + preamble];
-  if (!c.program) c.program = std::make_unique<gl::Program>(stages, preamble);
-  c.used = true;
-  return *c.program;
+  key_ += frameDefines_;
+  auto it = programs_.find(key_);
+  if (it == programs_.end())
+    it = programs_.emplace(key_, CachedProgram{std::make_unique<gl::Program>(std::vector<std::string>(stages.begin(), stages.end()),
+                                                                           key_.substr(preamble))}).first;
+  it->second.used = true;
+  return *it->second.program;
+}
+
+gl::Program& Resources::program(std::initializer_list<std::string_view> stages, const ParamSet& params) {
+  return cachedProgram(stages, params);
+}
+gl::Program& Resources::program(const std::vector<std::string>& stages, const ParamSet& params) {
+  return cachedProgram(stages, params);
 }
 
 const gl::Texture& Resources::texture(const ParamSet& p, const std::string& param, gl::TextureOptions opt) {
-  const std::string value = p.str(param);
+  const std::string& value = p.str(param);
   const Asset* asset = findAsset(value);
   opt.flipGreen = opt.flipGreen || (asset && asset->convention == "dx");
-  const std::string key = value + "|" + std::to_string(int(opt.min)) + "|" + std::to_string(opt.anisotropy) +
-                          "|" + std::to_string(opt.flipGreen) + std::to_string(opt.repeatU) + std::to_string(opt.repeatV) +
-                          std::to_string(opt.unitNormals) + std::to_string(opt.normalMap);
-  auto it = textures_.find(key);
+  key_.assign(value) += '|';
+  char digits[32];
+  key_.append(digits, std::to_chars(digits, digits + sizeof digits, opt.anisotropy).ptr) += '|';
+  for (bool option : {opt.flipGreen, opt.repeatU, opt.repeatV, opt.unitNormals, opt.normalMap}) key_ += option ? '1' : '0';
+  key_ += char('0' + int(opt.min));
+  auto it = textures_.find(key_);
   if (it == textures_.end()) {
     const Image img = readImage(resolveImage(param, value));  // a DEM asset reads as its 16-bit PNG
     try {
-      it = textures_.emplace(key, CachedTexture{std::make_unique<gl::Texture>(img, opt)}).first;
+      it = textures_.emplace(key_, CachedTexture{std::make_unique<gl::Texture>(img, opt)}).first;
     } catch (const std::invalid_argument& e) {
       throw InputError(param + "=" + value + ": " + e.what());
     }
@@ -126,9 +150,15 @@ size_t Resources::textureBytes() const {
 }
 
 void Resources::beginFrame(bool measure, bool aovPass, const std::vector<CounterDecl>& counters) {
-  frameDefines_ = defineLine("measure", measure) + defineLine("aov_pass", aovPass);
-  const auto slots = Measured::slots(counters);
-  for (size_t k = 0; k < counters.size(); ++k) frameDefines_ += defineLine("count_" + counters[k].name, slots[k]);
+  frameDefines_.clear();
+  appendDefine(frameDefines_, {"measure"}, (long long)measure);
+  appendDefine(frameDefines_, {"aov_pass"}, (long long)aovPass);
+  size_t slot = 0;  // as Measured::slots numbers them: a sum takes two
+  for (const auto& c : counters) {
+    appendDefine(frameDefines_, {"count", c.name}, (long long)slot);
+    slot += c.kind == CounterDecl::Sum ? 2 : 1;
+  }
+  if (slot > kCounterSlots) Measured::slots(counters);  // throws, naming the slots needed
   std::erase_if(meshes_, [](const auto& kv) { return !kv.second.used; });
   std::erase_if(textures_, [](const auto& kv) { return !kv.second.used; });
   for (auto& [k, c] : meshes_) c.used = false;
@@ -174,17 +204,14 @@ void Frame::use(gl::Program& prog, const ParamSet& p, const glm::mat4& model) co
   prog.set("aov", aov);
 }
 
-void Frame::split(int divider, const std::function<void()>& left, const std::function<void()>& right) const {
-  if (divider >= width) return left();
-  if (divider <= 0) return right();
-  struct ScissorOff {  // also when a side throws (a bad map): a scissor left on clips every later frame
-    ~ScissorOff() { glDisable(GL_SCISSOR_TEST); }
-  } off;
+Frame::Scissor::Scissor(int x, int w, int h) : height(h) {
   glEnable(GL_SCISSOR_TEST);
-  glScissor(0, 0, divider, height);
-  left();
-  glScissor(divider, 0, width - divider, height);
-  right();
+  columns(x, w);
+}
+void Frame::Scissor::columns(int x, int w) const { glScissor(x, 0, w, height); }
+Frame::Scissor::~Scissor() { glDisable(GL_SCISSOR_TEST); }
+
+void Frame::drawDivider(int divider) const {
   const float white[] = {1, 1, 1, 1};
   glScissor(divider - 1, 0, 2, height);
   if (aov == 0) glClearBufferfv(GL_COLOR, 0, white);
@@ -210,6 +237,11 @@ std::vector<float> Frame::subPass(const ParamSet& p, int w, int h, const std::fu
   glBindFramebuffer(GL_FRAMEBUFFER, GLuint(fbo));
   glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
   return colour;
+}
+
+const std::vector<CounterDecl>& Step::counters() const {
+  static const std::vector<CounterDecl> none;
+  return none;
 }
 
 std::vector<StepFactory>& registry() {

@@ -2,12 +2,17 @@
 // of windows, files, command lines or ImGui. Steps register themselves with CGLAB_STEP(Class).
 #pragma once
 
-#include <any>
 #include <array>
+#include <cstddef>
 #include <functional>
+#include <initializer_list>
 #include <map>
 #include <memory>
+#include <new>
 #include <string>
+#include <string_view>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "common/gl/mesh.h"
@@ -42,19 +47,65 @@ struct CounterDecl {
 constexpr size_t kCounterSlots = 16;  // FrameCounters in counters.glsl
 using Counters = std::array<unsigned, kCounterSlots>;
 
+// What a step's draw() recorded of one frame for its notes (Frame::drawn): a value of the step's own type,
+// held in place. Like std::any, but a frame never allocates to record its value (std::any keeps only values
+// of one pointer's size out of the heap): a value must fit kBytes (a step whose record holds text keeps it
+// behind a shared_ptr, made when it changes).
+class FrameRecord {
+ public:
+  static constexpr size_t kBytes = 96;
+  FrameRecord() = default;
+  template <class T, class V = std::decay_t<T>, class = std::enable_if_t<!std::is_same_v<V, FrameRecord>>>
+  FrameRecord(T&& value) {  // NOLINT: implicit, as `f.drawn = MyRecord{...}` reads
+    static_assert(sizeof(V) <= kBytes && alignof(V) <= alignof(std::max_align_t), "a record fits FrameRecord::kBytes");
+    new (bytes_) V(std::forward<T>(value));
+    ops_ = &kOps<V>;
+  }
+  FrameRecord(const FrameRecord& o) { copyFrom(o); }
+  FrameRecord& operator=(const FrameRecord& o) {
+    if (this != &o) reset(), copyFrom(o);
+    return *this;
+  }
+  ~FrameRecord() { reset(); }
+  // The value when it is a T, else nullptr (nothing recorded, or another type)
+  template <class T>
+  const T* get() const {
+    return ops_ == &kOps<T> ? std::launder(reinterpret_cast<const T*>(bytes_)) : nullptr;
+  }
+
+ private:
+  struct Ops {
+    void (*copy)(void* to, const void* from);
+    void (*destroy)(void* value);
+  };
+  template <class T>
+  static constexpr Ops kOps = {[](void* to, const void* from) { new (to) T(*static_cast<const T*>(from)); },
+                               [](void* value) { static_cast<T*>(value)->~T(); }};
+  void copyFrom(const FrameRecord& o) {
+    if (o.ops_) o.ops_->copy(bytes_, o.bytes_);
+    ops_ = o.ops_;
+  }
+  void reset() {
+    if (ops_) ops_->destroy(bytes_);
+    ops_ = nullptr;
+  }
+  alignas(std::max_align_t) std::byte bytes_[kBytes];
+  const Ops* ops_ = nullptr;
+};
+
 // The counters of one measured frame, decoded by name, with the step's record of what that frame drew
 // (Frame::drawn): the notes describe the frame the counters came from, not whichever frame came last.
 class Measured {
  public:
   Measured() = default;  // no frame: nothing measured, nothing drawn
-  explicit Measured(std::any drawn) : drawn_(std::move(drawn)) {}  // a frame drawn without measuring
-  Measured(std::vector<CounterDecl> decls, const Counters& raw, std::any drawn)
+  explicit Measured(FrameRecord drawn) : drawn_(std::move(drawn)) {}  // a frame drawn without measuring
+  Measured(std::vector<CounterDecl> decls, const Counters& raw, FrameRecord drawn)
       : decls_(std::move(decls)), raw_(raw), taken_(true), drawn_(std::move(drawn)) {}
   bool taken() const { return taken_; }  // false: no frame was measured (every value reads 0)
   // The record the step's draw() left in Frame::drawn, or nullptr when there is none (no frame yet)
   template <class T>
   const T* drawn() const {
-    return std::any_cast<T>(&drawn_);
+    return drawn_.get<T>();
   }
   unsigned events(const std::string& name) const;
   double sum(const std::string& name) const;
@@ -70,7 +121,7 @@ class Measured {
   std::vector<CounterDecl> decls_;
   Counters raw_{};
   bool taken_ = false;
-  std::any drawn_;
+  FrameRecord drawn_;
 };
 
 // A line the step adds to the panel (and bench/metadata), measured from the last frame.
@@ -82,10 +133,25 @@ struct Note {
 // GPU resources shared by the steps of one context: meshes and programs, built on first use and cached.
 class Resources {
  public:
-  // A mesh cached by key; meshes not used for a frame are released at the next frame's start.
-  const gl::Mesh& mesh(const std::string& key, const std::function<MeshData()>& build);
+  // A mesh cached by key, built by build() when the key is new; meshes not used for a frame are released at
+  // the next frame's start.
+  template <class Build>
+  const gl::Mesh& mesh(std::string_view key, Build&& build) {
+    CachedMesh& c = cachedMesh(key);
+    if (!c.mesh) c.mesh = std::make_unique<gl::Mesh>(build());
+    c.used = true;
+    return *c.mesh;
+  }
+  // The same, the key given as its parts ({"plane", mode}: "plane mikktspace"), joined without allocating.
+  template <class Build>
+  const gl::Mesh& mesh(std::initializer_list<std::string_view> key, Build&& build) {
+    key_.clear();
+    for (std::string_view part : key) key_ += key_.empty() ? "" : " ", key_ += part;
+    return mesh(std::string_view(key_), std::forward<Build>(build));
+  }
   // A program cached by its stages; its preamble #defines NAME_CHOICE for every enum parameter, COUNT_NAME for
   // every counter of the step drawn, and MEASURE 1 in a measured frame, else 0 (counters.glsl: no counting).
+  gl::Program& program(std::initializer_list<std::string_view> stages, const ParamSet& params);
   gl::Program& program(const std::vector<std::string>& stages, const ParamSet& params);
   // The texture of an image parameter (asset name or file), loaded once per value and options. A normal
   // map asset the manifest declares DirectX-style is turned to OpenGL's convention here, a DEM asset reads as
@@ -104,6 +170,9 @@ class Resources {
     std::unique_ptr<gl::Mesh> mesh;
     bool used = false;
   };
+  CachedMesh& cachedMesh(std::string_view key);
+  template <class Stages>
+  gl::Program& cachedProgram(const Stages& stages, const ParamSet& params);
   struct CachedProgram {
     std::unique_ptr<gl::Program> program;
     bool used = false;
@@ -117,10 +186,11 @@ class Resources {
     std::unique_ptr<gl::Texture> texture;
     bool used = false;
   };
-  std::map<std::string, CachedMesh> meshes_;
-  std::map<std::string, CachedTexture> textures_;
-  std::map<std::string, CachedProgram> programs_;
+  std::map<std::string, CachedMesh, std::less<>> meshes_;
+  std::map<std::string, CachedTexture, std::less<>> textures_;
+  std::map<std::string, CachedProgram, std::less<>> programs_;
   std::string frameDefines_;  // MEASURE and COUNT_* of the frame being drawn
+  std::string key_;           // a cache key being built: its capacity stays, so a frame's lookups allocate nothing
 };
 
 // What a step sees while it draws one frame.
@@ -132,17 +202,35 @@ struct Frame {
   bool measured = false;  // this pass counts (its programs have MEASURE 1)
   // What the step chose while drawing that its notes tell (the mesh, the view's scale), as a value of the
   // step's own type: the framework keeps it with the frame's counters and hands both to notes()
-  std::any drawn;
+  FrameRecord drawn;
   // Uses `prog` and uploads every uniform parameter under its own name, the aov index and the
   // textbook's matrices (mv_matrix, proj_matrix, norm_matrix) for `model`.
   void use(gl::Program& prog, const ParamSet& p, const glm::mat4& model) const;
   // A split view: `left` draws the columns left of `divider`, `right` the rest, a 2-pixel white line between
   // them in the colour pass. divider <= 0 or >= width draws one side only.
-  void split(int divider, const std::function<void()>& left, const std::function<void()>& right) const;
+  template <class Left, class Right>
+  void split(int divider, Left&& left, Right&& right) const {
+    if (divider >= width) return left();
+    if (divider <= 0) return right();
+    const Scissor scissor(0, divider, height);
+    left();
+    scissor.columns(divider, width - divider);
+    right();
+    drawDivider(divider);
+  }
   // A pass nested in this frame: `draw` into a w × h RGBA32F framebuffer of its own, seen by the orbit camera
   // of `p`, counting into a counter buffer of its own; this frame's framebuffer, viewport and counters are
   // put back after. Returns its colour, top row first.
   std::vector<float> subPass(const ParamSet& p, int w, int h, const std::function<void(Frame&)>& draw) const;
+
+ private:
+  struct Scissor {  // the columns drawn into; off again also when a side throws (a bad map): one left on clips
+    Scissor(int x, int w, int height);  // every later frame
+    void columns(int x, int w) const;
+    ~Scissor();
+    int height;
+  };
+  void drawDivider(int divider) const;  // the white line, in the colour pass
 };
 
 class Step {
@@ -152,8 +240,8 @@ class Step {
   virtual std::vector<ParamDecl> params() const = 0;
   virtual std::vector<std::string> aovs() const = 0;  // the AOVs its shaders write
   virtual void draw(const ParamSet& p, Frame& f) = 0;
-  // The counters its shaders write (none by default).
-  virtual std::vector<CounterDecl> counters() const { return {}; }
+  // The counters its shaders write (none by default), declared once: a static list.
+  virtual const std::vector<CounterDecl>& counters() const;
   // Lines for the panel about one colour pass: its parameters, its counters (all 0 when it was not measured)
   // and what its draw() recorded in Frame::drawn (m.drawn<T>(), nullptr before any frame).
   virtual std::vector<Note> notes(const ParamSet&, const Measured&) const { return {}; }

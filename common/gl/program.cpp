@@ -188,10 +188,11 @@ bool Program::reloadIfChanged() {
   return build();
 }
 
-GLint Program::location(const std::string& name) {
+GLint Program::location(std::string_view name) {
   auto it = locations_.find(name);
   if (it != locations_.end()) return it->second;
-  return locations_[name] = glGetUniformLocation(id_, name.c_str());
+  const std::string key(name);
+  return locations_[key] = glGetUniformLocation(id_, key.c_str());
 }
 
 }  // namespace cglab::gl

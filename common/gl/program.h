@@ -4,7 +4,9 @@
 
 #include <filesystem>
 #include <map>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -30,15 +32,20 @@ class Program {
   // Recompiles when a source or included file changed on disk; returns true when a new program took over.
   bool reloadIfChanged();
 
-  GLint location(const std::string& name);
+  // The uniform's location, asked of GL once per name (a name is looked up without copying it)
+  GLint location(std::string_view name);
   void use() const { glUseProgram(id_); }
-  void set(const std::string& name, float v) { glProgramUniform1f(id_, location(name), v); }
-  void set(const std::string& name, int v) { glProgramUniform1i(id_, location(name), v); }
-  void set(const std::string& name, const glm::vec2& v) { glProgramUniform2fv(id_, location(name), 1, &v[0]); }
-  void set(const std::string& name, const glm::vec3& v) { glProgramUniform3fv(id_, location(name), 1, &v[0]); }
-  void set(const std::string& name, const glm::vec4& v) { glProgramUniform4fv(id_, location(name), 1, &v[0]); }
-  void set(const std::string& name, const glm::mat4& m) {
+  void set(std::string_view name, float v) { glProgramUniform1f(id_, location(name), v); }
+  void set(std::string_view name, int v) { glProgramUniform1i(id_, location(name), v); }
+  void set(std::string_view name, const glm::vec2& v) { glProgramUniform2fv(id_, location(name), 1, &v[0]); }
+  void set(std::string_view name, const glm::vec3& v) { glProgramUniform3fv(id_, location(name), 1, &v[0]); }
+  void set(std::string_view name, const glm::vec4& v) { glProgramUniform4fv(id_, location(name), 1, &v[0]); }
+  void set(std::string_view name, const glm::mat4& m) {
     glProgramUniformMatrix4fv(id_, location(name), 1, GL_FALSE, &m[0][0]);
+  }
+  // A float array from its first element on: `name` is the array's name, without [0]
+  void set(std::string_view name, std::span<const float> v) {
+    glProgramUniform1fv(id_, location(name), GLsizei(v.size()), v.data());
   }
 
  private:
@@ -47,7 +54,7 @@ class Program {
   std::string preamble_;
   GLuint id_ = 0;
   std::string error_;
-  std::map<std::string, GLint> locations_;
+  std::map<std::string, GLint, std::less<>> locations_;
   std::map<std::filesystem::path, std::filesystem::file_time_type> watched_;
 };
 
