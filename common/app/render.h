@@ -14,7 +14,8 @@ namespace cglab {
 // What a frame pays for measuring (docs/architecture.md, "Measuring"):
 //   None:  nothing: its programs count nothing (MEASURE 0) and no GPU timer runs; what a student watches
 //   Now:   counters and GPU time, read back after the pass (waits for it): renders, tests and benches that report
-//   Later: counters and GPU time, collected by a later poll() once the GPU is done (never waits): the window
+//   Later: counters and GPU time, collected by a later poll() once the GPU is done: the window (it waits only
+//          where GpuTimer times by the clock: llvmpipe, whose present waits for the frame anyway)
 enum class Measure { None, Now, Later };
 
 // The counters and GPU time of one measured frame, and the parameters it was drawn with.

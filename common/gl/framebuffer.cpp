@@ -1,6 +1,7 @@
 #include "common/gl/framebuffer.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -116,12 +117,31 @@ std::vector<float> Framebuffer::readAov() const {
   return readFlipped<float>(fbo_, GL_COLOR_ATTACHMENT1, w_, h_, 4, GL_RGBA, GL_FLOAT);
 }
 
-GpuTimer::GpuTimer() { glCreateQueries(GL_TIME_ELAPSED, 1, &query_); }
-GpuTimer::~GpuTimer() { glDeleteQueries(1, &query_); }
-void GpuTimer::begin() { glBeginQuery(GL_TIME_ELAPSED, query_); }
-void GpuTimer::end() { glEndQuery(GL_TIME_ELAPSED); }
+namespace {
+double nowMs() { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+}  // namespace
+
+GpuTimer::GpuTimer() {
+  const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  wallClock_ = renderer && std::strstr(renderer, "llvmpipe");
+  if (!wallClock_) glCreateQueries(GL_TIME_ELAPSED, 1, &query_);
+}
+GpuTimer::~GpuTimer() { glDeleteQueries(1, &query_); }  // 0 (llvmpipe) is ignored
+
+void GpuTimer::begin() {
+  if (!wallClock_) return glBeginQuery(GL_TIME_ELAPSED, query_);
+  glFinish();  // what came before is not this frame's
+  beganMs_ = nowMs();
+}
+
+void GpuTimer::end() {
+  if (!wallClock_) return glEndQuery(GL_TIME_ELAPSED);
+  glFinish();
+  wallMs_ = nowMs() - beganMs_;
+}
 
 double GpuTimer::ms() {
+  if (wallClock_) return wallMs_;
   GLuint64 ns = 0;
   glGetQueryObjectui64v(query_, GL_QUERY_RESULT, &ns);
   return double(ns) * 1e-6;

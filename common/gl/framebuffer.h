@@ -52,17 +52,24 @@ class Framebuffer {
 // RGBA floats to RGB8 as the PNGs hold them: round(clamp(c, 0, 1) · 255), NaN as 0.
 std::vector<unsigned char> quantizeRgb8(const std::vector<float>& rgba);
 
-// GPU time of the commands between begin() and end(), from a GL_TIME_ELAPSED query.
+// GPU time of the commands between begin() and end(): a GL_TIME_ELAPSED query, or on llvmpipe the wall clock
+// from a glFinish at begin() to one at end(). llvmpipe's query restarts in every tile a rasterizer thread
+// draws (Mesa 22.3 lp_rast.c) and so spans one tile: 0.01 ms for a 10 ms frame of 10.1 at 1280x720.
+// Waiting there costs the window nothing it would not pay anyway: its present waits for the frame too.
 class GpuTimer {
  public:
   GpuTimer();
   ~GpuTimer();
+  GpuTimer(const GpuTimer&) = delete;
+  GpuTimer& operator=(const GpuTimer&) = delete;
   void begin();
   void end();
   double ms();  // the time of the last begin() .. end(), waiting for it if the GPU is not done
 
  private:
   GLuint query_ = 0;
+  bool wallClock_ = false;  // llvmpipe
+  double beganMs_ = 0, wallMs_ = 0;
 };
 
 }  // namespace cglab::gl

@@ -3,6 +3,8 @@
 // waiting (the window's sampled frames).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstring>
 
 #include "tests/support.h"
@@ -58,6 +60,29 @@ TEST(Measuring, SampledMeasurementEqualsTheExactOne) {
     EXPECT_GT(exact.events("fragments"), 0u);
     EXPECT_FALSE(renderer.measurementPending());
   }
+}
+
+// The panel's "GPU ms" is the frame's: on llvmpipe a GL_TIME_ELAPSED query spans one tile (0.01 ms of a
+// 10 ms frame), so GpuTimer times the frame there by the clock. A measured frame does at least the work of
+// the same frame unmeasured, whose time is taken here by the clock around glFinish, the best of three.
+TEST(Measuring, GpuTimeIsTheTimeOfTheWholeFrame) {
+  PreparedStep s = prepare("10.6", {});
+  Headless::get();  // the GL context, before any GL object
+  Renderer renderer;
+  gl::Framebuffer fb(640, 480);
+  renderer.drawFrame(*s.step, s.params, fb, Measure::None);  // programs compiled, maps read
+  glFinish();
+  double plainMs = 1e9;
+  for (int k = 0; k < 3; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    renderer.drawFrame(*s.step, s.params, fb, Measure::None);
+    glFinish();
+    plainMs = std::min(plainMs, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+  renderer.drawFrame(*s.step, s.params, fb, Measure::Now);  // its measured programs compiled
+  const double gpuMs = renderer.drawFrame(*s.step, s.params, fb, Measure::Now).measured.value().gpuMs;
+  EXPECT_GE(gpuMs, 0.5 * plainMs) << "the measured frame's GPU time against the clock's time of the plain frame";
+  EXPECT_LT(gpuMs, 1000.0);
 }
 
 TEST(Measuring, CountersAreDeclaredOnceAndNumberedByTheFramework) {
