@@ -36,6 +36,7 @@ FrameStats Renderer::drawFrame(Step& step, const ParamSet& p, gl::Framebuffer& f
   const bool measure = m != Measure::None;
   if (measure && pending_) collect();  // one measured frame in flight at a time: the older one is dropped
   if (measure) timer_.begin();
+  const size_t builtBefore = res_.built();
   FrameRecord drawn;
   try {
     drawn = pass(step, p, fb, 0, measure);
@@ -47,7 +48,7 @@ FrameStats Renderer::drawFrame(Step& step, const ParamSet& p, gl::Framebuffer& f
   if (measure) {
     timer_.end();
     glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);  // shader atomics become visible to the read-back
-    pending_ = Pending{glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0), step.counters(), p, drawn};
+    pending_ = Pending{glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0), step.counters(), p, drawn, res_.built() != builtBefore};
     if (m == Measure::Now) s.measured = collect();
   }
   s.unmeasured = Measured(std::move(drawn));
@@ -61,7 +62,8 @@ FrameStats Renderer::drawFrame(Step& step, const ParamSet& p, gl::Framebuffer& f
 Measurement Renderer::collect() {
   Counters raw{};
   glGetNamedBufferSubData(counterBuffer_, 0, sizeof raw, raw.data());
-  Measurement m{Measured(std::move(pending_->decls), raw, std::move(pending_->drawn)), timer_.ms(), std::move(pending_->params)};
+  Measurement m{Measured(std::move(pending_->decls), raw, std::move(pending_->drawn)), timer_.ms(),
+                std::move(pending_->params), pending_->built};
   glDeleteSync(static_cast<GLsync>(pending_->fence));
   pending_.reset();
   return m;

@@ -23,6 +23,7 @@ struct Measurement {
   Measured counters;
   double gpuMs = 0;
   ParamSet params;
+  bool built = false;  // the frame built a mesh or program or read a map: gpuMs includes that (the window measures again)
 };
 
 struct FrameStats {
@@ -57,6 +58,7 @@ class Renderer {
     std::vector<CounterDecl> decls;
     ParamSet params;
     FrameRecord drawn;
+    bool built;
   };
   std::optional<Pending> pending_;
 };

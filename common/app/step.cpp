@@ -108,7 +108,7 @@ gl::Program& Resources::cachedProgram(const Stages& stages, const ParamSet& para
   key_ += frameDefines_;
   auto it = programs_.find(key_);
   if (it == programs_.end())
-    it = programs_.emplace(key_, CachedProgram{std::make_unique<gl::Program>(std::vector<std::string>(stages.begin(), stages.end()),
+    ++built_, it = programs_.emplace(key_, CachedProgram{std::make_unique<gl::Program>(std::vector<std::string>(stages.begin(), stages.end()),
                                                                            key_.substr(preamble))}).first;
   it->second.used = true;
   return *it->second.program;
@@ -135,6 +135,7 @@ const gl::Texture& Resources::texture(const ParamSet& p, const std::string& para
     const Image img = readImage(resolveImage(param, value));  // a DEM asset reads as its 16-bit PNG
     try {
       it = textures_.emplace(key_, CachedTexture{std::make_unique<gl::Texture>(img, opt)}).first;
+      ++built_;
     } catch (const std::invalid_argument& e) {
       throw InputError(param + "=" + value + ": " + e.what());
     }

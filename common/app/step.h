@@ -138,7 +138,7 @@ class Resources {
   template <class Build>
   const gl::Mesh& mesh(std::string_view key, Build&& build) {
     CachedMesh& c = cachedMesh(key);
-    if (!c.mesh) c.mesh = std::make_unique<gl::Mesh>(build());
+    if (!c.mesh) c.mesh = std::make_unique<gl::Mesh>(build()), ++built_;
     c.used = true;
     return *c.mesh;
   }
@@ -164,6 +164,8 @@ class Resources {
   std::vector<std::string> errors() const;  // compile errors of the programs used in the last frame
   size_t meshBytes() const, vertices() const, triangles() const;
   size_t textureBytes() const;
+  // How many meshes, programs and maps were built or read so far: a frame that built one took longer for it
+  size_t built() const { return built_; }
 
  private:
   struct CachedMesh {
@@ -190,6 +192,7 @@ class Resources {
   std::map<std::string, CachedTexture, std::less<>> textures_;
   std::map<std::string, CachedProgram, std::less<>> programs_;
   std::string frameDefines_;  // MEASURE and COUNT_* of the frame being drawn
+  size_t built_ = 0;
   std::string key_;           // a cache key being built: its capacity stays, so a frame's lookups allocate nothing
 };
 

@@ -257,6 +257,8 @@ int runWindow(const WindowOptions& opt) {
       std::optional<Measurement> arrived = renderer.poll();
       const bool fresh = arrived.has_value();  // a measurement just read back: drawn into the panel this frame
       if (fresh) measured = std::move(arrived);
+      // its frame built a program, mesh or map: its GPU time is mostly that, so the frame is measured again
+      if (fresh && measured->built) measuredVersion = 0;
       const bool measureNow = due && now - sampledAt >= Panel::kSampleS && !renderer.measurementPending();
       if (!(opt.frames > 0 || animating || s.clock.settling() || measureNow || renderer.measurementPending() || fresh))
         continue;

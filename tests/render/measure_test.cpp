@@ -85,6 +85,24 @@ TEST(Measuring, GpuTimeIsTheTimeOfTheWholeFrame) {
   EXPECT_LT(gpuMs, 1000.0);
 }
 
+// The first frame of a step builds its meshes and programs and reads its maps: its measurement says so (the
+// window measures again then); the next frame's does not.
+TEST(Measuring, AMeasuredFrameSaysWhetherItBuiltWhatItDrew) {
+  PreparedStep s = prepare("10.3", {});
+  Headless::get();  // the GL context, before any GL object
+  Renderer renderer;
+  gl::Framebuffer fb(64, 48);
+  EXPECT_TRUE(renderer.drawFrame(*s.step, s.params, fb, Measure::Now).measured.value().built);
+  EXPECT_FALSE(renderer.drawFrame(*s.step, s.params, fb, Measure::Now).measured.value().built);
+  renderer.drawFrame(*s.step, s.params, fb, Measure::Later);
+  glFinish();
+  const std::optional<Measurement> later = renderer.poll();
+  ASSERT_TRUE(later);
+  EXPECT_FALSE(later->built);
+  s.params.set("prec", "12");  // a sphere of another resolution: a new mesh
+  EXPECT_TRUE(renderer.drawFrame(*s.step, s.params, fb, Measure::Now).measured.value().built);
+}
+
 TEST(Measuring, CountersAreDeclaredOnceAndNumberedByTheFramework) {
   const std::vector<CounterDecl> decls = {{"a", CounterDecl::Events, ""}, {"b", CounterDecl::Sum, ""},
                                           {"c", CounterDecl::Max, ""}};
