@@ -41,7 +41,7 @@ void appendDefine(std::string& out, std::initializer_list<std::string_view> name
 }
 void appendDefine(std::string& out, std::initializer_list<std::string_view> name, long long value) {
   char digits[24];
-  appendDefine(out, name, std::string_view(digits, size_t(std::to_chars(digits, digits + sizeof digits, value).ptr - digits)));
+  appendDefine(out, name, std::string_view(digits, std::to_chars(digits, digits + sizeof digits, value).ptr));
 }
 }  // namespace
 
@@ -96,20 +96,22 @@ gl::Program& Resources::cachedProgram(const Stages& stages, const ParamSet& para
   key_.clear();
   for (std::string_view s : stages) key_ += s, key_ += ';';
   const size_t preamble = key_.size();
-  for (size_t k = 1; k < aovNames().size(); ++k) appendDefine(key_, {"aov", aovNames()[k]}, (long long)k);
+  for (size_t k = 1; k < aovNames().size(); ++k) appendDefine(key_, {"aov", aovNames()[k]}, k);
   for (const auto& d : params.decls()) {
-    for (size_t k = 0; k < d.choices.size(); ++k) appendDefine(key_, {d.name, d.choices[k]}, (long long)k);
+    for (size_t k = 0; k < d.choices.size(); ++k) appendDefine(key_, {d.name, d.choices[k]}, k);
     // the value under the name in upper case (VIEW beside VIEW_SHADED; a student's `vec2 uv` stays a name): a
     // flag as a GLSL bool, a choice as its index, compared with its names' defines
     if (!d.compiled) continue;
     if (d.type == ParamType::Bool) appendDefine(key_, {d.name}, params.b(d.name) ? "true" : "false");
-    else appendDefine(key_, {d.name}, (long long)params.i(d.name));
+    else appendDefine(key_, {d.name}, params.i(d.name));
   }
   key_ += frameDefines_;
   auto it = programs_.find(key_);
-  if (it == programs_.end())
-    ++built_, it = programs_.emplace(key_, CachedProgram{std::make_unique<gl::Program>(std::vector<std::string>(stages.begin(), stages.end()),
-                                                                           key_.substr(preamble))}).first;
+  if (it == programs_.end()) {
+    auto program = std::make_unique<gl::Program>(std::vector<std::string>(stages.begin(), stages.end()), key_.substr(preamble));
+    it = programs_.emplace(key_, CachedProgram{std::move(program)}).first;
+    ++built_;
+  }
   it->second.used = true;
   return *it->second.program;
 }
@@ -152,11 +154,11 @@ size_t Resources::textureBytes() const {
 
 void Resources::beginFrame(bool measure, bool aovPass, const std::vector<CounterDecl>& counters) {
   frameDefines_.clear();
-  appendDefine(frameDefines_, {"measure"}, (long long)measure);
-  appendDefine(frameDefines_, {"aov_pass"}, (long long)aovPass);
+  appendDefine(frameDefines_, {"measure"}, measure);
+  appendDefine(frameDefines_, {"aov_pass"}, aovPass);
   size_t slot = 0;  // as Measured::slots numbers them: a sum takes two
   for (const auto& c : counters) {
-    appendDefine(frameDefines_, {"count", c.name}, (long long)slot);
+    appendDefine(frameDefines_, {"count", c.name}, slot);
     slot += c.kind == CounterDecl::Sum ? 2 : 1;
   }
   if (slot > kCounterSlots) Measured::slots(counters);  // throws, naming the slots needed
