@@ -4,18 +4,24 @@ include(GoogleTest)
 set(TEST_DEFS CGLAB_BINARY="$<TARGET_FILE:cglab>" CGLAB_TEST_TMP="${CMAKE_BINARY_DIR}/test-tmp")
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test-tmp)
 
-# One test binary per folder (unit, render, cli, ui); every *_test.cpp in it belongs to it.
-foreach(kind unit render cli ui)
-  file(GLOB sources CONFIGURE_DEPENDS ${kind}/*_test.cpp)
-  add_executable(${kind}_tests ${sources})
-  target_link_libraries(${kind}_tests PRIVATE cglab_chapters cglab_common GTest::gtest_main)
-  target_compile_definitions(${kind}_tests PRIVATE ${TEST_DEFS})
-  add_dependencies(${kind}_tests cglab)  # cli and ui tests run the binary
+# One test binary per folder; every *_test.cpp in it belongs to it. Its tests carry `label`.
+function(cglab_test_binary folder label)
+  file(GLOB sources CONFIGURE_DEPENDS ${folder}/*_test.cpp)
+  add_executable(${folder}_tests ${sources})
+  target_link_libraries(${folder}_tests PRIVATE cglab_chapters cglab_common GTest::gtest_main)
+  target_compile_definitions(${folder}_tests PRIVATE ${TEST_DEFS})
+  add_dependencies(${folder}_tests cglab)  # cli and ui tests run the binary
   # every test runs with a debug context, so that GL errors are counted (debugErrorCount), and in English
   # whatever the locale (the tests that check Chinese choose it)
-  gtest_discover_tests(${kind}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${kind} ENVIRONMENT CGLAB_GL_DEBUG=1
+  gtest_discover_tests(${folder}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label} ENVIRONMENT CGLAB_GL_DEBUG=1
                        ENVIRONMENT_MODIFICATION CGLAB_LANG=set:en)
+endfunction()
+foreach(kind unit render cli ui)
+  cglab_test_binary(${kind} ${kind})
 endforeach()
+# The allocation count replaces operator new and delete for its whole binary: one of its own, so that the
+# other render tests keep the sanitizer's allocator and its checks. Render tests all the same.
+cglab_test_binary(allocation render)
 
 if(CGLAB_FUZZ)
   add_subdirectory(fuzz)

@@ -1,5 +1,5 @@
 // A frame that nothing changed draws without touching the heap (the speed issue: "no per-frame allocation").
-// This test binary counts every operator new while `counting` is on (around the frames under test only) but
+// This test binary (its own, so that the render tests keep the sanitizer's allocator) counts every operator new while `counting` is on (around the frames under test only) but
 // those the GL driver makes itself: llvmpipe's tessellator, C++ in Mesa, allocates in every patch draw.
 #include <gtest/gtest.h>
 
@@ -31,13 +31,40 @@ void* counted(std::size_t n, std::size_t alignment, void* caller) {
 }
 }  // namespace
 
-// Every form a program may call (the array and nothrow forms reach these through the library's defaults).
+// Every form, so that nothing of the library's or a sanitizer's own allocator is left to pair with these
+// (AddressSanitizer reports a block from its operator new given to free()).
 void* operator new(std::size_t n) { return counted(n, 0, __builtin_return_address(0)); }
+void* operator new[](std::size_t n) { return counted(n, 0, __builtin_return_address(0)); }
 void* operator new(std::size_t n, std::align_val_t a) { return counted(n, std::size_t(a), __builtin_return_address(0)); }
+void* operator new[](std::size_t n, std::align_val_t a) { return counted(n, std::size_t(a), __builtin_return_address(0)); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  try {
+    return counted(n, 0, __builtin_return_address(0));
+  } catch (const std::bad_alloc&) {
+    return nullptr;
+  }
+}
+void* operator new[](std::size_t n, const std::nothrow_t& t) noexcept { return operator new(n, t); }
+void* operator new(std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
+  try {
+    return counted(n, std::size_t(a), __builtin_return_address(0));
+  } catch (const std::bad_alloc&) {
+    return nullptr;
+  }
+}
+void* operator new[](std::size_t n, std::align_val_t a, const std::nothrow_t& t) noexcept { return operator new(n, a, t); }
 void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
 void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
 
 using namespace cglab;
 using namespace cglab::test;
