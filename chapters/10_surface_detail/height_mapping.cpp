@@ -72,7 +72,7 @@ class HeightMapping : public Step {
     const MeshPlan m = moon ? moonMesh(p.i("prec"), hf) : map_.terrainMesh(p, hf, f.camera.eye, focal, tess);
     f.drawn = Drawn{shown, m, map_.label()};
     char key[64];
-    std::snprintf(key, sizeof key, "%s %d × %d%s", moon ? "moon" : "terrain", m.nu, m.nv, tess ? " patches" : "");
+    std::snprintf(key, sizeof key, "%s %d × %d%s", m.sphere ? "moon" : "terrain", m.nu, m.nv, tess ? " patches" : "");
     const gl::Mesh& mesh = f.gpu.mesh(key, [&] {
       const unsigned attrs = tess ? UV : Position | Normal | UV;  // patches carry only uv
       MeshData d = moon ? sphere(m.nu, attrs) : planeGrid(2.0f, m.nu, m.nv, attrs);

@@ -47,15 +47,13 @@ void appendDefine(std::string& out, std::initializer_list<std::string_view> name
 
 std::vector<size_t> Measured::slots(const std::vector<CounterDecl>& decls) {
   std::vector<size_t> first;
-  size_t next = 0;
-  for (const auto& d : decls) {
-    first.push_back(next);
-    next += d.kind == CounterDecl::Sum ? 2 : 1;
-  }
-  if (next > kCounterSlots)
-    throw std::logic_error("the step's counters need " + std::to_string(next) + " slots, FrameCounters has " +
-                           std::to_string(kCounterSlots));
+  forEachSlot(decls, [&](const CounterDecl&, size_t slot) { first.push_back(slot); });
   return first;
+}
+
+void Measured::tooManySlots(size_t needed) {
+  throw std::logic_error("the step's counters need " + std::to_string(needed) + " slots, FrameCounters has " +
+                         std::to_string(kCounterSlots));
 }
 
 size_t Measured::slot(const std::string& name, CounterDecl::Kind kind) const {
@@ -156,12 +154,8 @@ void Resources::beginFrame(bool measure, bool aovPass, const std::vector<Counter
   frameDefines_.clear();
   appendDefine(frameDefines_, {"measure"}, measure);
   appendDefine(frameDefines_, {"aov_pass"}, aovPass);
-  size_t slot = 0;  // as Measured::slots numbers them: a sum takes two
-  for (const auto& c : counters) {
-    appendDefine(frameDefines_, {"count", c.name}, slot);
-    slot += c.kind == CounterDecl::Sum ? 2 : 1;
-  }
-  if (slot > kCounterSlots) Measured::slots(counters);  // throws, naming the slots needed
+  Measured::forEachSlot(counters,
+                        [&](const CounterDecl& c, size_t slot) { appendDefine(frameDefines_, {"count", c.name}, slot); });
   std::erase_if(meshes_, [](const auto& kv) { return !kv.second.used; });
   std::erase_if(textures_, [](const auto& kv) { return !kv.second.used; });
   for (auto& [k, c] : meshes_) c.used = false;

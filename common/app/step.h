@@ -115,9 +115,17 @@ class Measured {
   // The first counter slot of each declared counter, in declaration order; throws std::logic_error when the
   // declarations need more than kCounterSlots slots.
   static std::vector<size_t> slots(const std::vector<CounterDecl>& decls);
+  // The same numbering, without a vector: visit(decl, its first slot) for each (a sum takes two slots).
+  template <class Visit>
+  static void forEachSlot(const std::vector<CounterDecl>& decls, Visit&& visit) {
+    size_t next = 0;
+    for (const auto& d : decls) visit(d, next), next += d.kind == CounterDecl::Sum ? 2 : 1;
+    if (next > kCounterSlots) tooManySlots(next);
+  }
 
  private:
   size_t slot(const std::string& name, CounterDecl::Kind kind) const;
+  [[noreturn]] static void tooManySlots(size_t needed);
   std::vector<CounterDecl> decls_;
   Counters raw_{};
   bool taken_ = false;
