@@ -23,6 +23,19 @@ endforeach()
 # other render tests keep the sanitizer's allocator and its checks. Render tests all the same.
 cglab_test_binary(allocation render)
 
+# The mutation check (tests/mutation/): each step's render tests against that step's wrong shaders, one CTest
+# test a step (label mutation), run by ctest -j2 beside the rest. Not under the sanitizers: what it checks is
+# the tests' power, which a sanitized build does not change, at 2-3x the time.
+add_executable(mutation_check mutation/mutation_check.cpp)
+target_link_libraries(mutation_check PRIVATE cglab_common)
+add_dependencies(mutation_check render_tests)
+file(GLOB mutant_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mutation/*.toml)
+foreach(file ${mutant_files})
+  get_filename_component(step ${file} NAME_WE)
+  add_test(NAME mutants.${step} COMMAND mutation_check $<TARGET_FILE:render_tests> ${file})
+  set_tests_properties(mutants.${step} PROPERTIES LABELS mutation TIMEOUT 1500)
+endforeach()
+
 if(CGLAB_FUZZ)
   add_subdirectory(fuzz)
 endif()

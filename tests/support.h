@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -16,9 +17,18 @@
 
 namespace cglab::test {
 
-// A scratch folder of this test's own, CGLAB_TEST_TMP/<area>/<test name>: ctest runs tests in parallel.
+// The tests' scratch root: $CGLAB_TEST_TMP, else the build tree's test-tmp. The mutation check gives each of
+// its runs a root of its own, so that they never write over the files of the same test run beside them.
+inline std::filesystem::path tmpRoot() {
+  const char* env = std::getenv("CGLAB_TEST_TMP");
+  const std::filesystem::path root = env && *env ? env : CGLAB_TEST_TMP;
+  std::filesystem::create_directories(root);
+  return root;
+}
+
+// A scratch folder of this test's own, tmpRoot()/<area>/<test name>: ctest runs tests in parallel.
 inline std::filesystem::path scratchDir(const std::string& area) {
-  const std::filesystem::path dir = std::filesystem::path(CGLAB_TEST_TMP) / area /
+  const std::filesystem::path dir = tmpRoot() / area /
                                     ::testing::UnitTest::GetInstance()->current_test_info()->name();
   std::filesystem::create_directories(dir);
   return dir;

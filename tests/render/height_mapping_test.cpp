@@ -32,7 +32,7 @@ class HeightMapping : public ::testing::Test {
 
 const std::string& folder() {
   static const std::string dir = [] {
-    const fs::path d = fs::path(CGLAB_TEST_TMP) / ("height_mapping_" + std::to_string(getpid()));
+    const fs::path d = tmpRoot() / ("height_mapping_" + std::to_string(getpid()));
     fs::create_directories(d);
     return d.string();
   }();

@@ -16,7 +16,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path testDir() {
-  const fs::path d = fs::path(CGLAB_TEST_TMP) / "mipmapping" / ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const fs::path d = tmpRoot() / "mipmapping" / ::testing::UnitTest::GetInstance()->current_test_info()->name();
   fs::create_directories(d);
   return d;
 }
@@ -160,7 +160,7 @@ TEST(Mipmapping, NoNaNForAnyModeDegreeOrShininess) {
 // A frame that throws halfway (a bad map in the split-screen's first half) leaves no GL state behind: the
 // scissor of the split once stayed on and clipped every later render of the process to its corner.
 TEST(Mipmapping, AFailedFrameLeavesNoScissorBehind) {
-  const std::string grey = std::string(CGLAB_TEST_TMP) + "/mip_grey_" + std::to_string(getpid()) + ".png";
+  const std::string grey = tmpRoot().string() + "/mip_grey_" + std::to_string(getpid()) + ".png";
   writePng(grey, 8, 8, 1, std::vector<unsigned char>(64, 100));
   EXPECT_THROW(renderStep("10.4", {"normal_map=" + grey, "split=0.5"}, 32, 24), InputError);
   const Render r = renderStep("10.1", {}, 160, 120);

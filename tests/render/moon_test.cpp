@@ -34,7 +34,7 @@ class MoonTest : public ::testing::Test {
 
 // A test's own empty folder (CTest runs the tests in parallel).
 fs::path emptyTestDir() {
-  const fs::path d = fs::path(CGLAB_TEST_TMP) / "moon" / ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const fs::path d = tmpRoot() / "moon" / ::testing::UnitTest::GetInstance()->current_test_info()->name();
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -59,7 +59,7 @@ const SymmetricMaps& symmetricMaps() {
         h.pixels.push_back(float(0.5 + 0.25 * std::cos(M_PI * 3 * a / n) * std::sin(M_PI * 3 * v) +
                                  0.15 * std::cos(M_PI * 11 * a / n) * std::cos(M_PI * 7 * v)));
       }
-    const std::string base = std::string(CGLAB_TEST_TMP) + "/moon_symmetric_" + std::to_string(getpid());
+    const std::string base = tmpRoot().string() + "/moon_symmetric_" + std::to_string(getpid());
     std::vector<std::uint16_t> grey;
     for (float x : h.pixels) grey.push_back(std::uint16_t(std::lround(x * 65535)));
     writePng16(base + "_height.png", n, rows, 1, grey);

@@ -29,7 +29,7 @@ const std::string& smoothMap() {
         h.pixels.push_back(float(0.5 + 0.5 * std::sin(2 * M_PI * x / n) * std::sin(2 * M_PI * y / n)));
     const auto bytes = encodeNormalMap(heightToNormals(h, 6.0, SlopeMethod::Central, true), n, n, 8,
                                        NormalConvention::OpenGL);
-    const std::string p = std::string(CGLAB_TEST_TMP) + "/smooth_normals_" + std::to_string(getpid()) + ".png";
+    const std::string p = tmpRoot().string() + "/smooth_normals_" + std::to_string(getpid()) + ".png";
     writePng(p, n, n, 3, bytes);
     return p;
   }();
@@ -194,7 +194,7 @@ TEST(NormalMapping, ExtremesOfEveryRangeStayFinite) {
 // Any OBJ or glTF mesh with uvs: its tangents are generated (or a glTF's stored ones used), and the TBN
 // frame stays orthonormal and finite. The glTF quad is tests/fuzz/corpus's (stored tangents +x, w = +1).
 TEST(NormalMapping, ObjAndGltfMeshesAreMappedWithGeneratedOrStoredTangents) {
-  const std::string obj = std::string(CGLAB_TEST_TMP) + "/quad_" + std::to_string(getpid()) + ".obj";
+  const std::string obj = tmpRoot().string() + "/quad_" + std::to_string(getpid()) + ".obj";
   std::ofstream(obj) << "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\n"
                         "f 1/1/1 2/2/1 3/3/1 4/4/1\n";
   const std::string gltf = std::string(CGLAB_SOURCE_DIR) + "/tests/fuzz/corpus/gltf/quad_tangents.glb";
@@ -221,7 +221,7 @@ namespace {
 // A 2×2 quad facing +z with u along +x and v along +y (glTF's v runs down: it stores 1 − v), so the
 // generated tangent is +x, w = +1; its stored tangents are `stored` at every corner.
 std::string quadWithStoredTangents(const std::string& name, const glm::vec4& stored) {
-  const std::string dir = std::string(CGLAB_TEST_TMP) + "/stored_" + std::to_string(getpid());
+  const std::string dir = tmpRoot().string() + "/stored_" + std::to_string(getpid());
   std::filesystem::create_directories(dir);
   std::vector<float> f = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0};  // positions
   for (int k = 0; k < 4; ++k) f.insert(f.end(), {0, 0, 1});         // normals
@@ -303,7 +303,7 @@ TEST(NormalMapInput, TwoChannelMapRendersLikeTheRgbMap) {
   std::vector<unsigned char> rg;
   for (size_t t = 0; t < size_t(rgb.width) * rgb.height; ++t)
     for (int c = 0; c < 2; ++c) rg.push_back((unsigned char)std::lround(rgb.pixels[3 * t + c] * 255));
-  const std::string path = std::string(CGLAB_TEST_TMP) + "/rg_normals_" + std::to_string(getpid()) + ".png";
+  const std::string path = tmpRoot().string() + "/rg_normals_" + std::to_string(getpid()) + ".png";
   writePng(path, rgb.width, rgb.height, 2, rg);
   size_t covered = 0;
   const double worst = worstAngleAgainstRgb8(path, covered);
@@ -318,7 +318,7 @@ TEST(NormalMapInput, SignedHalfFloatMapRendersLikeTheRgbMap) {
   const int side = 64;
   std::vector<float> px;
   for (const auto& v : n) px.insert(px.end(), {v.x, v.y, v.z});
-  const std::string path = std::string(CGLAB_TEST_TMP) + "/half_normals_" + std::to_string(getpid()) + ".exr";
+  const std::string path = tmpRoot().string() + "/half_normals_" + std::to_string(getpid()) + ".exr";
   auto out = OIIO::ImageOutput::create(path);
   ASSERT_TRUE(out);
   ASSERT_TRUE(out->open(path, OIIO::ImageSpec(side, side, 3, OIIO::TypeDesc::HALF)));
@@ -333,7 +333,7 @@ TEST(NormalMapInput, SignedHalfFloatMapRendersLikeTheRgbMap) {
 
 // One channel is a height, not a normal: refused with a message that says how to make a normal map.
 TEST(NormalMapInput, OneChannelMapIsRefused) {
-  const std::string path = std::string(CGLAB_TEST_TMP) + "/grey_" + std::to_string(getpid()) + ".png";
+  const std::string path = tmpRoot().string() + "/grey_" + std::to_string(getpid()) + ".png";
   writePng(path, 8, 8, 1, std::vector<unsigned char>(64, 200));
   const std::map<std::string, std::vector<std::string>> uses = {
       {"10.2", {"normal_map=" + path}}, {"10.3", {"mode=normal_map", "normal_map=" + path}}, {"10.4", {"normal_map=" + path}}};

@@ -70,25 +70,30 @@ std::optional<Hit> castRay(const MeshData& m, const glm::dvec3& from, const glm:
 
 }  // namespace
 
-class LectureFormula : public BumpTest, public ::testing::WithParamInterface<const char*> {};
+class LectureFormula : public BumpTest, public ::testing::WithParamInterface<std::tuple<const char*, const char*>> {};
 
-// The lecture's bump from the mesh and the camera alone: per pixel centre a ray cast on the CPU into the
-// mesh 10.1 draws (torus(0.5, 0.2, prec) or sphere(prec)), the vertex normal interpolated and turned into
-// camera space by the view, then N = normalize(n + a·sin(b·P)) with P the hit's object-space position.
+// The bump from the mesh and the camera alone: per pixel centre a ray cast on the CPU into the mesh 10.1
+// draws (torus(0.5, 0.2, prec) or sphere(prec)), the vertex normal interpolated and turned into camera space
+// by the view, then with d = a·sin(b·P), P the hit's object-space position (the lecture adds it to the
+// camera-space normal as it is):
+//   lecture:           N = normalize(n + d)
+//   surface_gradient:  N = normalize(n̂ + d − (d·n̂)·n̂), n̂ = normalize(n): d's part in the tangent plane.
 // Nothing here comes from the shader's outputs but the normal it wrote. What bounds 0.05° on 99 %: float32
 // interpolation and sin (phase error |b·P|·2^-24 ≈ 4e-6 rad here; measured worst 0.008°); the 1 % are
 // silhouette pixels, where a pixel centre and the rasterizer's coverage rule can disagree about the hit.
 TEST_P(LectureFormula, NormalMatchesTheAnalyticBump) {
+  const auto [object, variant] = GetParam();
   const double a = 0.25, b = 100;
   const int w = 160, h = 120;
-  const std::vector<std::string> sets = {std::string("object=") + GetParam()};
+  const std::vector<std::string> sets = {std::string("object=") + object, std::string("variant=") + variant};
   const Render r = renderStep("10.1", sets, w, h);
   const PreparedStep s = prepare("10.1", sets);
   const int prec = s.params.i("prec");
   const Camera cam = orbitCamera(s.params, float(w) / float(h));
-  const MeshData mesh = std::string(GetParam()) == "torus" ? torus(0.5f, 0.2f, prec, Position | Normal) : sphere(prec, Position | Normal);
+  const MeshData mesh = std::string(object) == "torus" ? torus(0.5f, 0.2f, prec, Position | Normal) : sphere(prec, Position | Normal);
   const glm::dmat4 view(cam.view), invViewProj = glm::inverse(glm::dmat4(cam.proj) * view);
   const glm::dvec3 eye(cam.eye);
+  const bool projected = std::string(variant) == "surface_gradient";
   size_t both = 0, within = 0, onlyOne = 0;
   double worst = 0;
   for (int y = 0; y < h; ++y)
@@ -102,14 +107,15 @@ TEST_P(LectureFormula, NormalMatchesTheAnalyticBump) {
       }
       if (!hit) continue;
       ++both;
-      const glm::dvec3 n = glm::dmat3(view) * hit->normal, P = hit->position;
-      const glm::dvec3 expected = n + a * glm::dvec3(std::sin(b * P.x), std::sin(b * P.y), std::sin(b * P.z));
+      const glm::dvec3 n = glm::dmat3(view) * hit->normal, P = hit->position, nHat = glm::normalize(n);
+      const glm::dvec3 d = a * glm::dvec3(std::sin(b * P.x), std::sin(b * P.y), std::sin(b * P.z));
+      const glm::dvec3 expected = projected ? nHat + d - glm::dot(d, nHat) * nHat : n + d;
       const double deg = angleDeg(r.at("normal", k), expected);
       worst = nanMax(worst, deg);
       within += deg <= 0.05;
     }
-  std::printf("%s: %zu pixels, %zu within 0.05°, worst %.3f°, %zu covered in one only\n", GetParam(), both, within,
-              worst, onlyOne);
+  std::printf("%s %s: %zu pixels, %zu within 0.05°, worst %.3f°, %zu covered in one only\n", object, variant, both,
+              within, worst, onlyOne);
   ASSERT_GT(both, size_t(w) * h / 10) << "the object should fill a good part of the frame";
   EXPECT_TRUE(std::isfinite(worst));
   EXPECT_GE(double(within), 0.99 * double(both));
@@ -120,13 +126,51 @@ TEST_P(LectureFormula, NormalMatchesTheAnalyticBump) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Objects, LectureFormula, ::testing::Values("torus", "sphere"));
+INSTANTIATE_TEST_SUITE_P(Objects, LectureFormula,
+                         ::testing::Combine(::testing::Values("torus", "sphere"),
+                                            ::testing::Values("lecture", "surface_gradient")));
 
+// a = 0: N = normalize(n) in both variants. The floor of a tenth of the frame: a test over no pixel passes.
 TEST_F(BumpTest, AZeroLeavesTheNormalizedGeometricNormal) {
-  for (const char* object : {"object=torus", "object=sphere"}) {
-    const Render r = renderStep("10.1", {"a=0", object});
-    const Agreement ag = compareNormal(r, [&](size_t k) { return r.at("geonormal", k); }, 0.01);
-    EXPECT_EQ(ag.within, ag.covered) << object << ": max " << ag.maxDeg << "°";
+  for (const char* variant : {"variant=lecture", "variant=surface_gradient"})
+    for (const char* object : {"object=torus", "object=sphere"}) {
+      SCOPED_TRACE(std::string(variant) + " " + object);
+      const Render r = renderStep("10.1", {"a=0", object, variant});
+      const Agreement ag = compareNormal(r, [&](size_t k) { return r.at("geonormal", k); }, 0.01);
+      EXPECT_GT(ag.covered, r.pixels() / 10) << "the object must fill a good part of the frame";
+      EXPECT_EQ(ag.within, ag.covered) << "max " << ag.maxDeg << "°";
+    }
+}
+
+// The picture is the lecture's ADS light of the bumped normal: per pixel, from the `normal` and `eyepos` AOVs
+// and the light placed by the view, in double,
+//   colour = g·m_a + m_d·max(N·L, 0) + m_s·max(N·H, 0)^(3·shininess),  L, V = to the light, to the eye, H = L+V
+// with the textbook's gold (Utils.java: ambient 0.2473 0.1995 0.0745, diffuse 0.7516 0.6065 0.2265, specular
+// 0.6283 0.5558 0.3661, shininess 51.2) and a white light of no ambient. What bounds 1e-3: the shader's
+// float32 N, L, H (~1e-7) through the steepest part of the highlight, d colour / d cos = 0.63·153.6·cos^152.6 < 97.
+TEST_F(BumpTest, ShadingIsTheLecturesAdsOfTheBumpedNormal) {
+  const glm::dvec3 ma(0.2473, 0.1995, 0.0745), md(0.7516, 0.6065, 0.2265), ms(0.6283, 0.5558, 0.3661);
+  const double exponent = 3 * 51.2, g = 0.7;
+  for (const char* variant : {"variant=lecture", "variant=surface_gradient"}) {
+    SCOPED_TRACE(variant);
+    const std::vector<std::string> sets = {variant, "a=0.5", "b=30"};
+    const Render r = renderStep("10.1", sets, 160, 120);
+    const Camera cam = orbitCamera(prepare("10.1", sets).params, 160.0f / 120.0f);
+    const glm::dvec3 light = glm::dvec3(glm::dmat4(cam.view) * glm::dvec4(5, 2, 2, 1));
+    size_t covered = 0, lit = 0;
+    double worst = 0;
+    for (size_t k = 0; k < r.pixels(); ++k) {
+      if (!r.covered(k)) continue;
+      const glm::dvec3 N = glm::normalize(r.at("normal", k)), p = r.at("eyepos", k);
+      const glm::dvec3 L = glm::normalize(light - p), V = glm::normalize(-p), H = glm::normalize(L + V);
+      const glm::dvec3 expected = g * ma + md * std::max(glm::dot(N, L), 0.0) +
+                                  ms * std::pow(std::max(glm::dot(N, H), 0.0), exponent);
+      for (int c = 0; c < 3; ++c) worst = nanMax(worst, std::abs(r.color[4 * k + c] - expected[c]));
+      ++covered, lit += glm::dot(N, L) > 0.1;
+    }
+    EXPECT_GT(covered, r.pixels() / 10) << "the torus must fill a good part of the frame";
+    EXPECT_GT(lit, covered / 4) << "the light must reach a good part of it";
+    EXPECT_LT(worst, 1e-3);
   }
 }
 
