@@ -75,6 +75,11 @@ struct Session {  // every step of the chapter, each with its own parameter valu
   double scroll = 0, lastSwap = 0;
   bool toggleHelp = false;
   bool exposed = false;  // the window system asked for a redraw: the front buffer may have lost the panel
+  // A drag of the left button that began where the panel does not want the mouse: the cursor's motion since
+  // the last frame, summed from the events, so that a drag shorter than a frame still orbits (polled once a
+  // frame, a press, move and release between two frames were lost).
+  bool dragging = false;
+  double cursorX = 0, cursorY = 0, dragX = 0, dragY = 0;
   FrameClock clock;
 };
 
@@ -124,6 +129,18 @@ void drawTooSmall(int w, int h) {
 
 void onScroll(GLFWwindow* w, double, double dy) { onInput(w).scroll += dy; }
 
+void onCursor(GLFWwindow* w, double x, double y) {
+  Session& s = onInput(w);
+  if (s.dragging) s.dragX += x - s.cursorX, s.dragY += y - s.cursorY;
+  s.cursorX = x, s.cursorY = y;
+}
+
+void onMouseButton(GLFWwindow* w, int button, int action, int) {
+  Session& s = onInput(w);
+  if (button == GLFW_MOUSE_BUTTON_LEFT)
+    s.dragging = action == GLFW_PRESS && ImGui::GetCurrentContext() && !ImGui::GetIO().WantCaptureMouse;
+}
+
 void screenshot(const std::string& path, int w, int h) {
   std::vector<unsigned char> raw(size_t(w) * h * 3), img(raw.size());
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
@@ -140,6 +157,7 @@ void screenshot(const std::string& path, int w, int h) {
 struct FrameLogEntry {
   double at, ms;  // ms < 0: the window slept before this frame
   bool whole;
+  double yaw, pitch, distance;  // the camera the frame was drawn with
 };
 void writeFrameLog(const std::string& path, const std::vector<FrameLogEntry>& log) {
   writeAtomically(path, [&](const std::string& tmp) {
@@ -150,7 +168,8 @@ void writeFrameLog(const std::string& path, const std::vector<FrameLogEntry>& lo
       std::fprintf(f, "%s\n{\"t\": %.4f, \"ms\": ", k ? "," : "", log[k].at);
       if (log[k].ms < 0) std::fprintf(f, "null");
       else std::fprintf(f, "%.4f", log[k].ms);
-      std::fprintf(f, ", \"presented\": \"%s\"}", log[k].whole ? "whole" : "scene");
+      std::fprintf(f, ", \"presented\": \"%s\", \"camera\": [%.6g, %.6g, %.6g]}", log[k].whole ? "whole" : "scene",
+                   log[k].yaw, log[k].pitch, log[k].distance);
     }
     std::fprintf(f, "\n]\n");
     if (std::fclose(f) != 0) throw std::runtime_error("cannot write " + tmp);
@@ -195,8 +214,8 @@ int runWindow(const WindowOptions& opt) {
   glfwSetWindowUserPointer(win, &s);
   // before ImGui, which chains to them: any input wakes the window
   glfwSetScrollCallback(win, onScroll);
-  glfwSetCursorPosCallback(win, [](GLFWwindow* w, double, double) { onInput(w); });
-  glfwSetMouseButtonCallback(win, [](GLFWwindow* w, int, int, int) { onInput(w); });
+  glfwSetCursorPosCallback(win, onCursor);
+  glfwSetMouseButtonCallback(win, onMouseButton);
   glfwSetKeyCallback(win, onKey);
   glfwSetCharCallback(win, onChar);
   glfwSetWindowSizeCallback(win, [](GLFWwindow* w, int, int) { onInput(w); });
@@ -217,8 +236,8 @@ int runWindow(const WindowOptions& opt) {
     Presenter presenter(win, opt.frames <= 0);
     int fbw = 0, fbh = 0;
     gl::Framebuffer fb(gl::Framebuffer::WindowColumns{}, 1, 1);
-    double lastX = 0, lastY = 0, lastFileCheck = 0;
-    glfwGetCursorPos(win, &lastX, &lastY);
+    double lastFileCheck = 0;
+    glfwGetCursorPos(win, &s.cursorX, &s.cursorY);
     std::optional<Measurement> measured;  // the latest measurement of the shown step
     unsigned long version = 1, measuredVersion = 0;  // `version` counts changes of what is shown
     double sampledAt = -1e9;
@@ -273,14 +292,10 @@ int runWindow(const WindowOptions& opt) {
       }
 
       // the mouse orbits the camera where the panel does not want it
-      double x, y;
-      glfwGetCursorPos(win, &x, &y);
       const ImGuiIO& io = ImGui::GetIO();
-      if (!io.WantCaptureMouse && glfwGetMouseButton(win, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS &&
-          (x != lastX || y != lastY))
-        orbitDrag(p, x - lastX, y - lastY), ++version;
+      if (s.dragX != 0 || s.dragY != 0) orbitDrag(p, s.dragX, s.dragY), ++version;
       if (!io.WantCaptureMouse && s.scroll != 0) orbitZoom(p, s.scroll), ++version;
-      s.scroll = 0, lastX = x, lastY = y;
+      s.scroll = 0, s.dragX = s.dragY = 0;
       if (animating) {  // real time, wrapped to the parameter's range
         const ParamDecl& t = p.decl("time");
         double& time = p.edit("time")[0];
@@ -332,7 +347,8 @@ int runWindow(const WindowOptions& opt) {
       if (whole) presenter.presentWhole();
       else presenter.presentScene(viewW, fbh);
       const double done = glfwGetTime();
-      frameLog.push_back({done, continuous ? 1000 * (done - s.lastSwap) : -1, whole});
+      frameLog.push_back({done, continuous ? 1000 * (done - s.lastSwap) : -1, whole, p.f("cam_yaw"), p.f("cam_pitch"),
+                          p.f("cam_distance")});
       s.clock.drawn(done, stats.cpuMs, continuous);
       s.lastSwap = done, continuous = true;
       ++frame;

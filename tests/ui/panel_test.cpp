@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iterator>
 
+#include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
 #include "common/i18n/text.h"
@@ -492,6 +493,7 @@ namespace {
 struct LoggedFrame {
   double at;
   bool continuous;
+  glm::dvec3 camera;  // yaw, pitch, distance
 };
 
 // `cglab run 10.1 --seconds S` under Xvfb, with `during` run beside it (a shell command, on the same display,
@@ -508,7 +510,7 @@ std::vector<LoggedFrame> windowFrames(const std::string& name, double seconds, c
   const std::string cmd = "xvfb-run -a -s '-screen 0 1280x720x24' sh -c '" + script + "'";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
   std::vector<LoggedFrame> frames;
-  for (const auto& f : nlohmann::json::parse(std::ifstream(log))) frames.push_back({f["t"], f["ms"].is_number()});
+  for (const auto& f : nlohmann::json::parse(std::ifstream(log))) frames.push_back({f["t"], f["ms"].is_number(), {f["camera"][0], f["camera"][1], f["camera"][2]}});
   return frames;
 }
 
@@ -544,11 +546,20 @@ TEST(Window, RedrawsWhenAShaderFileIsEdited) {
   EXPECT_LE(framesAfterSleeping(frames), 12u);
 }
 
-// Dragging over the scene orbits the camera: a parameter change, drawn at once.
+// Dragging over the scene orbits the camera: a parameter change, drawn at once. The frames after the drag
+// were drawn with another yaw and pitch than the first; the same path of the pointer with no button pressed
+// orbits nothing (a hover wakes the window for a few frames, with the camera where it was).
 TEST(Window, RedrawsWhenTheMouseOrbitsTheCamera) {
   const auto frames = windowFrames("orbit", 9, "xdotool mousemove 300 300 mousedown 1 mousemove 360 320 mouseup 1", 4);
   ASSERT_FALSE(frames.empty());
   EXPECT_GT(framesAfterSleeping(frames), 0u) << "no frame after the drag";
+  const glm::dvec3 first = frames.front().camera, last = frames.back().camera;
+  EXPECT_GT(std::abs(last.x - first.x), 1.0) << "the drag of 60 px across did not turn the yaw";
+  EXPECT_GT(std::abs(last.y - first.y), 0.1) << "the drag of 20 px down did not turn the pitch";
+  EXPECT_EQ(last.z, first.z) << "a drag does not zoom";
+  const auto hovered = windowFrames("hover", 9, "xdotool mousemove 300 300 mousemove 360 320", 4);
+  ASSERT_FALSE(hovered.empty());
+  for (const auto& f : hovered) EXPECT_EQ(f.camera, hovered.front().camera) << "the camera moved without a drag";
 }
 
 // Esc quits the window, as does Ctrl+Q: the process ends long before its --seconds. (The focus goes to the
