@@ -64,7 +64,9 @@ TEST(Measuring, SampledMeasurementEqualsTheExactOne) {
 
 // The panel's "GPU ms" is the frame's: on llvmpipe a GL_TIME_ELAPSED query spans one tile (0.01 ms of a
 // 10 ms frame), so GpuTimer times the frame there by the clock. A measured frame does at least the work of
-// the same frame unmeasured, whose time is taken here by the clock around glFinish, the best of three.
+// the same frame unmeasured, whose time is taken here by the clock around glFinish, the best of three; and
+// the GPU cannot take longer than the call that submitted the frame and waited for it (a timer that counted
+// the program builds of the frame before, 99 ms for a 5 ms frame, fails that).
 TEST(Measuring, GpuTimeIsTheTimeOfTheWholeFrame) {
   PreparedStep s = prepare("10.6", {});
   Headless::get();  // the GL context, before any GL object
@@ -80,9 +82,13 @@ TEST(Measuring, GpuTimeIsTheTimeOfTheWholeFrame) {
     plainMs = std::min(plainMs, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
   renderer.drawFrame(*s.step, s.params, fb, Measure::Now);  // its measured programs compiled
+  glFinish();
+  const auto t0 = std::chrono::steady_clock::now();
   const double gpuMs = renderer.drawFrame(*s.step, s.params, fb, Measure::Now).measured.value().gpuMs;
+  glFinish();
+  const double callMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_GE(gpuMs, 0.5 * plainMs) << "the measured frame's GPU time against the clock's time of the plain frame";
-  EXPECT_LT(gpuMs, 1000.0);
+  EXPECT_LE(gpuMs, callMs) << "the GPU time spans more than the frame's own call";
 }
 
 // The first frame of a step builds its meshes and programs and reads its maps: its measurement says so (the
