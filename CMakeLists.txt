@@ -35,15 +35,18 @@ find_package(TinyGLTF REQUIRED)  # Debian builds tinygltf as a shared library (R
 find_package(ZLIB REQUIRED)  # .npz archives (the DEM asset) are zips of deflated .npy arrays
 find_program(GLAD glad REQUIRED)
 
-# glad 2 loaders, generated into the build tree from Debian's python3-glad (never committed).
-# Only the extensions the framework calls are generated.
+# glad 2 loaders, generated into the build tree from Debian's python3-glad (never committed). One loader for
+# the two APIs CG Lab runs on, merged: desktop GL up to 4.1 core (a Mac's last) and OpenGL ES up to 3.0
+# (WebGL2's), so that a call beyond both does not compile (docs/architecture.md, "GL tiers"). What a newer
+# context adds is an extension, loaded and called only where the context reports it: debug output, storage
+# buffers and their barrier, anisotropic filtering.
 set(GLAD_DIR ${CMAKE_BINARY_DIR}/glad)
-set(GLAD_EXTENSIONS GL_KHR_debug,GL_EXT_texture_filter_anisotropic,EGL_EXT_platform_base,EGL_MESA_platform_surfaceless,EGL_KHR_create_context,EGL_KHR_surfaceless_context)
+set(GLAD_EXTENSIONS GL_KHR_debug,GL_ARB_shader_storage_buffer_object,GL_ARB_shader_image_load_store,GL_EXT_texture_filter_anisotropic,GL_EXT_color_buffer_float,GL_OES_texture_float_linear,EGL_EXT_platform_base,EGL_MESA_platform_surfaceless,EGL_KHR_create_context,EGL_KHR_surfaceless_context)
 add_custom_command(
   OUTPUT ${GLAD_DIR}/src/gl.c ${GLAD_DIR}/src/egl.c ${GLAD_DIR}/include/glad/gl.h ${GLAD_DIR}/include/glad/egl.h
-  COMMAND ${GLAD} --api gl:core=4.5,egl=1.5 --extensions ${GLAD_EXTENSIONS}
+  COMMAND ${GLAD} --api gl:core=4.1,gles2=3.0,egl=1.5 --merge --extensions ${GLAD_EXTENSIONS}
           --out-path ${GLAD_DIR} --reproducible --quiet c --loader
-  COMMENT "Generating glad loaders (GL 4.5 core, EGL 1.5)"
+  COMMENT "Generating glad loaders (GL 4.1 core and OpenGL ES 3.0 merged, EGL 1.5)"
   VERBATIM)
 add_library(glad STATIC ${GLAD_DIR}/src/gl.c ${GLAD_DIR}/src/egl.c)
 target_include_directories(glad PUBLIC ${GLAD_DIR}/include)

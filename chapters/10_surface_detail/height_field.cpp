@@ -41,23 +41,18 @@ glm::dvec2 HeightField::postCoord(glm::dvec2 uv) const {
 HeightField readHeightField(const gl::Texture& texture, bool wrapU) {
   HeightField f;
   f.wrapU = wrapU;
-  std::vector<std::vector<float>> rgb(size_t(texture.levels));
+  std::vector<std::vector<float>> rgba(size_t(texture.levels));
   for (int l = 0; l < texture.levels; ++l) {
-    HeightField::Level level;
-    glGetTextureLevelParameteriv(texture.id(), l, GL_TEXTURE_WIDTH, &level.width);
-    glGetTextureLevelParameteriv(texture.id(), l, GL_TEXTURE_HEIGHT, &level.height);
-    rgb[size_t(l)].resize(size_t(level.width) * level.height * 3);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glGetTextureImage(texture.id(), l, GL_RGB, GL_FLOAT, GLsizei(rgb[size_t(l)].size() * sizeof(float)), rgb[size_t(l)].data());
-    f.levels.push_back(level);
+    rgba[size_t(l)] = texture.readLevel(l);
+    f.levels.push_back({std::max(texture.width >> l, 1), std::max(texture.height >> l, 1), {}});
   }
-  const std::vector<float>& base = rgb[0];
-  for (size_t k = 0; k < base.size() && !f.colour; k += 3) f.colour = base[k] != base[k + 1] || base[k + 1] != base[k + 2];
-  for (size_t l = 0; l < rgb.size(); ++l) {
+  const std::vector<float>& base = rgba[0];
+  for (size_t k = 0; k < base.size() && !f.colour; k += 4) f.colour = base[k] != base[k + 1] || base[k + 1] != base[k + 2];
+  for (size_t l = 0; l < rgba.size(); ++l) {
     auto& h = f.levels[l].h;
-    h.resize(rgb[l].size() / 3);
+    h.resize(rgba[l].size() / 4);
     for (size_t k = 0; k < h.size(); ++k) {
-      const float* c = &rgb[l][3 * k];  // the shader's dot(texel.rgb, REC709) for a colour map
+      const float* c = &rgba[l][4 * k];  // the shader's dot(texel.rgb, REC709) for a colour map
       h[k] = f.colour ? 0.2126f * c[0] + 0.7152f * c[1] + 0.0722f * c[2] : c[0];
     }
   }

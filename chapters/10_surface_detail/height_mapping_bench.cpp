@@ -32,7 +32,7 @@ Row measure(const std::string& name, const std::vector<std::string>& sets, gl::F
   row.name = name, row.step = makeStep("10.5"), row.params = ParamSet(row.step->params()), row.isDefault = sets.empty();
   for (const auto& s : sets) row.params.set(s);
   GLuint query = 0;
-  glCreateQueries(GL_PRIMITIVES_GENERATED, 1, &query);
+  glGenQueries(1, &query);
   h.draw(*row.step, row.params, fb);  // builds the mesh; the next frame's stats no longer count the last row's
   glBeginQuery(GL_PRIMITIVES_GENERATED, query);
   const FrameStats s = h.draw(*row.step, row.params, fb, Measure::Now);

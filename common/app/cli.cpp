@@ -15,6 +15,7 @@
 #include "common/app/sequence.h"
 #include "common/app/slides.h"
 #include "common/app/tangents_cmd.h"
+#include "common/gl/tier.h"
 #include "common/grade/grade_cmd.h"
 #include "common/i18n/text.h"
 #include "common/os/process.h"
@@ -271,6 +272,7 @@ int topHelp() {
                "into ./figures without one. `cglab COMMAND --help` gives a command's options.",
                "cglab");
   top.footer("Any command takes --lang zh|en: the language of the panel, its notes and messages (default: the locale's).\n"
+             "Any command takes --gl auto|4.5|4.1|es3.0: the OpenGL tier it draws with (default: the best the machine has).\n"
              "Exit status: 0 done, 2 bad input, 1 internal failure.");
   for (const Command& c : commands()) top.add_subcommand(c.name, c.summary);
   std::printf("%s", top.help().c_str());
@@ -295,11 +297,20 @@ void parseSize(const std::string& text, int& w, int& h) {
 
 int runCli(const std::vector<std::string>& args) {
   try {
-    // --lang zh|en, anywhere: the language of the panel, the notes and the messages (else the locale's)
+    // --lang zh|en, anywhere: the language of the panel, the notes and the messages (else the locale's);
+    // --gl auto|4.5|4.1|es3.0, anywhere: the GL tier everything draws with (else the best the machine has)
     std::vector<std::string> argv;
     for (size_t k = 0; k < args.size(); ++k) {
-      if (args[k] != "--lang") {
+      if (args[k] != "--lang" && args[k] != "--gl") {
         argv.push_back(args[k]);
+        continue;
+      }
+      if (args[k] == "--gl") {
+        if (k + 1 == args.size()) throw InputError("--gl needs a value: auto, 4.5, 4.1 or es3.0");
+        const std::string tier = args[++k];
+        if (tier != "auto" && !gl::tierOfOption(tier))
+          throw InputError("--gl " + tier + ": give auto, 4.5 (GL 4.5 core), 4.1 (GL 4.1 core, macOS) or es3.0 (OpenGL ES 3.0, WebGL2)");
+        gl::requestTier(gl::tierOfOption(tier));
         continue;
       }
       if (k + 1 == args.size()) throw InputError("--lang needs a value: zh (中文) or en (English)");

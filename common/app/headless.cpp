@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "common/gl/errors.h"
+#include "common/gl/tier.h"
 
 namespace cglab {
 
@@ -21,6 +22,7 @@ Metadata renderMetadata(const Step& step, const ParamSet& p, int w, int h) {
   Metadata m{{"cglab.step", step.info().id},
              {"cglab.size", std::to_string(w) + "x" + std::to_string(h)},
              {"cglab.renderer", gl::rendererString()},
+             {"cglab.gl", gl::tierName(gl::capabilities().tier)},  // the tier that drew it (common/gl/tier.h)
              {"cglab.version", CGLAB_VERSION},
              {"Software", std::string("CG Lab ") + CGLAB_VERSION}};
   for (const auto& [k, v] : p.texts()) m["cglab.param." + k] = v;

@@ -2,12 +2,17 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstring>
+#include <stdexcept>
+
+#include "common/gl/tier.h"
 
 namespace cglab {
 
 Renderer::Renderer() {
-  glCreateBuffers(1, &counterBuffer_);
-  glNamedBufferStorage(counterBuffer_, sizeof(Counters), nullptr, GL_DYNAMIC_STORAGE_BIT);
+  glGenBuffers(1, &counterBuffer_);
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, counterBuffer_);
+  glBufferData(GL_SHADER_STORAGE_BUFFER, sizeof(Counters), nullptr, GL_DYNAMIC_READ);
 }
 
 Renderer::~Renderer() {
@@ -23,8 +28,8 @@ FrameRecord Renderer::pass(Step& step, const ParamSet& p, gl::Framebuffer& fb, i
   glDepthFunc(GL_LEQUAL);
   if (measure) {
     const Counters zero{};
-    glNamedBufferSubData(counterBuffer_, 0, sizeof zero, zero.data());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, counterBuffer_);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, counterBuffer_);  // binds the generic point too
+    glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof zero, zero.data());
   }
   Frame f{orbitCamera(p, float(fb.width()) / float(fb.height())), fb.width(), fb.height(), aov, res_, measure, {}};
   step.draw(p, f);
@@ -34,6 +39,9 @@ FrameRecord Renderer::pass(Step& step, const ParamSet& p, gl::Framebuffer& fb, i
 FrameStats Renderer::drawFrame(Step& step, const ParamSet& p, gl::Framebuffer& fb, Measure m) {
   const auto t0 = std::chrono::steady_clock::now();
   const bool measure = m != Measure::None;
+  if (measure && !gl::capabilities().storageBuffers)  // counters.glsl counts into one
+    throw InputError(std::string("measuring a frame (the panel's notes, the counters) needs GL 4.3's storage buffers, "
+                                 "which ") + gl::tierName(gl::capabilities().tier) + " lacks here; measure with --gl 4.5");
   if (measure && pending_) collect();  // one measured frame in flight at a time: the older one is dropped
   if (measure) timer_.begin();
   const size_t builtBefore = res_.built();
@@ -60,8 +68,12 @@ FrameStats Renderer::drawFrame(Step& step, const ParamSet& p, gl::Framebuffer& f
 }
 
 Measurement Renderer::collect() {
-  Counters raw{};
-  glGetNamedBufferSubData(counterBuffer_, 0, sizeof raw, raw.data());
+  Counters raw{};  // mapped, not glGetBufferSubData: OpenGL ES has only the map
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, counterBuffer_);
+  const void* mapped = glMapBufferRange(GL_SHADER_STORAGE_BUFFER, 0, sizeof raw, GL_MAP_READ_BIT);
+  if (!mapped) throw std::runtime_error("the frame's counters could not be read back (glMapBufferRange failed)");
+  std::memcpy(raw.data(), mapped, sizeof raw);
+  glUnmapBuffer(GL_SHADER_STORAGE_BUFFER);
   Measurement m{Measured(std::move(pending_->decls), raw, std::move(pending_->drawn)), timer_.ms(),
                 std::move(pending_->params), pending_->built};
   glDeleteSync(static_cast<GLsync>(pending_->fence));

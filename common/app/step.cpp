@@ -221,9 +221,9 @@ std::vector<float> Frame::subPass(const ParamSet& p, int w, int h, const std::fu
   glGetIntegeri_v(GL_SHADER_STORAGE_BUFFER_BINDING, 0, &counters);
   gl::Framebuffer target(w, h, gl::ColorFormat::Float);
   GLuint scratch = 0;  // the nested pass counts into this, not into the frame's counters
-  glCreateBuffers(1, &scratch);
-  glNamedBufferStorage(scratch, sizeof(Counters), nullptr, 0);
+  glGenBuffers(1, &scratch);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, scratch);
+  glBufferData(GL_SHADER_STORAGE_BUFFER, sizeof(Counters), nullptr, GL_DYNAMIC_DRAW);
   target.bind();
   target.clear();
   Frame nested{orbitCamera(p, float(w) / float(h)), w, h, 0, gpu, measured, {}};

@@ -1,4 +1,4 @@
-// The window: GLFW (GL 4.5 core), the scene drawn into the back buffer left of the ImGui panel,
+// The window: GLFW (the best GL tier, common/gl/tier.h), the scene drawn into the back buffer left of the ImGui panel,
 // the mouse orbiting the camera, and the step switcher keeping each step's values while you switch.
 // A frame pays only for what it shows: no debug context unless asked (--debug), an RGBA8 scene, one frame
 // measured every Panel::kSampleS while the panel's "measured" section is open, and no frame at all while
@@ -17,6 +17,7 @@
 #include "common/assets/assets.h"
 #include "common/gl/context.h"
 #include "common/gl/gl.h"
+#include "common/gl/tier.h"
 #include "common/i18n/text.h"
 #include "common/os/atomic_file.h"
 #include "common/ui/font.h"
@@ -142,14 +143,8 @@ void onMouseButton(GLFWwindow* w, int button, int action, int) {
 }
 
 void screenshot(const std::string& path, int w, int h) {
-  std::vector<unsigned char> raw(size_t(w) * h * 3), img(raw.size());
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-  glReadBuffer(GL_BACK);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, w, h, GL_RGB, GL_UNSIGNED_BYTE, raw.data());
-  const size_t row = size_t(w) * 3;
-  for (int y = 0; y < h; ++y) std::copy_n(&raw[size_t(y) * row], row, &img[size_t(h - 1 - y) * row]);
-  writePng(path, w, h, 3, img, {{"Software", std::string("CG Lab ") + CGLAB_VERSION}});
+  const gl::Framebuffer whole(gl::Framebuffer::WindowColumns{}, w, h);  // all of the back buffer's columns
+  writePng(path, w, h, 3, whole.readColor(), {{"Software", std::string("CG Lab ") + CGLAB_VERSION}});
 }
 
 // Every frame drawn: when (s since the window opened), for a frame drawn right after the one before (no
@@ -194,22 +189,37 @@ int runWindow(const WindowOptions& opt) {
   }
   if (!glfwInit())
     throw InputError("no display for a window (set DISPLAY, or run under xvfb-run); headless: cglab render");
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
-  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   // no stencil: the scene is drawn into the back buffer, and a packed depth-stencil buffer cost 10.1's frame
   // 8.0 ms against 5.5-6.5 without (llvmpipe clears and tests depth in D24S8 around the stencil bits)
   glfwWindowHint(GLFW_STENCIL_BITS, 0);
   glfwWindowHint(GLFW_OPENGL_DEBUG_CONTEXT, gl::debugRequested());  // measured: +1 ms a frame
-  GLFWwindow* win = glfwCreateWindow(1280, 720, "CG Lab", nullptr, nullptr);
+  GLFWwindow* win = nullptr;
+  gl::Tier tier = gl::Tier::Gl45;
+  std::string tried;
+  for (gl::Tier t : gl::tiersToTry()) {  // the best first
+    const bool es = t == gl::Tier::Es30;
+    glfwWindowHint(GLFW_CLIENT_API, es ? GLFW_OPENGL_ES_API : GLFW_OPENGL_API);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, es ? 3 : 4);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, t == gl::Tier::Gl45 ? 5 : t == gl::Tier::Gl41 ? 1 : 0);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, es ? GLFW_OPENGL_ANY_PROFILE : GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, !es);  // macOS makes a core context only so
+    if ((win = glfwCreateWindow(1280, 720, "CG Lab", nullptr, nullptr))) {
+      tier = t;
+      break;
+    }
+    tried += (tried.empty() ? "" : ", ") + std::string(gl::tierName(t));
+  }
   if (!win) {
     glfwTerminate();
-    throw std::runtime_error("GLFW could not open an OpenGL 4.5 core window");
+    throw std::runtime_error("GLFW could not open a window with " + tried + " (docs/architecture.md, \"GL tiers\")");
   }
   glfwSetWindowSizeLimits(win, kMinWidth, kMinHeight, GLFW_DONT_CARE, GLFW_DONT_CARE);
   glfwMakeContextCurrent(win);
   glfwSwapInterval(opt.frames > 0 ? 0 : 1);
-  gladLoadGL(reinterpret_cast<GLADloadfunc>(glfwGetProcAddress));
+  const auto load = reinterpret_cast<GLADloadfunc>(glfwGetProcAddress);
+  if (!(tier == gl::Tier::Es30 ? gladLoadGLES2(load) : gladLoadGL(load)))
+    throw std::runtime_error(std::string("the ") + gl::tierName(tier) + " window's entry points did not load");
+  gl::loadCapabilities(tier);
   if (gl::debugRequested()) gl::installDebugOutput();
   glfwSetWindowUserPointer(win, &s);
   // before ImGui, which chains to them: any input wakes the window
@@ -228,7 +238,7 @@ int runWindow(const WindowOptions& opt) {
   if (const std::string why = font.load(panelTexts()); !why.empty())
     std::fprintf(stderr, "cglab: %s; the panel shows Chinese as '?'\n", why.c_str());
   ImGui_ImplGlfw_InitForOpenGL(win, true);
-  ImGui_ImplOpenGL3_Init("#version 450");
+  ImGui_ImplOpenGL3_Init(tier == gl::Tier::Es30 ? "#version 300 es" : "#version 410 core");
   {
     Renderer renderer;
     Panel panel;
@@ -246,7 +256,8 @@ int runWindow(const WindowOptions& opt) {
     int shownStep = -1;
     for (int frame = 1; !glfwWindowShouldClose(win) && (opt.seconds <= 0 || glfwGetTime() < opt.seconds);) {
       const bool animating = panel.playing() && s.params[size_t(current)].has("time");
-      const bool due = panel.measuredOpen() && measuredVersion != version;  // the picture changed since
+      // the picture changed since; counting needs storage buffers (gl::Capabilities)
+      const bool due = panel.measuredOpen() && measuredVersion != version && gl::capabilities().storageBuffers;
       if (opt.frames > 0 || animating || s.clock.settling() || renderer.measurementPending()) {
         glfwPollEvents();
       } else {

@@ -4,6 +4,7 @@
 
 #include "common/gl/context.h"
 #include "common/gl/gl.h"
+#include "common/gl/tier.h"
 
 namespace cglab::gl {
 
@@ -22,10 +23,11 @@ void GLAPIENTRY onMessage(GLenum source, GLenum type, GLuint, GLenum severity, G
 }  // namespace
 
 void installDebugOutput() {
-  if (!GLAD_GL_KHR_debug && !GLAD_GL_VERSION_4_3) return;
+  if (!capabilities().debugOutput) return;
   glEnable(GL_DEBUG_OUTPUT);
   glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);  // the error is reported inside the call that made it
-  glDebugMessageCallback(onMessage, nullptr);
+  if (capabilities().es) glDebugMessageCallbackKHR(onMessage, nullptr);  // OpenGL ES names KHR_debug's calls so
+  else glDebugMessageCallback(onMessage, nullptr);
 }
 
 bool debugRequested() {
@@ -38,7 +40,8 @@ std::string lastDebugError() { return g_last; }
 
 std::string rendererString() {
   auto s = [](GLenum e) { auto p = glGetString(e); return p ? std::string(reinterpret_cast<const char*>(p)) : "?"; };
-  return s(GL_RENDERER) + " (OpenGL " + s(GL_VERSION) + ")";
+  const std::string version = s(GL_VERSION);  // ES's begins "OpenGL ES"
+  return s(GL_RENDERER) + " (" + (version.rfind("OpenGL", 0) == 0 ? "" : "OpenGL ") + version + ")";
 }
 
 }  // namespace cglab::gl

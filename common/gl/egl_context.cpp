@@ -1,17 +1,57 @@
 #include <glad/egl.h>
 
 #include <stdexcept>
+#include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "common/gl/context.h"
 #include "common/gl/gl.h"
+#include "common/gl/tier.h"
 
 namespace cglab::gl {
 
 namespace {
+// EGL itself missing: the fix where it applies (Debian, CI), elsewhere what is missing.
 [[noreturn]] void fail(const std::string& what) {
+  const bool apt = std::system("command -v apt-get > /dev/null 2>&1") == 0;
   throw std::runtime_error("headless OpenGL: " + what +
-                           "; install Mesa's EGL and llvmpipe (apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri)");
+                           (apt ? "; install Mesa's EGL and llvmpipe (apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri)"
+                                : "; CG Lab draws headless through EGL's surfaceless platform (Mesa)"));
+}
+
+// The context of `tier` on the display, or EGL_NO_CONTEXT.
+EGLContext createContext(EGLDisplay dpy, Tier tier, bool debug) {
+  const bool es = tier == Tier::Es30;
+  if (!eglBindAPI(es ? EGL_OPENGL_ES_API : EGL_OPENGL_API)) return EGL_NO_CONTEXT;
+  const EGLint cfgAttribs[] = {EGL_SURFACE_TYPE, 0, EGL_RENDERABLE_TYPE, es ? EGL_OPENGL_ES3_BIT : EGL_OPENGL_BIT, EGL_NONE};
+  EGLConfig cfg = nullptr;
+  EGLint count = 0;
+  const bool haveCfg = eglChooseConfig(dpy, cfgAttribs, &cfg, 1, &count) && count > 0;
+  const EGLint major = es ? 3 : 4, minor = tier == Tier::Gl45 ? 5 : tier == Tier::Gl41 ? 1 : 0;
+  std::vector<EGLint> attribs = {EGL_CONTEXT_MAJOR_VERSION, major, EGL_CONTEXT_MINOR_VERSION, minor,
+                                 EGL_CONTEXT_OPENGL_DEBUG, debug ? EGL_TRUE : EGL_FALSE};
+  if (!es) attribs.insert(attribs.end(), {EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT});
+  attribs.push_back(EGL_NONE);
+  return eglCreateContext(dpy, haveCfg ? cfg : EGLConfig(nullptr), EGL_NO_CONTEXT, attribs.data());
+}
+// What the display offers when no tier's context can be made: the versions of its default desktop and ES
+// contexts, as their GL_VERSION strings say.
+std::string offered(EGLDisplay dpy) {
+  using GetString = const unsigned char* (*)(unsigned);
+  const auto getString = reinterpret_cast<GetString>(eglGetProcAddress("glGetString"));
+  std::string what;
+  for (const EGLenum api : {EGLenum(EGL_OPENGL_API), EGLenum(EGL_OPENGL_ES_API)}) {
+    if (!eglBindAPI(api)) continue;
+    const EGLint esAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 2, EGL_NONE};  // else ES 1.x, which says nothing
+    EGLContext ctx = eglCreateContext(dpy, EGLConfig(nullptr), EGL_NO_CONTEXT, api == EGL_OPENGL_ES_API ? esAttribs : nullptr);
+    if (ctx == EGL_NO_CONTEXT) continue;
+    if (eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx) && getString)
+      if (const unsigned char* v = getString(GL_VERSION)) what += (what.empty() ? "" : ", ") + std::string(reinterpret_cast<const char*>(v));
+    eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    eglDestroyContext(dpy, ctx);
+  }
+  return what.empty() ? "it makes no OpenGL context at all" : "it offers " + what;
 }
 }  // namespace
 
@@ -25,20 +65,25 @@ HeadlessContext::HeadlessContext(bool debug) {
   if (!eglInitialize(dpy, &major, &minor)) fail("eglInitialize failed");
   gladLoaderLoadEGL(dpy);  // now the display's extensions are known
   if (!GLAD_EGL_KHR_surfaceless_context) fail("EGL_KHR_surfaceless_context is missing");
-  if (!eglBindAPI(EGL_OPENGL_API)) fail("eglBindAPI(EGL_OPENGL_API) failed");
-  const EGLint cfgAttribs[] = {EGL_SURFACE_TYPE, 0, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
-  EGLConfig cfg = nullptr;
-  EGLint count = 0;
-  EGLConfig* cfgp = eglChooseConfig(dpy, cfgAttribs, &cfg, 1, &count) && count > 0 ? &cfg : nullptr;
-  const EGLint ctxAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
-                               EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                               EGL_CONTEXT_OPENGL_DEBUG, debug ? EGL_TRUE : EGL_FALSE, EGL_NONE};
-  EGLContext ctx = eglCreateContext(dpy, cfgp ? cfg : EGLConfig(nullptr), EGL_NO_CONTEXT, ctxAttribs);
-  if (ctx == EGL_NO_CONTEXT) fail("no OpenGL 4.5 core context");
-  display_ = dpy, context_ = ctx;
-  makeCurrent();
-  if (!gladLoadGL(reinterpret_cast<GLADloadfunc>(eglGetProcAddress))) fail("GL entry points did not load");
-  if (debug) installDebugOutput();
+  std::string tried;
+  for (Tier tier : tiersToTry()) {  // the best first
+    EGLContext ctx = createContext(dpy, tier, debug);
+    if (ctx == EGL_NO_CONTEXT) {
+      tried += (tried.empty() ? "" : ", ") + std::string(tierName(tier));
+      continue;
+    }
+    display_ = dpy, context_ = ctx;
+    makeCurrent();
+    const auto load = reinterpret_cast<GLADloadfunc>(eglGetProcAddress);
+    if (!(tier == Tier::Es30 ? gladLoadGLES2(load) : gladLoadGL(load))) fail(std::string(tierName(tier)) + " entry points did not load");
+    loadCapabilities(tier);
+    if (debug) installDebugOutput();
+    return;
+  }
+  const std::string has = offered(dpy);
+  eglTerminate(dpy);
+  throw std::runtime_error("headless OpenGL: no " + tried + " context here (" + has +
+                           "); CG Lab needs GL 4.5 core, GL 4.1 core or OpenGL ES 3.0 (--gl auto takes the best there is)");
 }
 
 HeadlessContext::~HeadlessContext() {

@@ -6,6 +6,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "common/gl/tier.h"
+
 namespace cglab::gl {
 
 Framebuffer::Framebuffer(int width, int height, ColorFormat color) : w_(width), h_(height), format_(color) {
@@ -22,16 +24,22 @@ void Framebuffer::create() {
   if (w_ < 1 || h_ < 1 || w_ > maxSize || h_ > maxSize)
     throw std::invalid_argument("framebuffer size " + std::to_string(w_) + "x" + std::to_string(h_) +
                                 " outside 1.." + std::to_string(maxSize));
-  glCreateFramebuffers(1, &fbo_);
-  glCreateRenderbuffers(1, &color_);
-  glNamedRenderbufferStorage(color_, format_ == ColorFormat::Float ? GL_RGBA32F : GL_RGBA8, w_, h_);
-  glCreateRenderbuffers(1, &depth_);
-  glNamedRenderbufferStorage(depth_, GL_DEPTH_COMPONENT24, w_, h_);
-  glNamedFramebufferRenderbuffer(fbo_, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
-  glNamedFramebufferRenderbuffer(fbo_, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+  glGenFramebuffers(1, &fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  color_ = attach(GL_COLOR_ATTACHMENT0, format_ == ColorFormat::Float ? GL_RGBA32F : GL_RGBA8);
+  depth_ = attach(GL_DEPTH_ATTACHMENT, GL_DEPTH_COMPONENT24);
   bind(false);
-  if (glCheckNamedFramebufferStatus(fbo_, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw std::runtime_error("framebuffer incomplete");
+}
+
+GLuint Framebuffer::attach(GLenum attachment, GLenum format) const {
+  GLuint rb = 0;
+  glGenRenderbuffers(1, &rb);
+  glBindRenderbuffer(GL_RENDERBUFFER, rb);
+  glRenderbufferStorage(GL_RENDERBUFFER, format, w_, h_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, attachment, GL_RENDERBUFFER, rb);
+  return rb;
 }
 
 void Framebuffer::destroy() {
@@ -52,30 +60,28 @@ void Framebuffer::resize(int width, int height) {
 void Framebuffer::bind(bool aov) const {
   if (window_) {
     if (aov) throw std::logic_error("an AOV pass into the window's back buffer");
+    const GLenum back = GL_BACK;
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glNamedFramebufferDrawBuffer(0, GL_BACK);
+    glDrawBuffers(1, &back);
     glViewport(0, 0, w_, h_);
     return;
   }
-  if (aov && !aov_) {
-    glCreateRenderbuffers(1, &aov_);
-    glNamedRenderbufferStorage(aov_, GL_RGBA32F, w_, h_);
-    glNamedFramebufferRenderbuffer(fbo_, GL_COLOR_ATTACHMENT1, GL_RENDERBUFFER, aov_);
-  }
-  const GLenum bufs[] = {GL_COLOR_ATTACHMENT0, aov ? GLenum(GL_COLOR_ATTACHMENT1) : GLenum(GL_NONE)};
-  glNamedFramebufferDrawBuffers(fbo_, 2, bufs);
-  aovBound_ = aov;
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  if (aov && !aov_) aov_ = attach(GL_COLOR_ATTACHMENT1, GL_RGBA32F);
+  const GLenum bufs[] = {GL_COLOR_ATTACHMENT0, aov ? GLenum(GL_COLOR_ATTACHMENT1) : GLenum(GL_NONE)};
+  glDrawBuffers(2, bufs);
+  aovBound_ = aov;
   glViewport(0, 0, w_, h_);
 }
 
 void Framebuffer::clear() const {
   const float black[] = {0, 0, 0, 1}, none[] = {0, 0, 0, 0};
   const float far = 1;
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_);  // the draw buffers bind() chose are the framebuffer's own
   if (window_) glEnable(GL_SCISSOR_TEST), glScissor(0, 0, w_, h_);  // the scene's columns, not the panel's
-  glClearNamedFramebufferfv(fbo_, GL_COLOR, 0, black);
-  if (aovBound_) glClearNamedFramebufferfv(fbo_, GL_COLOR, 1, none);
-  glClearNamedFramebufferfv(fbo_, GL_DEPTH, 0, &far);
+  glClearBufferfv(GL_COLOR, 0, black);
+  if (aovBound_) glClearBufferfv(GL_COLOR, 1, none);
+  glClearBufferfv(GL_DEPTH, 0, &far);
   if (window_) glDisable(GL_SCISSOR_TEST);
 }
 
@@ -83,8 +89,8 @@ namespace {
 template <class T>
 std::vector<T> readFlipped(GLuint fbo, GLenum attachment, int w, int h, int channels, GLenum format, GLenum type) {
   std::vector<T> raw(size_t(w) * h * channels), out(raw.size());
-  glNamedFramebufferReadBuffer(fbo, attachment);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
+  glReadBuffer(attachment);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, w, h, format, type, raw.data());
   const size_t row = size_t(w) * channels;
@@ -100,7 +106,13 @@ std::vector<float> Framebuffer::readColorFloat() const {
 
 std::vector<unsigned char> Framebuffer::readColor() const {
   if (format_ == ColorFormat::Float) return quantizeRgb8(readColorFloat());
-  return readFlipped<unsigned char>(fbo_, window_ ? GL_BACK : GL_COLOR_ATTACHMENT0, w_, h_, 3, GL_RGB, GL_UNSIGNED_BYTE);
+  return rgbOf(readFlipped<unsigned char>(fbo_, window_ ? GL_BACK : GL_COLOR_ATTACHMENT0, w_, h_, 4, GL_RGBA, GL_UNSIGNED_BYTE));
+}
+
+std::vector<unsigned char> rgbOf(const std::vector<unsigned char>& rgba) {
+  std::vector<unsigned char> rgb(rgba.size() / 4 * 3);
+  for (size_t i = 0, n = rgba.size() / 4; i < n; ++i) std::memcpy(&rgb[3 * i], &rgba[4 * i], 3);
+  return rgb;
 }
 
 std::vector<unsigned char> quantizeRgb8(const std::vector<float>& f) {
@@ -123,8 +135,9 @@ double nowMs() { return std::chrono::duration<double, std::milli>(std::chrono::s
 
 GpuTimer::GpuTimer() {
   const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-  wallClock_ = renderer && std::strstr(renderer, "llvmpipe");
-  if (!wallClock_) glCreateQueries(GL_TIME_ELAPSED, 1, &query_);
+  // OpenGL ES 3.0 has no timer query at all (EXT_disjoint_timer_query is not loaded): the clock there too
+  wallClock_ = (renderer && std::strstr(renderer, "llvmpipe")) || capabilities().es;
+  if (!wallClock_) glGenQueries(1, &query_);
 }
 GpuTimer::~GpuTimer() { glDeleteQueries(1, &query_); }  // 0 (llvmpipe) is ignored
 

@@ -41,6 +41,7 @@ class Framebuffer {
  private:
   void create();
   void destroy();
+  GLuint attach(GLenum attachment, GLenum format) const;  // a renderbuffer of this size, attached to the bound FBO
   int w_, h_;
   ColorFormat format_;
   bool window_ = false;
@@ -51,6 +52,9 @@ class Framebuffer {
 
 // RGBA floats to RGB8 as the PNGs hold them: round(clamp(c, 0, 1) · 255), NaN as 0.
 std::vector<unsigned char> quantizeRgb8(const std::vector<float>& rgba);
+// RGBA8 to RGB8. GL_RGBA with GL_UNSIGNED_BYTE is the one read-back of an 8-bit colour buffer every GL has
+// (OpenGL ES reads no GL_RGB).
+std::vector<unsigned char> rgbOf(const std::vector<unsigned char>& rgba);
 
 // GPU time of the commands between begin() and end(): a GL_TIME_ELAPSED query, or on llvmpipe the wall clock
 // from a glFinish at begin() to one at end(). llvmpipe's query restarts in every tile a rasterizer thread

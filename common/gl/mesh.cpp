@@ -3,27 +3,29 @@
 namespace cglab::gl {
 
 namespace {
+// Into the bound vertex array: `data` as the attribute at `location`, tightly packed floats.
 template <class T>
-void attribute(GLuint vao, GLuint buffer, GLuint location, const std::vector<T>& data) {
-  glNamedBufferStorage(buffer, GLsizeiptr(data.size() * sizeof(T)), data.data(), 0);
-  glVertexArrayVertexBuffer(vao, location, buffer, 0, sizeof(T));
-  glVertexArrayAttribFormat(vao, location, sizeof(T) / sizeof(float), GL_FLOAT, GL_FALSE, 0);
-  glVertexArrayAttribBinding(vao, location, location);
-  glEnableVertexArrayAttrib(vao, location);
+void attribute(GLuint buffer, GLuint location, const std::vector<T>& data) {
+  glBindBuffer(GL_ARRAY_BUFFER, buffer);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(T)), data.data(), GL_STATIC_DRAW);
+  glVertexAttribPointer(location, sizeof(T) / sizeof(float), GL_FLOAT, GL_FALSE, sizeof(T), nullptr);
+  glEnableVertexAttribArray(location);
 }
 }  // namespace
 
 Mesh::Mesh(const MeshData& d) : closed(d.closed) {
-  glCreateVertexArrays(1, &vao_);
-  glCreateBuffers(6, buffers_);
+  glGenVertexArrays(1, &vao_);
+  glGenBuffers(6, buffers_);
+  glBindVertexArray(vao_);
   // locations as the lecture's shaders declare them
-  attribute(vao_, buffers_[0], 0, d.positions);
-  if (!d.normals.empty()) attribute(vao_, buffers_[1], 1, d.normals);
-  if (!d.uvs.empty()) attribute(vao_, buffers_[2], 2, d.uvs);
-  if (!d.tangents.empty()) attribute(vao_, buffers_[3], 3, d.tangents);
-  if (!d.referenceTangents.empty()) attribute(vao_, buffers_[5], 4, d.referenceTangents);
-  glNamedBufferStorage(buffers_[4], GLsizeiptr(d.indexBytes()), d.indices.data(), 0);
-  glVertexArrayElementBuffer(vao_, buffers_[4]);
+  attribute(buffers_[0], 0, d.positions);
+  if (!d.normals.empty()) attribute(buffers_[1], 1, d.normals);
+  if (!d.uvs.empty()) attribute(buffers_[2], 2, d.uvs);
+  if (!d.tangents.empty()) attribute(buffers_[3], 3, d.tangents);
+  if (!d.referenceTangents.empty()) attribute(buffers_[5], 4, d.referenceTangents);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers_[4]);  // kept by the vertex array
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(d.indexBytes()), d.indices.data(), GL_STATIC_DRAW);
+  glBindVertexArray(0);
   indexCount_ = GLsizei(d.indices.size());
   vertices = d.vertexCount(), triangles = d.triangleCount(), bytes = d.vertexBytes() + d.indexBytes();
 }

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/gl/tier.h"
+
 namespace cglab::gl {
 
 namespace fs = std::filesystem;
@@ -37,13 +39,18 @@ std::string readFile(const fs::path& p) {
 
 GLenum stageOf(const std::string& path) {
   const std::string ext = fs::path(path).extension().string();
+  const Capabilities& c = capabilities();
+  auto lacks = [&](const char* what) {
+    return std::runtime_error(path + ": " + tierName(c.tier) + " has no " + what + " (docs/architecture.md, \"GL tiers\")");
+  };
   if (ext == ".vert") return GL_VERTEX_SHADER;
   if (ext == ".frag") return GL_FRAGMENT_SHADER;
+  if (ext == ".geom" && !c.geometryShaders) throw lacks("geometry shaders");
   if (ext == ".geom") return GL_GEOMETRY_SHADER;
+  if ((ext == ".tesc" || ext == ".tese") && !c.tessellation) throw lacks("tessellation shaders");
   if (ext == ".tesc") return GL_TESS_CONTROL_SHADER;
   if (ext == ".tese") return GL_TESS_EVALUATION_SHADER;
-  if (ext == ".comp") return GL_COMPUTE_SHADER;
-  throw std::runtime_error(path + ": unknown shader stage (use .vert .frag .geom .tesc .tese .comp)");
+  throw std::runtime_error(path + ": unknown shader stage (use .vert .frag .geom .tesc .tese)");
 }
 
 // Appends `file`, its includes expanded in place, to `out`, and for every line written where it came from.
@@ -51,12 +58,15 @@ GLenum stageOf(const std::string& path) {
 // ones (an undeclared name) against string 0, so an error in an include named the top file. The table of
 // lines names the right file and line for both.
 void expand(const fs::path& file, std::vector<fs::path>& files, std::vector<SourceLine>& lines, std::ostringstream& out,
-            const std::string& preamble, int depth) {
+            const std::string& preamble, std::vector<SamplerBinding>& samplers, int depth) {
   if (depth > 16) throw std::runtime_error(file.string() + ": #include nested too deep (a cycle?)");
   const int id = int(files.size());
   files.push_back(file);
   std::istringstream in(readFile(file));
   static const std::regex inc(R"(^\s*#\s*include\s+"([^"]+)\"\s*$)");
+  // the lecture's `layout (binding=0) uniform sampler2D name;`, on a tier without binding qualifiers
+  static const std::regex binding(R"(^(\s*)layout\s*\(\s*binding\s*=\s*(\d+)\s*\)\s*uniform\s+(sampler\w+)\s+(\w+)\s*;(.*)$)");
+  const bool rewriteBindings = !capabilities().bindingQualifiers;
   std::string line;
   int n = 0;
   while (std::getline(in, line)) {
@@ -67,16 +77,23 @@ void expand(const fs::path& file, std::vector<fs::path>& files, std::vector<Sour
       if (!fs::exists(target))
         throw std::runtime_error(file.string() + ":" + std::to_string(n) + ": #include \"" + m[1].str() +
                                  "\" not found under " + shaderRoot().string());
-      expand(target, files, lines, out, "", depth + 1);
+      expand(target, files, lines, out, "", samplers, depth + 1);
       continue;
+    }
+    if (line.rfind("#version", 0) == 0) {  // the tier's #version and defines, then the generated #defines
+      const std::string header = shaderHeader() + preamble;
+      out << header;
+      lines.push_back({id, n});
+      for (size_t c = 1; c < header.size(); ++c)  // its first line stands for the file's #version line
+        if (header[c - 1] == '\n') lines.push_back({-1, 0});
+      continue;
+    }
+    if (rewriteBindings && std::regex_match(line, m, binding)) {  // the unit set after linking instead
+      samplers.push_back({m[4].str(), std::stoi(m[2].str())});
+      line = m[1].str() + "uniform " + m[3].str() + " " + m[4].str() + ";" + m[5].str();
     }
     out << line << "\n";
     lines.push_back({id, n});
-    if (line.rfind("#version", 0) == 0) {  // the generated #defines come right after it
-      out << preamble;
-      for (char c : preamble)
-        if (c == '\n') lines.push_back({-1, 0});
-    }
   }
 }
 
@@ -106,11 +123,13 @@ std::string mapLog(const std::string& log, const std::vector<fs::path>& files, c
 }  // namespace
 
 std::string preprocess(const fs::path& file, const std::string& preamble, std::vector<fs::path>& files,
-                       std::vector<SourceLine>* lines) {
+                       std::vector<SourceLine>* lines, std::vector<SamplerBinding>* samplers) {
   std::ostringstream out;
   std::vector<SourceLine> table;
-  expand(file, files, table, out, preamble, 0);
+  std::vector<SamplerBinding> bound;
+  expand(file, files, table, out, preamble, bound, 0);
   if (lines) *lines = std::move(table);
+  if (samplers) *samplers = std::move(bound);
   return out.str();
 }
 
@@ -125,6 +144,7 @@ Program::~Program() {
 
 bool Program::build() {
   std::vector<GLuint> shaders;
+  std::vector<SamplerBinding> samplers;
   std::map<fs::path, fs::file_time_type> watched;
   auto cleanup = [&] {
     for (GLuint s : shaders) glDeleteShader(s);
@@ -133,7 +153,9 @@ bool Program::build() {
     for (const auto& rel : stages_) {
       std::vector<fs::path> files;
       std::vector<SourceLine> lines;
-      const std::string src = preprocess(shaderRoot() / rel, preamble_, files, &lines);
+      std::vector<SamplerBinding> stageSamplers;
+      const std::string src = preprocess(shaderRoot() / rel, preamble_, files, &lines, &stageSamplers);
+      samplers.insert(samplers.end(), stageSamplers.begin(), stageSamplers.end());
       for (const auto& f : files) watched[f] = fs::last_write_time(f);
       GLuint s = glCreateShader(stageOf(rel));
       shaders.push_back(s);
@@ -157,6 +179,8 @@ bool Program::build() {
       throw std::runtime_error(names + ": link error: " + std::string(log.c_str()));
     }
     cleanup();
+    glUseProgram(prog);
+    for (const auto& [name, unit] : samplers) glUniform1i(glGetUniformLocation(prog, name.c_str()), unit);
     if (id_) glDeleteProgram(id_);
     id_ = prog;
     locations_.clear();

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/gl/tier.h"
+
 namespace cglab::gl {
 
 namespace {
@@ -52,26 +54,71 @@ Texture::Texture(const Image& img, const TextureOptions& opt) : width(img.width)
   // keep the file's precision: 8-bit stays 8-bit, 16-bit 16-bit, half half, float float (a float file's
   // values may be negative or above 1: an unsigned normalized format would clamp them); unit normals need 16 bits
   const int bits = opt.unitNormals ? std::max(img.bits, 16) : img.bits;
-  const GLenum format = img.floating ? (bits <= 16 ? GL_RGBA16F : GL_RGBA32F)
-                                     : bits <= 8 ? GL_RGBA8 : bits <= 16 ? GL_RGBA16 : GL_RGBA32F;
+  GLenum format = img.floating ? (bits <= 16 ? GL_RGBA16F : GL_RGBA32F)
+                               : bits <= 8 ? GL_RGBA8 : bits <= 16 ? GL_RGBA16 : GL_RGBA32F;
+  // OpenGL ES 3.0 has no 16-bit unsigned normalized format and filters 32-bit floats only with
+  // OES_texture_float_linear: 32-bit floats where it has that (a 16-bit step of 1.5e-5 kept exactly), else half
+  // floats (steps of 2.4e-4 to 4.9e-4 between 0.5 and 1, said by capabilities)
+  if (capabilities().es && format == GL_RGBA16) format = capabilities().floatTextureFiltering ? GL_RGBA32F : GL_RGBA16F;
+  if (capabilities().es && format == GL_RGBA32F && !capabilities().floatTextureFiltering) format = GL_RGBA16F;
+  format_ = format;
   const size_t texel = bits <= 8 ? 4 : bits <= 16 ? 8 : 16;
-  glCreateTextures(GL_TEXTURE_2D, 1, &id_);
-  glTextureStorage2D(id_, levels, format, img.width, img.height);
+  GLint bound = 0;  // made while a frame draws: the texture its active unit holds stays bound
+  glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
+  glGenTextures(1, &id_);
+  glBindTexture(GL_TEXTURE_2D, id_);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTextureSubImage2D(id_, 0, 0, 0, img.width, img.height, GL_RGBA, GL_FLOAT, rgba.data());
-  if (mips) glGenerateTextureMipmap(id_);
+  // the texels in the type of the format (OpenGL ES converts nothing): unsigned normalized as GL rounds
+  // floats to them, round(clamp(c, 0, 1)·(2^bits − 1))
+  auto unorm = [&](auto one) {
+    std::vector<decltype(one)> v(rgba.size());
+    for (size_t k = 0; k < v.size(); ++k) v[k] = decltype(one)(std::lround(std::clamp(rgba[k], 0.0f, 1.0f) * float(one)));
+    return v;
+  };
+  if (format == GL_RGBA8)
+    glTexImage2D(GL_TEXTURE_2D, 0, GLint(format), img.width, img.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, unorm(uint8_t(255)).data());
+  else if (format == GL_RGBA16)
+    glTexImage2D(GL_TEXTURE_2D, 0, GLint(format), img.width, img.height, 0, GL_RGBA, GL_UNSIGNED_SHORT, unorm(uint16_t(65535)).data());
+  else
+    glTexImage2D(GL_TEXTURE_2D, 0, GLint(format), img.width, img.height, 0, GL_RGBA, GL_FLOAT, rgba.data());
+  if (mips) glGenerateMipmap(GL_TEXTURE_2D);
   for (int l = 0; l < levels; ++l) bytes += size_t(std::max(img.width >> l, 1)) * size_t(std::max(img.height >> l, 1)) * texel;
   const GLenum minFilter = opt.min == MinFilter::Linear ? GL_LINEAR
                            : opt.min == MinFilter::NearestMip ? GL_LINEAR_MIPMAP_NEAREST
                                                                : GL_LINEAR_MIPMAP_LINEAR;
-  glTextureParameteri(id_, GL_TEXTURE_MIN_FILTER, GLint(minFilter));
-  glTextureParameteri(id_, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTextureParameteri(id_, GL_TEXTURE_WRAP_S, opt.repeatU ? GL_REPEAT : GL_CLAMP_TO_EDGE);
-  glTextureParameteri(id_, GL_TEXTURE_WRAP_T, opt.repeatV ? GL_REPEAT : GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GLint(minFilter));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, opt.repeatU ? GL_REPEAT : GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, opt.repeatV ? GL_REPEAT : GL_CLAMP_TO_EDGE);
   if (opt.anisotropy > 1 && mips && GLAD_GL_EXT_texture_filter_anisotropic)
-    glTextureParameterf(id_, GL_TEXTURE_MAX_ANISOTROPY_EXT, opt.anisotropy);
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, opt.anisotropy);
+  glBindTexture(GL_TEXTURE_2D, GLuint(bound));
 }
 
 Texture::~Texture() { glDeleteTextures(1, &id_); }
+
+std::vector<float> Texture::readLevel(int level) const {
+  // OpenGL ES reads an 8-bit colour buffer as bytes only: read so, then scaled
+  const int w = std::max(width >> level, 1), h = std::max(height >> level, 1);
+  GLint read = 0;
+  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &read);
+  GLuint fbo = 0;
+  glGenFramebuffers(1, &fbo);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
+  glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, id_, level);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  std::vector<float> rgba(size_t(w) * size_t(h) * 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  if (format_ == GL_RGBA8) {
+    std::vector<unsigned char> bytes(rgba.size());
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, bytes.data());
+    for (size_t k = 0; k < bytes.size(); ++k) rgba[k] = float(bytes[k]) / 255.0f;
+  } else {
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, rgba.data());
+  }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(read));
+  glDeleteFramebuffers(1, &fbo);
+  return rgba;
+}
 
 }  // namespace cglab::gl

@@ -34,13 +34,20 @@ class Texture {
   ~Texture();
   Texture(const Texture&) = delete;
   Texture& operator=(const Texture&) = delete;
-  void bind(GLuint unit) const { glBindTextureUnit(unit, id_); }
+  void bind(GLuint unit) const {
+    glActiveTexture(GL_TEXTURE0 + unit);
+    glBindTexture(GL_TEXTURE_2D, id_);
+  }
   GLuint id() const { return id_; }
+  // Mip level `level` read back as RGBA floats, row 0 at v = 0 (through a framebuffer: OpenGL ES reads no
+  // texture directly).
+  std::vector<float> readLevel(int level) const;
   size_t bytes = 0;   // GPU bytes, the mip chain included
   int width = 0, height = 0, levels = 1;
 
  private:
   GLuint id_ = 0;
+  GLenum format_ = 0;  // the internal format
 };
 
 }  // namespace cglab::gl

@@ -137,7 +137,7 @@ int runBench(const std::vector<std::string>& names, const std::string& seriesPat
     ids.push_back(id);
   }
   std::optional<TablesHidden> hidden(std::in_place, json);
-  const bool firstGlUse = !GLAD_GL_VERSION_4_5;  // glad loads GL with the process's first context
+  const bool firstGlUse = !GLAD_GL_VERSION_3_0 && !GLAD_GL_ES_VERSION_3_0;  // glad loads GL with the process's first context
   const auto t0 = Clock::now();
   Headless::get();
   const double contextMs = firstGlUse ? msSince(t0) : -1;

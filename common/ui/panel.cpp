@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "common/assets/assets.h"
+#include "common/gl/tier.h"
 #include "common/i18n/text.h"
 #include "common/ui/font.h"
 
@@ -165,6 +166,7 @@ bool Panel::draw(const std::vector<StepInfo>& stepList, int& current, ParamSet& 
                "? or F1: this help"));
   else
     ImGui::TextDisabled("%s", seen(tr("? or F1: help")));
+  ImGui::TextDisabled("%s", gl::tierName(gl::capabilities().tier));  // the GL tier drawing the picture
 
   // what is wrong, and the frame rate, before the parameters: seen without scrolling
   const ImVec2 errorsTop = ImGui::GetCursorScreenPos();

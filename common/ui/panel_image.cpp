@@ -53,10 +53,13 @@ void PanelImage::resize(int width, int height) {
   glDeleteFramebuffers(1, &fbo_);
   glDeleteTextures(1, &colour_);
   w_ = width, h_ = height;
-  glCreateTextures(GL_TEXTURE_2D, 1, &colour_);
-  glTextureStorage2D(colour_, 1, GL_RGBA8, w_, h_);
-  glCreateFramebuffers(1, &fbo_);
-  glNamedFramebufferTexture(fbo_, GL_COLOR_ATTACHMENT0, colour_, 0);
+  glGenTextures(1, &colour_);
+  glBindTexture(GL_TEXTURE_2D, colour_);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w_, h_, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);  // one level: complete without mips
+  glGenFramebuffers(1, &fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, colour_, 0);
   drawn_.clear();
 }
 
@@ -67,7 +70,7 @@ bool PanelImage::draw(ImDrawData* d, GLuint target, int left, int width, int hei
     glBindFramebuffer(GL_FRAMEBUFFER, target);
     glEnable(GL_SCISSOR_TEST);
     glScissor(left, 0, width, height);
-    glClearNamedFramebufferfv(target, GL_COLOR, 0, black);
+    glClearBufferfv(GL_COLOR, 0, black);
     glDisable(GL_SCISSOR_TEST);
     ImGui_ImplOpenGL3_RenderDrawData(d);
     drawn_.clear();
@@ -78,7 +81,7 @@ bool PanelImage::draw(ImDrawData* d, GLuint target, int left, int width, int hei
   const bool redraw = next_ != drawn_;
   if (redraw) {  // the lists in the texture's coordinates: the display shifted to the panel's left edge
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-    glClearNamedFramebufferfv(fbo_, GL_COLOR, 0, black);
+    glClearBufferfv(GL_COLOR, 0, black);
     const ImVec2 pos = d->DisplayPos, size = d->DisplaySize;
     d->DisplayPos.x += leftUnits;
     d->DisplaySize.x = float(width) / d->FramebufferScale.x;
@@ -88,8 +91,9 @@ bool PanelImage::draw(ImDrawData* d, GLuint target, int left, int width, int hei
   }
   glBindFramebuffer(GL_FRAMEBUFFER, target);
   if (!redraw && onScreen) return false;
-  glBlitNamedFramebuffer(fbo_, target, 0, 0, width, height, left, 0, left + width, height, GL_COLOR_BUFFER_BIT,
-                         GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+  glBlitFramebuffer(0, 0, width, height, left, 0, left + width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, target);
   return redraw;
 }
 

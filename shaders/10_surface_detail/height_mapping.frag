@@ -2,7 +2,9 @@
 // Step 10.5, height mapping: the displaced surface lit with the lecture's ADS model, its colour texture in
 // place of the material's colour (the lecture's moon), and, for the panel, its height and normal error
 // against the full-resolution surface: the map sampled at this fragment's uv at level 0.
+#if CGLAB_EARLY_FRAGMENT_TESTS
 layout (early_fragment_tests) in;   // the error counts see only the fragments that pass the depth test
+#endif
 in vec3 varyingNormal;
 in vec3 varyingBaseNormal;
 in vec3 varyingVertPos;

@@ -18,6 +18,7 @@ out vec4 fragColor;
 #include "common/safe.glsl"
 #include "common/counters.glsl"
 #include "common/aov.glsl"
+#include "common/lod.glsl"
 
 // MIP (MIP_NONE | _NEAREST | _TRILINEAR | _ANISOTROPIC | _TOKSVIG): a #define, as every choice is
 // VIEW (VIEW_SHADED | _MIP_LEVEL | _NORMAL_LENGTH | _TOKSVIG_FACTOR): a #define, so a shaded frame has no debug-view code
@@ -52,7 +53,7 @@ void main(void)
     // The same lookup calcNewNormal() made (same tc, same footprint): the filtered map normal before its
     // normalize(). The TBN matrix is orthonormal, so this is also the length of tbn * retrievedNormal.
     float lengthNa = length(texture(normMap, tc).xyz * 2.0 - 1.0);
-    float level = textureQueryLod(normMap, tc).x;
+    float level = mipLevel(normMap, tc);
 
     // the exponent 3·shininess widens to ft·3·shininess; keeping the lobe's integral over the hemisphere,
     // 2π / (s + 1), its height scales by (1 + s') / (1 + s). An exponent below 1 is no highlight any more:

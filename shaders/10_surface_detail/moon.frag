@@ -14,6 +14,7 @@ out vec4 fragColor;
 #include "common/safe.glsl"
 #include "common/counters.glsl"
 #include "common/aov.glsl"
+#include "common/lod.glsl"
 
 layout (binding=1) uniform sampler2D s1;   // texture (the normal map is calcNewNormal's normMap, binding 0)
 // MODE (MODE_TEXTURE | MODE_NORMAL_MAP | MODE_BOTH) and UV (UV_VERTEX | UV_PER_PIXEL | UV_TARINI): #defines
@@ -44,7 +45,7 @@ vec2 surfaceTexCoord()
 // The mip level a texture is read at, over its last level: 0 the full image, 1 the 1×1 level.
 float mipShare(sampler2D s)
 {
-    return textureQueryLod(s, tc).x / float(max(textureQueryLevels(s) - 1, 1));
+    return mipLevel(s, tc) / max(mipLevels(s) - 1.0, 1.0);
 }
 
 void main(void)

@@ -466,3 +466,70 @@ TEST(Cli, BenchGradeGradesEveryAssignmentsSolutionMutantAndBrokenCopy) {
     EXPECT_DOUBLE_EQ(scores[a]["compile"], 0);
   }
 }
+
+namespace {
+
+// Mesa standing in for the tiers we cannot have here: a Mac's GL 4.1 core, without the extensions a Mac does
+// not have (storage buffers, atomic counters, image load/store, compute, clip control, texture views, buffer
+// storage; Mesa 22.3 cannot take away direct state access, multi-bind or KHR_debug, which the loader of
+// common/gl/gl.h does not hold anyway), and WebGL2's OpenGL ES 3.0.
+const std::map<std::string, std::string> kTierEnv = {
+    {"4.5", ""},
+    {"4.1", "MESA_GL_VERSION_OVERRIDE=4.1 MESA_GLSL_VERSION_OVERRIDE=410 MESA_EXTENSION_OVERRIDE='"
+            "-GL_ARB_shader_storage_buffer_object -GL_ARB_shader_atomic_counters -GL_ARB_shader_image_load_store "
+            "-GL_ARB_compute_shader -GL_ARB_clip_control -GL_ARB_texture_view -GL_ARB_buffer_storage'"},
+    {"es3.0", "MESA_GLES_VERSION_OVERRIDE=3.0"},
+};
+
+}  // namespace
+
+// `--gl 4.1` and `--gl es3.0` draw every step's default picture as GL 4.5 does: within 1/255 on at least 99.9 %
+// of the pixels (the one set of shaders, compiled for each tier; llvmpipe runs the same code for all three),
+// and the metadata names the tier that drew it. Under the overrides 4.5 is not to be had, so the tier drawn is
+// the one asked for and not a newer context.
+TEST(Cli, EveryStepDrawsTheSamePictureOnEachGlTier) {
+  const fs::path dir = testDir();
+  for (const char* step : {"10.1", "10.2", "10.3", "10.4", "10.5", "10.6"}) {
+    SCOPED_TRACE(step);
+    std::map<std::string, Image> drawn;
+    for (const auto& [tier, env] : kTierEnv) {
+      const std::string out = (dir / (std::string(step) + "_" + tier)).string();
+      const Result r = runCglab(std::string("--gl ") + tier + " render " + step + " --size 160x120 -o " + out, env);
+      ASSERT_EQ(r.status, 0) << tier << ": " << r.err;
+      const std::string name = tier == "4.5" ? "GL 4.5 core" : tier == "4.1" ? "GL 4.1 core" : "OpenGL ES 3.0";
+      EXPECT_EQ(readMetadata(out + ".png").at("cglab.gl"), name);
+      drawn[tier] = readImage(out + ".png");
+    }
+    const Image& reference = drawn.at("4.5");
+    for (const char* tier : {"4.1", "es3.0"}) {
+      const Image& other = drawn.at(tier);
+      ASSERT_EQ(other.pixels.size(), reference.pixels.size()) << tier;
+      size_t within = 0, lit = 0;
+      const size_t pixels = reference.pixels.size() / size_t(reference.channels);
+      for (size_t k = 0; k < pixels; ++k) {
+        bool same = true;
+        for (int c = 0; c < reference.channels; ++c)
+          same = same && std::abs(other.pixels[k * reference.channels + c] - reference.pixels[k * reference.channels + c]) <= 1.5f / 255;
+        within += same;
+        lit += reference.pixels[k * reference.channels] > 0.5f / 255;
+      }
+      std::printf("%s %s: %.4f %% of the pixels within 1/255 of GL 4.5\n", step, tier, 100.0 * double(within) / double(pixels));
+      EXPECT_GT(lit, pixels / 10) << "the step's picture must not be black";
+      EXPECT_GE(double(within), 0.999 * double(pixels)) << tier;
+    }
+  }
+}
+
+// Below the tiers, or a tier the machine cannot make: one line naming what it offers, exit 1.
+TEST(Cli, ATierTheMachineCannotMakeIsNamed) {
+  const Result r = runCglab("--gl 4.5 render 10.1 -o " + (testDir() / "x").string(), "MESA_GL_VERSION_OVERRIDE=3.3");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("GL 4.5 core"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("it offers 3.3"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("CG Lab needs GL 4.5 core, GL 4.1 core or OpenGL ES 3.0"), std::string::npos) << r.err;
+  EXPECT_EQ(lines(r.err), 1u) << r.err;
+  EXPECT_FALSE(fs::exists(testDir() / "x.png"));
+  const Result bad = runCglab("--gl 3.3 list");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--gl 3.3"), std::string::npos) << bad.err;
+}

@@ -274,10 +274,10 @@ namespace {
 void drawDirectly(ImDrawData* d, gl::Framebuffer& fb, int left) {
   const float scene[] = {0.2f, 0.4f, 0.6f, 1}, black[] = {0, 0, 0, 1};
   fb.bind();
-  glClearNamedFramebufferfv(fb.id(), GL_COLOR, 0, scene);
+  glClearBufferfv(GL_COLOR, 0, scene);
   glEnable(GL_SCISSOR_TEST);
   glScissor(left, 0, fb.width() - left, fb.height());
-  glClearNamedFramebufferfv(fb.id(), GL_COLOR, 0, black);
+  glClearBufferfv(GL_COLOR, 0, black);
   glDisable(GL_SCISSOR_TEST);
   ImGui_ImplOpenGL3_RenderDrawData(d);
 }
@@ -285,7 +285,8 @@ void drawDirectly(ImDrawData* d, gl::Framebuffer& fb, int left) {
 // `fb` with its scene colour, then the panel by way of `image`; whether the lists were drawn.
 bool drawByImage(PanelImage& image, ImDrawData* d, gl::Framebuffer& fb, int left) {
   const float scene[] = {0.2f, 0.4f, 0.6f, 1};
-  glClearNamedFramebufferfv(fb.id(), GL_COLOR, 0, scene);
+  fb.bind();
+  glClearBufferfv(GL_COLOR, 0, scene);
   return image.draw(d, fb.id(), left, fb.width() - left, fb.height());
 }
 

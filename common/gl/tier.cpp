@@ -1,0 +1,85 @@
+#include "common/gl/tier.h"
+
+#include <cstdlib>
+
+#include "common/gl/gl.h"
+
+namespace cglab::gl {
+
+namespace {
+Capabilities g_caps;
+}  // namespace
+
+const char* tierName(Tier t) {
+  switch (t) {
+    case Tier::Gl45: return "GL 4.5 core";
+    case Tier::Gl41: return "GL 4.1 core";
+    case Tier::Es30: return "OpenGL ES 3.0";
+  }
+  return "";
+}
+
+const char* tierOption(Tier t) {
+  switch (t) {
+    case Tier::Gl45: return "4.5";
+    case Tier::Gl41: return "4.1";
+    case Tier::Es30: return "es3.0";
+  }
+  return "";
+}
+
+std::optional<Tier> tierOfOption(const std::string& option) {
+  for (Tier t : {Tier::Gl45, Tier::Gl41, Tier::Es30})
+    if (option == tierOption(t)) return t;
+  return std::nullopt;
+}
+
+std::optional<Tier> requestedTier() {
+  const char* v = std::getenv("CGLAB_GL");
+  return v ? tierOfOption(v) : std::nullopt;
+}
+
+void requestTier(std::optional<Tier> t) {
+  if (t) setenv("CGLAB_GL", tierOption(*t), 1);
+  else unsetenv("CGLAB_GL");
+}
+
+std::vector<Tier> tiersToTry() {
+  if (const auto t = requestedTier()) return {*t};
+  return {Tier::Gl45, Tier::Gl41, Tier::Es30};
+}
+
+void loadCapabilities(Tier t) {
+  Capabilities c;
+  c.tier = t;
+  c.es = t == Tier::Es30;
+  // storage buffers, their barrier and binding qualifiers are GL 4.3 / GLSL 4.20-4.30: the 4.5 tier's alone
+  // (a 4.1 context has no glGetProgramResourceIndex to bind a block without the qualifier)
+  c.storageBuffers = t == Tier::Gl45 && GLAD_GL_ARB_shader_storage_buffer_object && GLAD_GL_ARB_shader_image_load_store;
+  c.debugOutput = GLAD_GL_KHR_debug;
+  c.tessellation = c.geometryShaders = c.textureQueryLod = !c.es;
+  c.textureQueryLevels = c.bindingQualifiers = c.earlyFragmentTests = t == Tier::Gl45;
+  c.floatColorTargets = !c.es || GLAD_GL_EXT_color_buffer_float;
+  c.floatTextureFiltering = !c.es || GLAD_GL_OES_texture_float_linear;
+  g_caps = c;
+}
+
+const Capabilities& capabilities() { return g_caps; }
+
+std::string shaderHeader() {
+  const Capabilities& c = g_caps;
+  std::string h = c.tier == Tier::Gl45 ? "#version 450 core\n" : c.tier == Tier::Gl41 ? "#version 410 core\n"
+                                                                                       : "#version 300 es\n"
+                                                                                         "precision highp float;\n"
+                                                                                         "precision highp int;\n"
+                                                                                         "precision highp sampler2D;\n";
+  auto define = [&](const char* name, bool on) { h += std::string("#define CGLAB_") + name + (on ? " 1\n" : " 0\n"); };
+  define("ES", c.es);
+  define("STORAGE_BUFFERS", c.storageBuffers);
+  define("TEXTURE_QUERY_LOD", c.textureQueryLod);
+  define("TEXTURE_QUERY_LEVELS", c.textureQueryLevels);
+  define("EARLY_FRAGMENT_TESTS", c.earlyFragmentTests);
+  return h;
+}
+
+}  // namespace cglab::gl
