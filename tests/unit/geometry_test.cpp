@@ -37,7 +37,11 @@ TEST(Geometry, SphereIsTheUnitSphereWithTheLecturesTangents) {
   const int prec = 16;
   const MeshData m = sphere(prec, Position | Normal | UV | Tangent);
   for (size_t k = 0; k < m.vertexCount(); ++k) {
-    EXPECT_NEAR(glm::length(m.positions[k]), 1.0f, 1e-6f);
+    // row i at θ = iπ/prec from the south pole, column j at φ = 2πj/prec: (−cos φ sin θ, −cos θ, sin φ sin θ)
+    const double theta = glm::pi<double>() * double(k / (prec + 1)) / prec,
+                 phi = glm::two_pi<double>() * double(k % (prec + 1)) / prec;
+    const glm::dvec3 p(-std::cos(phi) * std::sin(theta), -std::cos(theta), std::sin(phi) * std::sin(theta));
+    EXPECT_LT(glm::distance(glm::dvec3(m.positions[k]), p), 1e-6) << "vertex " << k;
     EXPECT_EQ(m.normals[k], m.positions[k]);
   }
   // row 0 is the south pole, row prec the north pole, with the lecture's pole tangent (0,0,-1)

@@ -23,6 +23,7 @@ HeightField field(int w, int h, double (*f)(double, double)) {
 }
 
 double ramp(double u, double v) { return 0.25 * u + 0.75 * v; }
+double parabola(double u, double) { return u * u; }
 double bumps(double u, double v) { return 0.5 + 0.5 * std::sin(12 * u) * std::cos(9 * v); }
 
 }  // namespace
@@ -51,11 +52,13 @@ TEST(HeightField, GridSizeFollowsTheMapsAspectAndItsMipLevel) {
   EXPECT_EQ(gridSize(hf, 2).nv, 2);
 }
 
-// Posts at texel centres: a grid reproduces a linear map exactly at any size; the error of a curved one
+// Posts at texel centres: a grid reproduces a linear map exactly at any size; on h = u² a grid through every
+// other post misses the posts between by ((u + d)² + (u − d)²)/2 − u² = d², d = 1/64; the error of a curved map
 // grows as the grid coarsens; and the coarsest grid within a bound meets it.
 TEST(HeightField, GridErrorIsZeroOnALinearMapAndGrowsOnACurvedOne) {
-  const HeightField flat = field(65, 65, ramp), curved = field(129, 129, bumps);
+  const HeightField flat = field(65, 65, ramp), curved = field(129, 129, bumps), bowl = field(65, 65, parabola);
   for (int grid : {65, 33, 9, 2}) EXPECT_LT(gridError(flat, gridSize(flat, grid)).max, 1e-6) << grid;
+  EXPECT_NEAR(gridError(bowl, gridSize(bowl, 33)).max, 1.0 / 4096, 1e-7);
   double last = -1;
   for (int grid : {129, 65, 33, 17, 9}) {
     const GridError e = gridError(curved, gridSize(curved, grid));

@@ -128,24 +128,26 @@ TEST(NormalMap, HeightRisingTowardsTheImageTopTiltsTheNormalToMinusV) {
   EXPECT_GT(encodeNormalMap(n, w, h, 8, NormalConvention::DirectX)[1], 128);
 }
 
+// The plane h = (2i + 3y)/40 at scale −4 leans towards +u and +v: N = normalize(4·2/40, 4·3/40, 1) at every texel.
 TEST(NormalMap, NegativeScaleInvertsTheRelief) {
-  const Image img = heightImage(6, 5, [](int i, int y) { return sineBump(0.3 * i, 0.4 * y); });
-  const std::vector<glm::vec3> up = heightToNormals(img, 4, SlopeMethod::Sobel);
-  const std::vector<glm::vec3> down = heightToNormals(img, -4, SlopeMethod::Sobel);
-  for (size_t t = 0; t < up.size(); ++t) EXPECT_EQ(down[t], glm::vec3(-up[t].x, -up[t].y, up[t].z));
+  const Image plane = heightImage(6, 5, [](int i, int y) { return (2.0 * i + 3.0 * y) / 40; });
+  const glm::dvec3 expected = glm::normalize(glm::dvec3(0.2, 0.3, 1));
+  for (SlopeMethod m : {SlopeMethod::Central, SlopeMethod::Sobel, SlopeMethod::Forward})
+    for (const glm::vec3& n : heightToNormals(plane, -4, m))
+      for (int c = 0; c < 3; ++c) EXPECT_NEAR(n[c], expected[c], 1e-6) << "method " << int(m);
 }
 
-// A colour height map counts by its Rec.709 luminance: only red varying gives 0.2126 of the slope.
+// A colour height map counts by its Rec.709 luminance: red rising from 0 to 1 across the row, the rest 0, is a
+// height rising by 0.2126/(w−1) per texel: N = normalize(−10·0.2126/(w−1), 0, 1).
 TEST(NormalMap, ColourHeightMapUsesRec709Luminance) {
   const int w = 5, h = 3;
-  Image grey = heightImage(w, h, [&](int i, int) { return double(i) / (w - 1); });
+  const Image grey = heightImage(w, h, [&](int i, int) { return double(i) / (w - 1); });
   Image red;
   red.width = w, red.height = h, red.channels = 3;
   for (float g : grey.pixels) red.pixels.insert(red.pixels.end(), {g, 0.0f, 0.0f});
-  const std::vector<glm::vec3> fromRed = heightToNormals(red, 10, SlopeMethod::Central);
-  const std::vector<glm::vec3> fromGrey = heightToNormals(grey, 10 * 0.2126, SlopeMethod::Central);
-  for (size_t t = 0; t < fromRed.size(); ++t)
-    for (int c = 0; c < 3; ++c) EXPECT_NEAR(fromRed[t][c], fromGrey[t][c], 1e-6);
+  const glm::dvec3 expected = glm::normalize(glm::dvec3(-10 * 0.2126 / (w - 1), 0, 1));
+  for (const glm::vec3& n : heightToNormals(red, 10, SlopeMethod::Central))
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(n[c], expected[c], 1e-6);
 }
 
 // Central differences are exact on a parabola; forward differences give the slope half a texel further
@@ -209,8 +211,12 @@ TEST(NormalMap, WrapMakesTheMapPeriodicInU) {
 }
 
 // DirectX convention stores −y in green and nothing else changes: byte for byte it is the OpenGL encoding
-// of the normals mirrored in y.
+// of the normals mirrored in y. By hand for (0, 5/13, 12/13): red 127.5 -> 128, blue (25/13)/2·255 = 245.19 -> 245,
+// green (18/13)/2·255 = 176.54 -> 177 in OpenGL, (8/13)/2·255 = 78.46 -> 78 in DirectX.
 TEST(NormalMap, DirectXConventionFlipsOnlyGreen) {
+  const glm::vec3 n13(0, 5 / 13.0f, 12 / 13.0f);
+  EXPECT_EQ(encodeNormalMap({n13}, 1, 1, 8, NormalConvention::OpenGL), (std::vector<unsigned char>{128, 177, 245}));
+  EXPECT_EQ(encodeNormalMap({n13}, 1, 1, 8, NormalConvention::DirectX), (std::vector<unsigned char>{128, 78, 245}));
   std::vector<glm::vec3> n = hemisphereField(24), mirrored;
   for (const glm::vec3& v : n) mirrored.emplace_back(v.x, -v.y, v.z);
   const int w = int(n.size());
@@ -229,6 +235,8 @@ TEST(NormalMap, DirectXConventionFlipsOnlyGreen) {
   }
 }
 
+// Our encoder against our decoder: the codes themselves are checked by hand in DirectXConventionFlipsOnlyGreen
+// and FlatNormalComesBackTiltedByAThirdOfADegree.
 TEST(NormalMap, RoundTripErrorBounds) {
   const std::vector<glm::vec3> n = hemisphereField(4096);
   const int w = int(n.size());
@@ -254,13 +262,18 @@ TEST(NormalMap, FlatNormalComesBackTiltedByAThirdOfADegree) {
 // docs/architecture.md: RGB8 mean 0.17°, max 0.39° (√3/255 rad = 0.389°: a half step in all three channels, at
 // right angles to N); two channels with z rebuilt reach 5.7° near the horizon. Field: hemisphereField(100000).
 // Measured on it: RGB8 mean 0.170° max 0.384°, RGB16 0.0007° / 0.0015°, RG8 0.467° / 5.86°.
+// The means in closed form: rounding adds e, uniform in the cube ±δ = ±1/(2^bits − 1), and the angle ≈ |e × N|;
+// over N spread evenly that is (π/4)·E|e|, and E|e| = (√3/4 + ln(2 + √3)/2 − π/24)·δ, the mean distance from a
+// cube's centre in half-sides: 0.1695° at 8 bits. RG8's maximum, at the field's lowest z, has no closed form.
 TEST(NormalMap, EncodingErrorsMatchTheMeasuredFacts) {
+  const double cubeMean = std::sqrt(3.0) / 4 + std::log(2 + std::sqrt(3.0)) / 2 - glm::pi<double>() / 24;
   const std::vector<EncodingError> e = measureEncodingErrors(hemisphereField(100000));
   ASSERT_EQ(e.size(), 3u);
   EXPECT_EQ(e[0].bytesPerTexel, 3u);
   EXPECT_EQ(e[1].bytesPerTexel, 6u);
   EXPECT_EQ(e[2].bytesPerTexel, 2u);
-  EXPECT_NEAR(e[0].meanDeg, 0.17, 0.01);
+  EXPECT_NEAR(e[0].meanDeg, glm::degrees(glm::pi<double>() / 4 * cubeMean / 255), 0.001);
+  EXPECT_NEAR(e[1].meanDeg, glm::degrees(glm::pi<double>() / 4 * cubeMean / 65535), 5e-6);
   EXPECT_GT(e[0].maxDeg, 0.35);
   EXPECT_LT(e[0].maxDeg, glm::degrees(std::sqrt(3.0) / 255) + 1e-9);
   EXPECT_LT(e[1].maxDeg, 0.01);
@@ -313,17 +326,26 @@ TEST(NormalMapCmd, BadInputThrowsNamingTheOptionAndLeavesNoFile) {
   }
 }
 
-// A 16-bit height map in, 8- and 16-bit maps out: readable, the right size, the metadata, and the
-// directions heightToNormals computes, to the encoding's precision.
+// A 16-bit height map in, 8- and 16-bit maps out: readable, the right size, the metadata, and the exact
+// normals, to the encoding's precision. h = ½ + ½ sin(αi + 0.3) cos(βy − 0.2), one period across the row
+// (α = 2π/w) so that --wrap joins its ends: central differences of a sine are exact, ∂h/∂i = ½ sin α cos(αi + 0.3)
+// cos(βy − 0.2), and Sobel's [1 2 1]/4 across scales a sine by (1 + cos β)/2 in y, (1 + cos α)/2 in u, on every
+// row but the first and the last (where it does not smooth).
 TEST(NormalMapCmd, WritesAReadableMapWithItsMetadata) {
   const fs::path dir = testDir();
   const int w = 12, h = 7;
+  const double alpha = 2 * glm::pi<double>() / w, beta = 0.75, scale = 2.5;
+  const auto relief = [&](int i, int y) { return 0.5 + 0.5 * std::sin(alpha * i + 0.3) * std::cos(beta * y - 0.2); };
   std::vector<std::uint16_t> heights;
   for (int r = 0; r < h; ++r)
-    for (int i = 0; i < w; ++i) heights.push_back(std::uint16_t(std::lround(65535 * sineBump(0.4 * i, 0.5 * r))));
+    for (int i = 0; i < w; ++i) heights.push_back(std::uint16_t(std::lround(65535 * relief(i, h - 1 - r))));
   const std::string height = (dir / "h16.png").string();
   writePng16(height, w, h, 1, heights);
-  const std::vector<glm::vec3> expected = heightToNormals(readImage(height), 2.5, SlopeMethod::Sobel, true);
+  const auto exact = [&](int i, int y) {
+    const double dx = 0.5 * std::sin(alpha) * std::cos(alpha * i + 0.3) * std::cos(beta * y - 0.2) * (1 + std::cos(beta)) / 2;
+    const double dy = -0.5 * std::sin(alpha * i + 0.3) * std::sin(beta) * std::sin(beta * y - 0.2) * (1 + std::cos(alpha)) / 2;
+    return glm::dvec3(-scale * dx, -scale * dy, 1);
+  };
 
   struct Run {
     int bits;
@@ -347,7 +369,9 @@ TEST(NormalMapCmd, WritesAReadableMapWithItsMetadata) {
     EXPECT_EQ(map.meta.at("cglab.normalmap.bits"), std::to_string(run.bits));
     EXPECT_EQ(map.meta.at("cglab.normalmap.wrap"), "u");
     const std::vector<glm::vec3> decoded = decodeNormalMap(map, run.decodeAs);
-    for (size_t t = 0; t < decoded.size(); ++t) EXPECT_LT(angleDeg(decoded[t], expected[t]), run.boundDeg) << t;
+    for (int r = 1; r + 1 < h; ++r)
+      for (int i = 0; i < w; ++i)
+        EXPECT_LT(angleDeg(decoded[size_t(r) * w + i], exact(i, h - 1 - r)), run.boundDeg) << "column " << i << " row " << r;
   }
   size_t files = 0;
   for (const auto& entry : fs::directory_iterator(dir)) files += entry.is_regular_file();

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <map>
 #include <tuple>
 
 #include "common/app/step.h"
@@ -78,6 +79,9 @@ TEST(Params, BadValuesNameParameterRangeAndValue) {
       {"variant=flat", "unknown choice"}, {"light_pos=1,2", "three"}, {"light_pos=1,2,99", "out of range"},
       {"light_pos=1,nan,2", "not a finite"},
   };
+  const std::map<std::string, std::string> range = {{"a", "[-2, 2]"}, {"prec", "[3, 1024]"}, {"wire", "true|false"},
+                                                    {"variant", "one of lecture|surface_gradient"},
+                                                    {"light_pos", "x,y,z each in [-50, 50]"}};
   for (const auto& c : cases) {
     SCOPED_TRACE(c.assignment);
     const std::string name = c.assignment.substr(0, c.assignment.find('='));
@@ -86,7 +90,7 @@ TEST(Params, BadValuesNameParameterRangeAndValue) {
     EXPECT_NE(msg.find("parameter '" + name + "'"), std::string::npos) << msg;
     EXPECT_NE(msg.find(c.mustContain), std::string::npos) << msg;
     EXPECT_NE(msg.find("'" + value + "'"), std::string::npos) << msg;  // the value given
-    EXPECT_NE(msg.find(p.decl(name).rangeText()), std::string::npos) << msg;  // and the range
+    EXPECT_NE(msg.find(range.at(name)), std::string::npos) << msg;  // and the range
     EXPECT_EQ(msg.find('\n'), std::string::npos) << "one line: " << msg;
   }
   // nothing changed
@@ -108,8 +112,14 @@ TEST(Params, CanonicalTextRoundTripsExactly) {
   p.set("a=0.1");
   p.set("b=12345.678901234567");
   p.set("light_pos=0.3,-1e-7,49.999999999999");
+  // the shortest decimal texts that parse back to the same doubles
+  const std::map<std::string, std::string> texts = p.texts();
+  EXPECT_EQ(texts.at("a"), "0.1");
+  EXPECT_EQ(texts.at("b"), "12345.678901234567");
+  EXPECT_EQ(texts.at("light_pos"), "0.3,-1e-07,49.999999999999");
+  EXPECT_EQ(texts.at("prec"), "48");
   ParamSet q = sample();
-  for (const auto& [name, text] : p.texts()) q.set(name, text);
+  for (const auto& [name, text] : texts) q.set(name, text);
   for (const auto& d : p.decls()) EXPECT_EQ(p.value(d.name), q.value(d.name)) << d.name;
 }
 

@@ -53,22 +53,27 @@ void expectValidFrames(const MeshData& m) {
 
 bool onUSeam(const glm::vec2& uv) { return uv.x == 0.0f || uv.x == 1.0f; }
 
-// Generated against built-in tangents, corner by corner (out.indices[c] is the vertex of input corner c).
-// A vertex on the u seam is split there, so it averages the triangles of one side only, whose dP/du chords
-// lie half a column off the analytic direction: up to 180°/columns.
-void expectMatchesBuilder(const MeshData& built, const MeshData& gen, int columns, double maxDeg, const char* what) {
-  ASSERT_EQ(gen.indices.size(), built.indices.size());
+// Generated against the analytic T = dP/du at each vertex's u, w = +1. A vertex on the u seam is split there,
+// so it averages the triangles of one side only, whose dP/du chords lie half a column off the analytic
+// direction: up to 180°/columns.
+void expectMatchesDPdu(const MeshData& gen, const std::function<glm::dvec3(double)>& dPdu, int columns, double maxDeg,
+                       const char* what) {
   double worst = 0;
-  for (size_t c = 0; c < built.indices.size(); ++c) {
-    const glm::vec4 want = built.tangents[built.indices[c]], got = gen.tangents[gen.indices[c]];
-    EXPECT_EQ(got.w, want.w) << what << " corner " << c;
-    const double err = angleDeg(want, got);
-    if (onUSeam(gen.uvs[gen.indices[c]]))
-      EXPECT_LT(err, 180.0 / columns + 1e-3) << what << " corner " << c;
+  for (size_t v = 0; v < gen.vertexCount(); ++v) {
+    EXPECT_EQ(gen.tangents[v].w, 1.0f) << what << " vertex " << v;
+    const double err = angleDeg(gen.tangents[v], dPdu(gen.uvs[v].x));
+    if (onUSeam(gen.uvs[v]))
+      EXPECT_LT(err, 180.0 / columns + 1e-3) << what << " vertex " << v;
     else
       worst = nanMax(worst, err);
   }
   EXPECT_LT(worst, maxDeg) << what;
+}
+
+// dP/du at θ = 2π·u of the cylinder below and of the torus, whose u runs around the same ring about y.
+glm::dvec3 ringDPdu(double u) {
+  const double theta = glm::two_pi<double>() * u;
+  return {-std::sin(theta), 0, -std::cos(theta)};
 }
 
 // A mesh with normals +y everywhere.
@@ -150,13 +155,12 @@ TEST(Tangents, SphereTangentsFollowTheLatitudes) {
   EXPECT_LT(worst, 0.01);
 }
 
-TEST(Tangents, TorusAndPlaneMatchTheirBuilders) {
-  const MeshData torus24 = torus(0.5f, 0.2f, 24, kAll), plane = planeGrid(2.0f, 5, kAll);
-  const MeshData torusOut = generateTangents(torus24), planeOut = generateTangents(plane);
+TEST(Tangents, TorusAndPlaneFollowTheirParametrisations) {
+  const MeshData torusOut = generateTangents(torus(0.5f, 0.2f, 24, kAll));
+  const MeshData planeOut = generateTangents(planeGrid(2.0f, 5, kAll));
   expectValidFrames(torusOut);
   expectValidFrames(planeOut);
-  expectMatchesBuilder(torus24, torusOut, 24, 0.01, "torus");  // measured 2.1e-5°, as on the sphere
-  expectMatchesBuilder(plane, planeOut, 4, 1e-4, "plane");
+  expectMatchesDPdu(torusOut, ringDPdu, 24, 0.01, "torus");  // measured 2.1e-5°, as on the sphere
   for (const glm::vec4& t : planeOut.tangents) {
     EXPECT_EQ(t, glm::vec4(1, 0, 0, 1));
     // the convention (glTF, MikkTSpace): B = w·cross(N, T) = dP/dv, and v grows towards −z on the grid
@@ -181,12 +185,6 @@ TEST(Tangents, MirroredUvsFlipTheSignAndSplit) {
   EXPECT_NE(out.indices[1], out.indices[6]);  // input vertex 1, left and right of the mirror
 }
 
-// dP/du of the cylinder below at angle θ = 2π·u.
-glm::dvec3 cylinderDPdu(double u) {
-  const double theta = glm::two_pi<double>() * u;
-  return {-std::sin(theta), 0, -std::cos(theta)};
-}
-
 TEST(Tangents, SharedSeamIndexIsSplit) {
   // The last column wraps from u = 7/8 back to the first column's vertices at u = 0: its uvs run backwards,
   // mirrored, so both of its edges split (2n + 4 vertices) and its tangents point along −dP/dθ.
@@ -201,7 +199,7 @@ TEST(Tangents, SharedSeamIndexIsSplit) {
     const bool mirrored = c >= lastColumn;
     EXPECT_EQ(out.tangents[v].w, mirrored ? -1.0f : 1.0f) << "corner " << c;
     // never averaged across the seam, where the two sides' tangents would cancel
-    EXPECT_LT(angleDeg(out.tangents[v], (mirrored ? -1.0 : 1.0) * cylinderDPdu(out.uvs[v].x)), 1e-3) << "corner " << c;
+    EXPECT_LT(angleDeg(out.tangents[v], (mirrored ? -1.0 : 1.0) * ringDPdu(out.uvs[v].x)), 1e-3) << "corner " << c;
   }
 }
 
@@ -215,7 +213,7 @@ TEST(Tangents, UvSeamDuplicatesStaySplit) {
   EXPECT_EQ(out.vertexCount(), in.vertexCount());
   for (size_t c = 0; c < out.indices.size(); ++c) {
     const uint32_t v = out.indices[c];
-    EXPECT_LT(angleDeg(out.tangents[v], cylinderDPdu(out.uvs[v].x)), 1e-3) << "corner " << c;
+    EXPECT_LT(angleDeg(out.tangents[v], ringDPdu(out.uvs[v].x)), 1e-3) << "corner " << c;
     EXPECT_EQ(out.tangents[v].w, 1.0f);
   }
 }
