@@ -45,6 +45,24 @@ Result runCglab(const std::string& args, const std::string& env = "") {
 
 size_t lines(const std::string& s) { return size_t(std::count(s.begin(), s.end(), '\n')); }
 
+// A PNG's tEXt chunks read from its bytes, not through OpenImageIO: after the 8-byte signature, chunks of a
+// big-endian length, a type, the data (keyword, NUL, text) and a CRC.
+Metadata pngText(const std::string& path) {
+  const std::string b = slurp(path);
+  EXPECT_EQ(b.compare(0, 8, std::string("\x89PNG\r\n\x1a\n", 8)), 0) << path;
+  Metadata text;
+  for (size_t at = 8; at + 12 <= b.size();) {
+    uint32_t n = 0;
+    for (int k = 0; k < 4; ++k) n = n << 8 | (unsigned char)b[at + k];
+    if (b.compare(at + 4, 4, "tEXt") == 0) {
+      const std::string data = b.substr(at + 8, n);
+      text[data.substr(0, data.find('\0'))] = data.substr(data.find('\0') + 1);
+    }
+    at += 12 + size_t(n);
+  }
+  return text;
+}
+
 }  // namespace
 
 TEST(Cli, ListsTheSteps) {
@@ -179,7 +197,8 @@ TEST(Cli, RenderWritesPngWithMetadataAndEveryAov) {
   const std::string out = (testDir() / "fig").string();
   const Result r = runCglab("render 10.1 --set a=0.4 --set object=sphere --size 64x48 --aov normal,geonormal,position,eyepos -o " + out);
   ASSERT_EQ(r.status, 0) << r.err;
-  const Metadata m = readMetadata(out + ".png");
+  const Metadata m = pngText(out + ".png"), read = readMetadata(out + ".png");
+  for (const auto& [k, v] : m) EXPECT_EQ(read.count(k) ? read.at(k) : "(not read)", v) << k;
   EXPECT_EQ(m.at("cglab.step"), "10.1");
   EXPECT_EQ(m.at("cglab.size"), "64x48");
   EXPECT_EQ(m.at("cglab.param.a"), "0.4");
@@ -194,20 +213,28 @@ TEST(Cli, RenderWritesPngWithMetadataAndEveryAov) {
   }
 }
 
-// The parameters read back from a PNG re-render the same image, bit for bit: through --set and --from.
+// The parameters read back from a PNG re-render the same image, bit for bit: through --set and --from. The
+// reference is the first render, as the property is reproduction (no image independent of the renderer
+// exists); the parameters are the texts given, and a render without them differs, so they are not ignored.
 TEST(Cli, MetadataRoundTripIsBitExact) {
   const std::string first = (testDir() / "first").string(), viaSet = (testDir() / "viaset").string(),
-                    viaFrom = (testDir() / "viafrom").string();
+                    viaFrom = (testDir() / "viafrom").string(), plain = (testDir() / "plain").string();
   ASSERT_EQ(runCglab("render 10.1 --set a=-0.3 --set b=37.5 --set cam_yaw=20 --set variant=surface_gradient "
                   "--size 96x64 -o " + first).status, 0);
+  const Metadata m = readMetadata(first + ".png");
+  EXPECT_EQ(m.at("cglab.param.a"), "-0.3");
+  EXPECT_EQ(m.at("cglab.param.b"), "37.5");
+  EXPECT_EQ(m.at("cglab.param.cam_yaw"), "20");
   std::string sets;
-  for (const auto& [k, v] : readMetadata(first + ".png"))
+  for (const auto& [k, v] : m)
     if (k.rfind("cglab.param.", 0) == 0) sets += " --set '" + k.substr(12) + "=" + v + "'";
   ASSERT_EQ(runCglab("render 10.1 --size 96x64" + sets + " -o " + viaSet).status, 0);
   ASSERT_EQ(runCglab("render --from " + first + ".png -o " + viaFrom).status, 0);
+  ASSERT_EQ(runCglab("render 10.1 --size 96x64 -o " + plain).status, 0);
   const Image a = readImage(first + ".png"), b = readImage(viaSet + ".png"), c = readImage(viaFrom + ".png");
   EXPECT_EQ(a.pixels, b.pixels);
   EXPECT_EQ(a.pixels, c.pixels);
+  EXPECT_NE(a.pixels, readImage(plain + ".png").pixels);
   EXPECT_EQ(c.meta.at("cglab.param.variant"), "surface_gradient");
 }
 

@@ -56,7 +56,8 @@ TEST(Figures, EveryEntryOfTheManifestIsExported) {
   EXPECT_NE(slurp(dir / "log").find("figures written to"), std::string::npos);
 }
 
-// A single supersampled render and a composite with captions, each re-rendered from its own PNG.
+// A single supersampled render and a composite with captions, each re-rendered from its own PNG. The reference
+// is the export itself: the property is reproduction from the metadata, for which no independent image exists.
 TEST(Figures, ReRenderingFromMetadataIsBitExact) {
   const fs::path dir = testDir();
   std::ofstream(dir / "m.toml") << R"(
