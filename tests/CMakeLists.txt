@@ -31,7 +31,7 @@ target_link_libraries(mutation_check PRIVATE cglab_common)
 add_dependencies(mutation_check render_tests)
 file(GLOB mutant_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mutation/*.toml)
 foreach(file ${mutant_files})
-  get_filename_component(step ${file} NAME_WE)
+  get_filename_component(step ${file} NAME_WLE)  # 10.1.toml: 10.1
   add_test(NAME mutants.${step} COMMAND mutation_check $<TARGET_FILE:render_tests> ${file})
   set_tests_properties(mutants.${step} PROPERTIES LABELS mutation TIMEOUT 1500)
 endforeach()
