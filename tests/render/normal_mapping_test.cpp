@@ -1,7 +1,9 @@
-// Step 10.2 against references computed on the CPU: the sphere's exact tangent frame, and the TBN
-// product of the lecture's calcNewNormal evaluated from the AOVs and the map itself.
+// Step 10.2 against references computed on the CPU in double: the exact tangent frames of the sphere, the
+// torus, the floor and a mirrored quad, the lecture's calcNewNormal from those frames and the map itself,
+// and the lecture's ADS light of the mapped normal.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -36,9 +38,17 @@ const std::string& smoothMap() {
   return path;
 }
 
-// The exact sphere tangent cross(Y, P) in camera space, for the view the step renders with.
-glm::dvec3 exactTangent(const glm::dvec3& p, const glm::dmat3& view) {
-  return glm::normalize(view * glm::cross(glm::dvec3(0, 1, 0), p));
+// The map's value at uv as GL_LINEAR with GL_REPEAT samples it (image row 0 is v = 1), RGB in [0, 1].
+glm::dvec3 bilinear(const Image& map, double u, double v) {
+  const double x = u * map.width - 0.5, y = (1 - v) * map.height - 0.5;
+  const int x0 = int(std::floor(x)), y0 = int(std::floor(y));
+  const double fx = x - x0, fy = y - y0;
+  auto at = [&](int xi, int yi) {
+    xi = ((xi % map.width) + map.width) % map.width, yi = ((yi % map.height) + map.height) % map.height;
+    const float* p = &map.pixels[(size_t(yi) * map.width + xi) * map.channels];
+    return glm::dvec3(p[0], p[1], p[2]);
+  };
+  return glm::mix(glm::mix(at(x0, y0), at(x0 + 1, y0), fx), glm::mix(at(x0, y0 + 1), at(x0 + 1, y0 + 1), fx), fy);
 }
 
 glm::dmat3 viewRotation(const std::vector<std::string>& sets, int w, int h) {
@@ -46,124 +56,246 @@ glm::dmat3 viewRotation(const std::vector<std::string>& sets, int w, int h) {
   return glm::dmat3(glm::mat3(orbitCamera(s.params, float(w) / float(h)).view));
 }
 
+// The exact tangent of the sphere and of the torus: ∂P/∂u is along cross(Y, P) on both (the torus's
+// ∂P/∂u = (−sin ring, 0, −cos ring) is cross(Y, radial)); zero on the y axis, where it is undefined.
+glm::dvec3 aroundY(const glm::dvec3& p) { return glm::cross(glm::dvec3(0, 1, 0), p); }
+
 struct TangentError {
-  double maxDeg = 0, maxCapDeg = 0;
-  size_t capPixels = 0;
+  double maxDeg = 0, maxCapDeg = 0, maxOutsideDeg = 0;  // overall, in the polar-cap triangles, outside them
+  double maxDotN = 0;                                   // largest |T·N̂|: the frame's Gram-Schmidt step
+  size_t capPixels = 0, outsidePixels = 0;
 };
 
-// Largest angle between the tangent AOV and the exact one, overall and in the polar-cap triangles.
-TangentError tangentError(const std::vector<std::string>& sets, int w = 200, int h = 200) {
-  const Render r = renderStep("10.2", sets, w, h);
-  const glm::dmat3 view = viewRotation(sets, w, h);
-  const double capY = std::cos(M_PI / 48);
+// The angle between the tangent AOV and the sphere's exact normalize(view·cross(Y, P)) over the covered
+// pixels, overall, in the polar-cap triangles (|y| above the first ring, cos(π/prec)) and outside them.
+TangentError tangentError(const Render& r, const std::vector<std::string>& sets) {
+  const glm::dmat3 view = viewRotation(sets, r.w, r.h);
+  const double capY = std::cos(M_PI / prepare("10.2", sets).params.i("prec"));
   TangentError e;
   for (size_t k = 0; k < r.pixels(); ++k) {
     if (!r.covered(k)) continue;
-    const glm::dvec3 p = r.at("position", k);
-    if (glm::length(glm::cross(glm::dvec3(0, 1, 0), p)) < 1e-6) continue;  // the pole itself has no tangent
-    const double deg = angleDeg(r.at("tangent", k), exactTangent(p, view));
+    const glm::dvec3 p = r.at("position", k), t = r.at("tangent", k);
+    e.maxDotN = nanMax(e.maxDotN, std::abs(glm::dot(t, glm::normalize(r.at("geonormal", k)))));
+    if (glm::length(aroundY(p)) < 1e-6) continue;  // the pole itself has no tangent
+    const double deg = angleDeg(t, view * aroundY(p));
     e.maxDeg = nanMax(e.maxDeg, deg);
-    if (std::abs(p.y) > capY) e.maxCapDeg = nanMax(e.maxCapDeg, deg), ++e.capPixels;
+    if (std::abs(p.y) > capY)
+      e.maxCapDeg = nanMax(e.maxCapDeg, deg), ++e.capPixels;
+    else
+      e.maxOutsideDeg = nanMax(e.maxOutsideDeg, deg), ++e.outsidePixels;
   }
   return e;
 }
 
 const std::vector<std::string> kTopView = {"cam_pitch=75", "prec=48"};  // the north pole in sight
 
+// kTopView with `tangents=mode` and its tangent error, the coverage floors asserted: outside the caps the
+// sphere covers 78 % of the frame, the cap triangles (|y| > cos(π/48)) 0.7 % (measured at 200×200).
+struct TopView {
+  Render render;
+  TangentError error;
+};
+TopView topView(const std::string& mode, int side = 200) {
+  std::vector<std::string> sets = kTopView;
+  sets.push_back("tangents=" + mode);
+  TopView v{renderStep("10.2", sets, side, side), {}};
+  v.error = tangentError(v.render, sets);
+  EXPECT_GT(v.error.capPixels, v.render.pixels() / 1000) << mode << ": the polar cap must be in view";
+  EXPECT_GT(v.error.outsidePixels, v.render.pixels() / 4) << mode << ": the sphere must fill a good part of the frame";
+  return v;
+}
+
 }  // namespace
 
 // `linear` stores cross(Y, P) unnormalized; linear in P, it interpolates exactly. What bounds 0.05°: the
 // float32 interpolation and normalization, ~1e-6 rad, far below it.
 TEST(SphereTangents, LinearIsExactEverywhereIncludingThePolarCaps) {
-  std::vector<std::string> sets = kTopView;
-  sets.push_back("tangents=linear");
-  const TangentError e = tangentError(sets);
+  const TangentError e = topView("linear").error;
   RecordProperty("max_deg", std::to_string(e.maxDeg));
-  std::printf("linear: max %.4f°, cap %.4f° over %zu cap pixels\n", e.maxDeg, e.maxCapDeg, e.capPixels);
+  std::printf("linear: max %.4f°, cap %.4f° over %zu cap pixels, %zu outside\n", e.maxDeg, e.maxCapDeg, e.capPixels,
+              e.outsidePixels);
   EXPECT_LT(e.maxDeg, 0.05);
   EXPECT_LT(e.maxCapDeg, 0.05);
-  EXPECT_GT(e.capPixels, 50u) << "the polar cap must be in view";
 }
 
 // The lecture's pole value (0,0,-1) dominates the cap triangles (docs/architecture.md: up to 72° at 256×128);
-// assert the error so that the demonstration cannot silently vanish, and that it stays in the cap.
-TEST(SphereTangents, LecturePoleValueShowsItsError) {
-  std::vector<std::string> sets = kTopView;
-  sets.push_back("tangents=lecture");
-  const TangentError e = tangentError(sets);
-  EXPECT_GT(e.capPixels, 50u);
+// assert the error so that the demonstration cannot silently vanish. Outside the caps the lecture's tangent
+// is linear's cross(Y, P), exact: the same 0.05° as there (measured 0.0001°; in the caps 176°).
+TEST(SphereTangents, LecturePoleValueShowsItsErrorInTheCapsOnly) {
+  const TangentError e = topView("lecture").error;
+  std::printf("lecture: cap %.4f°, outside %.4f°\n", e.maxCapDeg, e.maxOutsideDeg);
   EXPECT_GT(e.maxCapDeg, 30.0);
-  EXPECT_EQ(e.maxDeg, e.maxCapDeg);  // outside the caps the lecture's tangent is the exact one
+  EXPECT_LT(e.maxOutsideDeg, 0.05);
 }
 
+// Every mode's frame is finite and orthogonal, T ⊥ N̂ with N̂ the normalized geonormal AOV (the lecture's
+// Gram-Schmidt step; 1e-5 bounds the float32 dot product of unit vectors); and each keeps its character.
 TEST(SphereTangents, NoModeGivesNaNAndEachKeepsItsCharacter) {
   std::map<std::string, TangentError> err;
   for (const char* mode : {"lecture", "linear", "vertex_normalized", "generated", "derivative"}) {
-    std::vector<std::string> sets = kTopView;
-    sets.push_back(std::string("tangents=") + mode);
-    const Render r = renderStep("10.2", sets, 96, 96);
-    EXPECT_TRUE(allFinite(r.color)) << mode;
-    for (const auto& [name, data] : r.aovs) EXPECT_TRUE(allFinite(data)) << mode << " " << name;
-    err[mode] = tangentError(sets, 96, 96);
+    const TopView v = topView(mode, 96);
+    EXPECT_TRUE(allFinite(v.render.color)) << mode;
+    for (const auto& [name, data] : v.render.aovs) EXPECT_TRUE(allFinite(data)) << mode << " " << name;
+    EXPECT_LT(v.error.maxDotN, 1e-5) << mode;
+    err[mode] = v.error;
   }
-  // the per-vertex normalized and generated tangents are close to exact away from the poles; the frame
-  // from screen derivatives is the flat triangle's, a few degrees off a smooth sphere at prec 48
-  for (const auto& [mode, e] : err) std::printf("%-18s max %.3f°  cap %.3f°\n", mode.c_str(), e.maxDeg, e.maxCapDeg);
+  for (const auto& [mode, e] : err)
+    std::printf("%-18s max %.3f°  cap %.3f°  outside %.3f°  |T·N| %.2g\n", mode.c_str(), e.maxDeg, e.maxCapDeg,
+                e.maxOutsideDeg, e.maxDotN);
+  // the per-vertex normalized and generated tangents are close to exact away from the poles
   EXPECT_LT(err["generated"].maxDeg, 10.0);
-  EXPECT_GT(err["derivative"].maxDeg, err["linear"].maxDeg);
   EXPECT_GT(err["vertex_normalized"].maxCapDeg, err["linear"].maxCapDeg);
+  // The frame from screen derivatives is the flat triangle's: T along its gradient of u, perpendicular to its
+  // constant-u edge, a meridian chord: the tangent of that edge's longitude, up to one longitude step 2π/prec
+  // from the pixel's, 7.5° at prec 48 (measured 7.30°), far from the 90° of the gradient of v.
+  EXPECT_GT(err["derivative"].maxDeg, err["linear"].maxDeg);
+  EXPECT_LT(err["derivative"].maxDeg, 7.5);
 }
 
-// normal = normalize(TBN · (2·texel − 1)) with T, B, N the tangent, bitangent and normalized geonormal AOVs,
-// the texel sampled bilinearly from the map on the CPU at the uv AOV. What bounds 1° on 99 %: the map's
-// 8-bit quantization is shared, the GPU's trilinear filtering differs from one bilinear sample only where
-// the map is minified (near the silhouette) and the smooth map changes little over a texel.
-TEST(NormalMapping, NormalIsTheTbnTimesTheMap) {
+namespace {
+
+// What a mapped normal is compared against: T from the surface's exact ∂P/∂u direction at the object-space
+// position, w the sign of B = w·cross(N, T) that makes B follow +∂P/∂v (docs/architecture.md).
+struct Surface {
+  const char* name;
+  std::vector<std::string> sets;
+  glm::dvec3 (*tangent)(const glm::dvec3& p);  // object space
+  double w;
+};
+
+struct FrameAgreement {
+  size_t covered = 0, within = 0;              // pixels, and those whose normal is within 1°
+  double maxTDeg = 0, maxBDeg = 0, maxLength = 0;  // worst T, B angle; worst | |normal| − 1 |
+};
+
+// Per covered pixel, the lecture's calcNewNormal in double from independent parts: N̂ the normalized
+// geonormal AOV, T the exact tangent turned to camera space and made perpendicular to N̂, B = w·cross(N̂, T),
+// n = 2·texel − 1 sampled on the CPU at the uv AOV; the normal AOV against normalize(T·n.x + B·n.y + N̂·n.z).
+FrameAgreement compareFrame(const Surface& s, const Image& map, int w, int h) {
+  const Render r = renderStep("10.2", s.sets, w, h);
+  const glm::dmat3 view = viewRotation(s.sets, w, h);
+  FrameAgreement a;
+  for (size_t k = 0; k < r.pixels(); ++k) {
+    if (!r.covered(k)) continue;
+    const glm::dvec3 N = glm::normalize(r.at("geonormal", k)), t = view * s.tangent(r.at("position", k));
+    if (glm::length(t) < 1e-6) continue;  // a sphere's pole: no tangent
+    const glm::dvec3 T = glm::normalize(t - glm::dot(t, N) * N), B = s.w * glm::cross(N, T);
+    const glm::dvec3 uv = r.at("uv", k), n = bilinear(map, uv.x, uv.y) * 2.0 - 1.0;
+    ++a.covered;
+    a.within += angleDeg(r.at("normal", k), T * n.x + B * n.y + N * n.z) <= 1.0;
+    a.maxTDeg = nanMax(a.maxTDeg, angleDeg(r.at("tangent", k), T));
+    a.maxBDeg = nanMax(a.maxBDeg, angleDeg(r.at("bitangent", k), B));
+    a.maxLength = nanMax(a.maxLength, std::abs(glm::length(r.at("normal", k)) - 1));
+  }
+  return a;
+}
+
+// A 2×2 OBJ quad facing +z, corners (−1,−1) (1,−1) (1,1) (−1,1) with the uvs `vt` ("u v" per corner).
+std::string objQuad(const std::string& name, const std::array<const char*, 4>& vt) {
+  const std::string path = tmpRoot().string() + "/" + name + "_" + std::to_string(getpid()) + ".obj";
+  std::ofstream out(path);
+  out << "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n";
+  for (const char* t : vt) out << "vt " << t << "\n";
+  out << "vn 0 0 1\nf 1/1/1 2/2/1 3/3/1 4/4/1\n";
+  return path;
+}
+// u along +x, v along +y: generated T = +x, w = +1.
+std::string plainQuad() { return objQuad("quad", {"0 0", "1 0", "1 1", "0 1"}); }
+// Mirrored: u along −x, v along +y, so T = ∂P/∂u = −x and cross(N, T) = −y: w = −1 keeps B = +∂P/∂v = +y.
+std::string mirroredQuad() { return objQuad("mirrored_quad", {"1 0", "0 0", "0 1", "1 1"}); }
+
+}  // namespace
+
+// normal = normalize(TBN · (2·texel − 1)) with the TBN of compareFrame, `tangents=linear` (exact on the sphere:
+// cross(Y, P) interpolates linearly; the torus's and the floor's own analytic tangents) and the mirrored quad's
+// generated w = −1 frame. Every mapped pixel is within 1° except where the GPU's trilinear filtering departs
+// from one bilinear sample, where the map is minified near the silhouette (measured: 99.35 % within on the
+// torus, 99.91 % on the sphere, 99.98 % on the floor, 100 % on the quad). What bounds 0.2° for T and B: the
+// sphere's, the floor's and the quad's are exact to float (measured 0.0001°); the torus's interpolated unit
+// tangents weigh a triangle's two rings (7.5° apart) by the barycentrics, its cross(Y, P) at the interpolated
+// point by the radius 0.5 + 0.2·cos(tube) as well, which differs between its tube rows (measured 0.099°).
+// 1e-5 bounds | |normal| − 1 |: the shader's normalize in float32 (measured 1.5e-7).
+TEST(NormalMapping, NormalIsTheExactTbnTimesTheMap) {
   const Image map = readImage(smoothMap());
-  auto texel = [&](double u, double v) {  // GL_LINEAR, GL_REPEAT; image row 0 is v = 1
-    const double x = u * map.width - 0.5, y = (1 - v) * map.height - 0.5;
-    const int x0 = int(std::floor(x)), y0 = int(std::floor(y));
-    const double fx = x - x0, fy = y - y0;
-    auto at = [&](int xi, int yi) {
-      xi = ((xi % map.width) + map.width) % map.width, yi = ((yi % map.height) + map.height) % map.height;
-      const float* p = &map.pixels[(size_t(yi) * map.width + xi) * map.channels];
-      return glm::dvec3(p[0], p[1], p[2]);
-    };
-    return glm::mix(glm::mix(at(x0, y0), at(x0 + 1, y0), fx), glm::mix(at(x0, y0 + 1), at(x0 + 1, y0 + 1), fx), fy);
+  const std::string mapSet = "normal_map=" + smoothMap();
+  const auto flatX = [](const glm::dvec3&) { return glm::dvec3(1, 0, 0); };
+  const auto flatMinusX = [](const glm::dvec3&) { return glm::dvec3(-1, 0, 0); };
+  const std::vector<Surface> surfaces = {
+      {"sphere", {mapSet, "tile_u=1", "tile_v=1", "tangents=linear", "object=sphere"}, aroundY, 1},
+      {"torus", {mapSet, "tile_u=1", "tile_v=1", "tangents=linear", "object=torus"}, aroundY, 1},
+      {"floor", {mapSet, "tile_u=1", "tile_v=1", "tangents=linear", "object=floor"}, flatX, 1},  // ∂P/∂v = −z
+      {"mirrored quad", {mapSet, "tangents=generated", "mesh=" + mirroredQuad(), "cam_pitch=0"}, flatMinusX, -1},
   };
-  for (const char* object : {"object=sphere", "object=torus", "object=floor"}) {
-    SCOPED_TRACE(object);
-    const Render r = renderStep("10.2", {"normal_map=" + smoothMap(), "tile_u=1", "tile_v=1", object}, 240, 180);
-    size_t covered = 0, within = 0;
-    for (size_t k = 0; k < r.pixels(); ++k) {
-      if (!r.covered(k)) continue;
-      const glm::dvec3 uv = r.at("uv", k), n = texel(uv.x, uv.y) * 2.0 - 1.0;
-      const glm::dvec3 ref = r.at("tangent", k) * n.x + r.at("bitangent", k) * n.y +
-                             glm::normalize(r.at("geonormal", k)) * n.z;
-      ++covered;
-      within += angleDeg(r.at("normal", k), ref) <= 1.0;
-    }
-    ASSERT_GT(covered, r.pixels() / 10);
-    EXPECT_GE(double(within), 0.99 * covered);
+  for (const Surface& s : surfaces) {
+    SCOPED_TRACE(s.name);
+    const FrameAgreement a = compareFrame(s, map, 240, 180);
+    std::printf("%-13s within %.4f  T %.4f°  B %.4f°  |len-1| %.2g\n", s.name,
+                double(a.within) / double(a.covered), a.maxTDeg, a.maxBDeg, a.maxLength);
+    ASSERT_GT(a.covered, size_t(240 * 180) / 10) << "the surface must fill a good part of the frame";
+    EXPECT_GE(double(a.within), 0.99 * double(a.covered));
+    EXPECT_LT(a.maxTDeg, 0.2);
+    EXPECT_LT(a.maxBDeg, 0.2);
+    EXPECT_LT(a.maxLength, 1e-5);
   }
 }
 
-// Why tangent space: a map taken as world-space normals is right on a wall facing +z (its tangent frame is
-// the world's) and wrong on a floor facing +y, where tangent space stays right.
+// Why tangent space: a map taken as world-space normals, normal = normalize(view · (2·texel − 1)) on the CPU,
+// is what space=world renders on any surface; that equals the tangent-space normal on a wall facing +z (its
+// tangent frame is the world's) and not on a floor facing +y. What bounds 1° on 99 %: bilinear(), as above.
 TEST(NormalMapping, WorldSpaceMapWorksOnTheWallOnly) {
-  auto meanAngle = [](const char* object) {
-    const std::vector<std::string> base = {"normal_map=" + smoothMap(), object};
+  const Image map = readImage(smoothMap());
+  auto compare = [&](const char* object) {
+    SCOPED_TRACE(object);
+    const std::vector<std::string> base = {"normal_map=" + smoothMap(), "tile_u=1", "tile_v=1", object};
     std::vector<std::string> world = base;
     world.push_back("space=world");
-    const Render t = renderStep("10.2", base, 120, 90), w = renderStep("10.2", world, 120, 90);
+    const Render t = renderStep("10.2", base, 240, 180), w = renderStep("10.2", world, 240, 180);
+    const glm::dmat3 view = viewRotation(world, 240, 180);
     double sum = 0;
-    size_t n = 0;
-    for (size_t k = 0; k < t.pixels(); ++k)
-      if (t.covered(k)) sum += angleDeg(t.at("normal", k), w.at("normal", k)), ++n;
+    size_t n = 0, within = 0;
+    for (size_t k = 0; k < t.pixels(); ++k) {
+      if (!t.covered(k) || !w.covered(k)) continue;
+      const glm::dvec3 uv = w.at("uv", k), expected = view * (bilinear(map, uv.x, uv.y) * 2.0 - 1.0);
+      within += angleDeg(w.at("normal", k), expected) <= 1.0;
+      sum += angleDeg(t.at("normal", k), w.at("normal", k)), ++n;
+    }
+    EXPECT_GT(n, t.pixels() / 10) << "the surface must fill a good part of the frame";
+    std::printf("%s: world within %.4f\n", object, double(within) / double(n));
+    EXPECT_GE(double(within), 0.99 * double(n));
     return sum / double(n);
   };
-  EXPECT_LT(meanAngle("object=wall"), 0.01);
-  EXPECT_GT(meanAngle("object=floor"), 45.0);
+  EXPECT_LT(compare("object=wall"), 0.01);
+  EXPECT_GT(compare("object=floor"), 45.0);
+}
+
+// The picture is the lecture's ADS light of the mapped normal: per pixel, from the `normal` and `eyepos` AOVs
+// and the light placed by the view, in double,
+//   colour = g·m_a + m_d·max(N·L, 0) + m_s·max(N·H, 0)^(3·shininess),  L, V = to the light, to the eye, H = L+V
+// with the textbook's gold (Utils.java: ambient 0.2473 0.1995 0.0745, diffuse 0.7516 0.6065 0.2265, specular
+// 0.6283 0.5558 0.3661, shininess 51.2) and a white light of no ambient. What bounds 1e-4: the shader's
+// float32 N, L, H (~1e-7) through the steepest part of the highlight, d colour / d cos = 0.63·153.6·cos^152.6 < 97,
+// ~1e-5 (measured 1.4e-5).
+TEST(NormalMapping, ShadingIsTheLecturesAdsOfTheMappedNormal) {
+  const glm::dvec3 ma(0.2473, 0.1995, 0.0745), md(0.7516, 0.6065, 0.2265), ms(0.6283, 0.5558, 0.3661);
+  const double exponent = 3 * 51.2, g = 0.7;
+  const Render r = renderStep("10.2", {}, 160, 120);
+  const Camera cam = orbitCamera(prepare("10.2", {}).params, 160.0f / 120.0f);
+  const glm::dvec3 light = glm::dvec3(glm::dmat4(cam.view) * glm::dvec4(5, 2, 2, 1));
+  size_t covered = 0, lit = 0;
+  double worst = 0;
+  for (size_t k = 0; k < r.pixels(); ++k) {
+    if (!r.covered(k)) continue;
+    const glm::dvec3 N = glm::normalize(r.at("normal", k)), p = r.at("eyepos", k);
+    const glm::dvec3 L = glm::normalize(light - p), V = glm::normalize(-p), H = glm::normalize(L + V);
+    const glm::dvec3 expected =
+        g * ma + md * std::max(glm::dot(N, L), 0.0) + ms * std::pow(std::max(glm::dot(N, H), 0.0), exponent);
+    for (int c = 0; c < 3; ++c) worst = nanMax(worst, std::abs(r.color[4 * k + c] - expected[c]));
+    ++covered, lit += glm::dot(N, L) > 0.1;
+  }
+  std::printf("ads: worst %.3g over %zu pixels, %zu lit\n", worst, covered, lit);
+  EXPECT_GT(covered, r.pixels() / 10) << "the sphere must fill a good part of the frame";
+  EXPECT_GT(lit, covered / 4) << "the light must reach a good part of it";
+  EXPECT_LT(worst, 1e-4);
 }
 
 // The lecture's B = cross(T, N) is the opposite of B = w·cross(N, T) on unmirrored uvs (w = +1).
@@ -191,28 +323,34 @@ TEST(NormalMapping, ExtremesOfEveryRangeStayFinite) {
   expectFiniteEverywhere("10.2", cases);
 }
 
-// Any OBJ or glTF mesh with uvs: its tangents are generated (or a glTF's stored ones used), and the TBN
-// frame stays orthonormal and finite. The glTF quad is tests/fuzz/corpus's (stored tangents +x, w = +1).
+// Any OBJ or glTF mesh with uvs: its tangents are generated (or a glTF's stored ones used), or built from screen
+// derivatives, and the TBN frame is orthonormal, T along ∂P/∂u and B along +∂P/∂v (green = +V) whatever the
+// uvs' handedness. The glTF quad is tests/fuzz/corpus's (stored tangents +x, w = +1). Seen head-on (cam_pitch=0)
+// camera space is the world's.
 TEST(NormalMapping, ObjAndGltfMeshesAreMappedWithGeneratedOrStoredTangents) {
-  const std::string obj = tmpRoot().string() + "/quad_" + std::to_string(getpid()) + ".obj";
-  std::ofstream(obj) << "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\n"
-                        "f 1/1/1 2/2/1 3/3/1 4/4/1\n";
   const std::string gltf = std::string(CGLAB_SOURCE_DIR) + "/tests/fuzz/corpus/gltf/quad_tangents.glb";
-  for (const std::string& mode : {"mesh=" + obj + " tangents=generated", "mesh=" + obj + " tangents=derivative",
-                                  "mesh=" + obj + " tangents=lecture", "mesh=" + gltf + " tangents=generated",
-                                  "mesh=" + gltf + " tangents=stored"}) {
-    const Render r = renderStep("10.2", {mode.substr(0, mode.find(' ')), "cam_pitch=0", mode.substr(mode.find(' ') + 1)}, 96, 72);
+  struct Case {
+    std::string mesh, mode;
+    double tx;  // T = (tx, 0, 0)
+  };
+  const std::vector<Case> cases = {
+      {plainQuad(), "generated", 1},     {plainQuad(), "derivative", 1},     {plainQuad(), "lecture", 1},
+      {gltf, "generated", 1},            {gltf, "stored", 1},                {mirroredQuad(), "generated", -1},
+      {mirroredQuad(), "derivative", -1}};
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.mesh + " tangents=" + c.mode);
+    const Render r = renderStep("10.2", {"mesh=" + c.mesh, "cam_pitch=0", "tangents=" + c.mode}, 96, 72);
     size_t covered = 0;
     for (size_t k = 0; k < r.pixels(); ++k) {
       if (!r.covered(k)) continue;
       ++covered;
       const glm::dvec3 t = r.at("tangent", k), b = r.at("bitangent", k), n = glm::normalize(r.at("geonormal", k));
-      ASSERT_NEAR(glm::dot(t, n), 0.0, 1e-4) << mode;
-      ASSERT_NEAR(glm::dot(b, n), 0.0, 1e-4) << mode;
-      ASSERT_NEAR(glm::dot(t, glm::dvec3(1, 0, 0)), 1.0, 1e-3) << mode;  // the quad's u runs along +x
-      ASSERT_NEAR(glm::dot(b, glm::dvec3(0, 1, 0)), 1.0, 1e-3) << mode;  // and v along +y (green = +V)
+      ASSERT_NEAR(glm::dot(t, n), 0.0, 1e-4);
+      ASSERT_NEAR(glm::dot(b, n), 0.0, 1e-4);
+      ASSERT_NEAR(glm::dot(t, glm::dvec3(c.tx, 0, 0)), 1.0, 1e-3);  // u runs along tx·x
+      ASSERT_NEAR(glm::dot(b, glm::dvec3(0, 1, 0)), 1.0, 1e-3);     // and v along +y (green = +V)
     }
-    EXPECT_GT(covered, r.pixels() / 20) << mode;
+    EXPECT_GT(covered, r.pixels() / 20);
   }
 }
 
@@ -287,8 +425,7 @@ double worstAngleAgainstRgb8(const std::string& map, size_t& covered) {
   for (size_t k = 0; k < ra.pixels(); ++k)
     if (ra.covered(k) && rb.covered(k)) {
       ++covered;
-      const double d = angleDeg(ra.at("normal", k), rb.at("normal", k));
-      if (!(d <= worst)) worst = d;
+      worst = nanMax(worst, angleDeg(ra.at("normal", k), rb.at("normal", k)));
     }
   return worst;
 }
