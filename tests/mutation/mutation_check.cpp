@@ -178,6 +178,8 @@ int check(const std::string& binary, const fs::path& mutantsPath) {
     src.replace(src.find(m.replace), m.replace.size(), m.with);
     std::ofstream(shaders / m.file, std::ios::binary | std::ios::trunc) << src;
     const Run r = runTests(binary, f.tests, shaders, dir, limitS);
+    if (r.finished.ending == Finished::NotStarted)  // no test ran: that says nothing of the mutant
+      throw std::runtime_error("the test binary " + binary + " did not start for mutant " + m.id);
     std::string by = joined(r.failed);
     if (by.empty() && !r.finished.succeeded()) by = ending(r.finished);
     if (by.empty()) survivors.push_back(m.id);
