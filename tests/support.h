@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "common/app/headless.h"
+#include "common/scene/camera.h"
 #include "tests/nan_max.h"
 
 namespace cglab::test {
@@ -66,6 +67,34 @@ inline Render renderStep(const std::string& step, const std::vector<std::string>
   r.color = fb.readColorFloat();
   for (const auto& a : s.step->aovs()) r.aovs[a] = hl.renderer().renderAov(*s.step, s.params, fb, a);
   return r;
+}
+
+// The picture against the lecture's ADS light of the `normal` AOV: per pixel, from the `normal` and `eyepos`
+// AOVs and the light placed by the view (the default light_pos 5,2,2), in double,
+//   colour = g·m_a + m_d·max(N·L, 0) + m_s·max(N·H, 0)^(3·shininess),  L, V = to the light, to the eye, H = L+V
+// with the textbook's gold (Utils.java: ambient 0.2473 0.1995 0.0745, diffuse 0.7516 0.6065 0.2265, specular
+// 0.6283 0.5558 0.3661, shininess 51.2), global ambient 0.7 and a white light of no ambient. The shader's
+// float32 N, L, H (~1e-7) through the steepest part of the highlight, d colour / d cos = 0.63·153.6·cos^152.6
+// < 97, bound the agreement to ~1e-5.
+struct AdsAgreement {
+  size_t covered = 0, lit = 0;  // lit: N·L > 0.1
+  double worst = 0;             // largest |colour − expected| over the channels; NaN propagates
+};
+inline AdsAgreement compareWithLectureAds(const Render& r, const Camera& cam) {
+  const glm::dvec3 ma(0.2473, 0.1995, 0.0745), md(0.7516, 0.6065, 0.2265), ms(0.6283, 0.5558, 0.3661);
+  const double exponent = 3 * 51.2, g = 0.7;
+  const glm::dvec3 light = glm::dvec3(glm::dmat4(cam.view) * glm::dvec4(5, 2, 2, 1));
+  AdsAgreement a;
+  for (size_t k = 0; k < r.pixels(); ++k) {
+    if (!r.covered(k)) continue;
+    const glm::dvec3 N = glm::normalize(r.at("normal", k)), p = r.at("eyepos", k);
+    const glm::dvec3 L = glm::normalize(light - p), V = glm::normalize(-p), H = glm::normalize(L + V);
+    const glm::dvec3 expected =
+        g * ma + md * std::max(glm::dot(N, L), 0.0) + ms * std::pow(std::max(glm::dot(N, H), 0.0), exponent);
+    for (int c = 0; c < 3; ++c) a.worst = nanMax(a.worst, std::abs(r.color[4 * k + c] - expected[c]));
+    ++a.covered, a.lit += glm::dot(N, L) > 0.1;
+  }
+  return a;
 }
 
 inline double angleDeg(const glm::dvec3& a, const glm::dvec3& b) {

@@ -142,35 +142,18 @@ TEST_F(BumpTest, AZeroLeavesTheNormalizedGeometricNormal) {
     }
 }
 
-// The picture is the lecture's ADS light of the bumped normal: per pixel, from the `normal` and `eyepos` AOVs
-// and the light placed by the view, in double,
-//   colour = g·m_a + m_d·max(N·L, 0) + m_s·max(N·H, 0)^(3·shininess),  L, V = to the light, to the eye, H = L+V
-// with the textbook's gold (Utils.java: ambient 0.2473 0.1995 0.0745, diffuse 0.7516 0.6065 0.2265, specular
-// 0.6283 0.5558 0.3661, shininess 51.2) and a white light of no ambient. What bounds 1e-3: the shader's
-// float32 N, L, H (~1e-7) through the steepest part of the highlight, d colour / d cos = 0.63·153.6·cos^152.6 < 97.
+// The picture is the lecture's ADS light of the bumped normal (compareWithLectureAds, tests/support.h). What
+// bounds 1e-4: float32 through the highlight, ~1e-5.
 TEST_F(BumpTest, ShadingIsTheLecturesAdsOfTheBumpedNormal) {
-  const glm::dvec3 ma(0.2473, 0.1995, 0.0745), md(0.7516, 0.6065, 0.2265), ms(0.6283, 0.5558, 0.3661);
-  const double exponent = 3 * 51.2, g = 0.7;
   for (const char* variant : {"variant=lecture", "variant=surface_gradient"}) {
     SCOPED_TRACE(variant);
     const std::vector<std::string> sets = {variant, "a=0.5", "b=30"};
     const Render r = renderStep("10.1", sets, 160, 120);
-    const Camera cam = orbitCamera(prepare("10.1", sets).params, 160.0f / 120.0f);
-    const glm::dvec3 light = glm::dvec3(glm::dmat4(cam.view) * glm::dvec4(5, 2, 2, 1));
-    size_t covered = 0, lit = 0;
-    double worst = 0;
-    for (size_t k = 0; k < r.pixels(); ++k) {
-      if (!r.covered(k)) continue;
-      const glm::dvec3 N = glm::normalize(r.at("normal", k)), p = r.at("eyepos", k);
-      const glm::dvec3 L = glm::normalize(light - p), V = glm::normalize(-p), H = glm::normalize(L + V);
-      const glm::dvec3 expected = g * ma + md * std::max(glm::dot(N, L), 0.0) +
-                                  ms * std::pow(std::max(glm::dot(N, H), 0.0), exponent);
-      for (int c = 0; c < 3; ++c) worst = nanMax(worst, std::abs(r.color[4 * k + c] - expected[c]));
-      ++covered, lit += glm::dot(N, L) > 0.1;
-    }
-    EXPECT_GT(covered, r.pixels() / 10) << "the torus must fill a good part of the frame";
-    EXPECT_GT(lit, covered / 4) << "the light must reach a good part of it";
-    EXPECT_LT(worst, 1e-3);
+    const AdsAgreement a = compareWithLectureAds(r, orbitCamera(prepare("10.1", sets).params, 160.0f / 120.0f));
+    EXPECT_GT(a.covered, r.pixels() / 10) << "the torus must fill a good part of the frame";
+    EXPECT_GT(a.lit, a.covered / 4) << "the light must reach a good part of it";
+    std::printf("%s: worst %.3g over %zu pixels\n", variant, a.worst, a.covered);
+    EXPECT_LT(a.worst, 1e-4);
   }
 }
 
