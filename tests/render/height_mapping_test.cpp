@@ -41,15 +41,26 @@ const std::string& folder() {
 
 using HeightFn = std::function<double(double u, double v)>;
 
-// A w×h 16-bit grey map whose texels are posts: texel x of image row r holds h(x/(w−1), 1 − r/(h−1)).
-std::string writeMap(const std::string& name, int w, int h, const HeightFn& f) {
+// A w×h 16-bit grey map. A terrain's texels are posts: texel x of image row r holds h(x/(w−1), 1 − r/(h−1)).
+// The moon's are cells of its equirectangular map: h((x + ½)/w, 1 − (r + ½)/h).
+enum class Texels { Posts, Cells };
+std::string writeMap(const std::string& name, int w, int h, const HeightFn& f, Texels t = Texels::Posts) {
   std::vector<std::uint16_t> px;
+  const double half = t == Texels::Cells ? 0.5 : 0, du = t == Texels::Cells ? w : std::max(w - 1, 1),
+               dv = t == Texels::Cells ? h : std::max(h - 1, 1);
   for (int r = 0; r < h; ++r)
-    for (int x = 0; x < w; ++x)
-      px.push_back(std::uint16_t(std::lround(f(double(x) / std::max(w - 1, 1), 1 - double(r) / std::max(h - 1, 1)) * 65535)));
+    for (int x = 0; x < w; ++x) px.push_back(std::uint16_t(std::lround(f((x + half) / du, 1 - (r + half) / dv) * 65535)));
   const std::string path = folder() + "/" + name + ".png";
   writePng16(path, w, h, 1, px);
   return path;
+}
+
+// The map of `sets` as the step's texture holds it, every mip level read back (HeightMapping::draw's options).
+HeightField fieldOf(const std::vector<std::string>& sets) {
+  const PreparedStep p = prepare("10.5", sets);
+  const bool moon = p.params.choice("object") == "moon";
+  const gl::TextureOptions opt{gl::MinFilter::Trilinear, 1, false, moon, false};
+  return readHeightField(Headless::get().renderer().resources().texture(p.params, moon ? "moon_heightmap" : "heightmap", opt), moon);
 }
 
 const HeightFn ramp = [](double u, double) { return u; };
@@ -166,23 +177,93 @@ TEST_F(HeightMapping, ExtremeScalesStayFinite) {
 // it is h(uv)·s, for s = ±0.2 (negative: white is lowest). The map has one texel per vertex (grid = 65
 // on 65×65), so each vertex reads its own texel at level 0. What bounds 5e-5·|s| (1e-5): 16-bit
 // quantization, 1.5e-6 here, and the float32 interpolation of uv, whose ~2e-6 moves along slopes of up to
-// 1.9 on the sine (measured: 1.5e-6 on the ramp, 4.7e-6 on the sine).
+// 1.9 on the sine (measured: 1.5e-6 on the ramp, 4.7e-6 on the sine). The tessellated surface (patches on
+// the same grid, within 0.1 px) places vertices of its own between the mesh's, on the map's bilinear surface:
+// it meets the grid's only where that is linear across every cell, on the ridges h(u) (constant in v). (On a
+// planar map every grid spacing is exact, the spacing allowed is the coarsest and its mip level's border
+// texels are averages: the ramp tessellated is off by up to 0.049 at the border.)
 TEST_F(HeightMapping, PositionIsHeightTimesScale) {
-  for (const auto& [name, f] : {std::pair{"ramp", ramp}, std::pair{"sine", sine}})
-    for (double s : {0.2, -0.2}) {
-      SCOPED_TRACE(std::string(name) + " s=" + std::to_string(s));
-      const std::string map = writeMap(std::string(name) + "65", 65, 65, f);
-      const Render r = renderStep(
-          "10.5", topView({"heightmap=" + map, "grid=65", "height_scale=" + std::to_string(s)}), 192, 192);
-      const Comparison c = compareHeight(r, [&, f = f](glm::dvec2 uv) { return gridSurface(f, 65, 65, s, uv); });
-      std::printf("%s s=%+.1f: max |y - ref| = %.3g over %zu pixels\n", name, s, c.maxAbs, c.covered);
-      ASSERT_GT(c.covered, r.pixels() / 2);
-      EXPECT_LT(c.maxAbs, 5e-5 * std::abs(s));
-      for (size_t k = 0; k < r.pixels(); ++k)  // the height AOV is the h the vertex shader sampled
-        if (r.covered(k)) {
-          ASSERT_NEAR(r.at("position", k).y, s * r.at("height", k).x, 1e-6);
-        }
+  const HeightFn ridges = [](double u, double) { return 0.5 + 0.5 * std::sin(2 * M_PI * 3 * u); };
+  for (const char* variant : {"variant=vertex", "variant=tessellation"})
+    for (const auto& [name, f] : {std::pair{"ramp", ramp}, std::pair{"ridges", ridges}, std::pair{"sine", sine}})
+      for (double s : {0.2, -0.2}) {
+        if (std::string(variant) == "variant=tessellation" && std::string(name) != "ridges") continue;
+        SCOPED_TRACE(std::string(variant) + " " + name + " s=" + std::to_string(s));
+        const std::string map = writeMap(std::string(name) + "65", 65, 65, f);
+        const Render r = renderStep(
+            "10.5", topView({"heightmap=" + map, "grid=65", "height_scale=" + std::to_string(s), variant, "pixel_error=0.1"}),
+            192, 192);
+        const Comparison c = compareHeight(r, [&, f = f](glm::dvec2 uv) { return gridSurface(f, 65, 65, s, uv); });
+        std::printf("%s %s s=%+.1f: max |y - ref| = %.3g over %zu pixels\n", variant, name, s, c.maxAbs, c.covered);
+        ASSERT_GT(c.covered, r.pixels() / 2);
+        EXPECT_LT(c.maxAbs, 5e-5 * std::abs(s));
+        for (size_t k = 0; k < r.pixels(); ++k)  // the height AOV is the h the vertex shader sampled
+          if (r.covered(k)) {
+            ASSERT_NEAR(r.at("position", k).y, s * r.at("height", k).x, 1e-6);
+          }
+      }
+}
+
+// A grid coarser than the map reads the mip level whose texels lie as far apart as its vertices: grid 65 on
+// a 129-post map is level log2(128/64) = 1. On columns alternating 0 and 1 the vertices' own posts are all 0,
+// level 1 (llvmpipe's filter of a map not a power of two) 0.51 to 0.99: the reference is the grid's surface
+// through the texture's level 1, read back and sampled on the CPU in double at the vertices' st. What
+// bounds 1e-5: float32 st and interpolation (measured 8.8e-8; level 0 would be off by 0.1).
+TEST_F(HeightMapping, CoarseGridReadsTheMatchingMipLevel) {
+  const std::string map = writeMap("columns129", 129, 129, [](double u, double) { return std::fmod(std::round(u * 128), 2); });
+  const std::vector<std::string> sets = topView({"heightmap=" + map, "grid=65"});
+  const HeightField f = fieldOf(sets);
+  const Render r = renderStep("10.5", sets, 160, 160);
+  const HeightFn level1 = [&](double u, double v) { return f.sample(f.postCoord({u, v}), 1.0); };
+  const Comparison c = compareHeight(r, [&](glm::dvec2 uv) { return gridSurface(level1, 65, 65, 0.2, uv); });
+  std::printf("grid 65 on 129 posts: max |y - ref(level 1)| = %.3g over %zu pixels; level 1 spans %.4f..%.4f\n",
+              c.maxAbs, c.covered, *std::min_element(f.levels[1].h.begin(), f.levels[1].h.end()),
+              *std::max_element(f.levels[1].h.begin(), f.levels[1].h.end()));
+  ASSERT_GT(c.covered, r.pixels() / 2);
+  EXPECT_LT(c.maxAbs, 1e-5);
+}
+
+// The moon: every point moves along its sphere normal N = P by s·h, so |p| = 1 + s·h(v) and the shading
+// normal is that of X(u, v) = S(u, v)·(1 + s·h(v)), X_u × X_v in double, for h = ½ − ½·cos 2πv (a 256×128
+// map, 0 at the poles, 1 at the equator), s = 0.2, at 0.1 < v < 0.9. What bounds |p| − 1: the chords
+// between vertices, in u up to 2π/192 apart on the prec-192 sphere, whose cells sink (a² + b²)/8 = 1.7e-4
+// below it (measured 2.8e-4, bound 5e-4); tessellated within 0.1 px, the vertices lie 4 texels apart
+// (2π/64), sagitta 1.2e-3, and s·h bends 4.8e-4 between them (measured 1.7e-3, bound 2.5e-3). The normal:
+// its linear interpolation across those chords (measured 0.027° and 0.14°, bounds 0.1° and 0.3°).
+TEST_F(HeightMapping, MoonIsDisplacedAlongItsNormal) {
+  const auto h = [](double v) { return 0.5 - 0.5 * std::cos(2 * M_PI * v); };
+  const std::string map = writeMap("moon_bands", 256, 128, [&](double, double v) { return h(v); }, Texels::Cells);
+  const double s = 0.2;
+  struct Case {
+    const char *variant, *prec;
+    double radiusBound, normalBoundDeg;
+  };
+  for (const Case& m : {Case{"variant=vertex", "prec=192", 5e-4, 0.1}, Case{"variant=tessellation", "prec=48", 2.5e-3, 0.3}}) {
+    SCOPED_TRACE(m.variant);
+    const std::vector<std::string> sets = {"object=moon", "moon_heightmap=" + map, "height_scale=0.2", m.prec, m.variant,
+                                           "pixel_error=0.1", "cam_distance=2.6", "cam_pitch=20"};
+    const Render r = renderStep("10.5", sets, 160, 160);
+    const glm::dmat3 view(glm::mat3(orbitCamera(prepare("10.5", sets).params, 1.0f).view));
+    auto X = [&](double u, double v) {
+      const glm::dvec3 S(-std::cos(2 * M_PI * u) * std::sin(M_PI * v), -std::cos(M_PI * v), std::sin(2 * M_PI * u) * std::sin(M_PI * v));
+      return S * (1 + s * h(v));
+    };
+    size_t covered = 0;
+    double radius = 0, normal = 0;
+    for (size_t k = 0; k < r.pixels(); ++k) {
+      const glm::dvec3 uv = r.at("uv", k);
+      if (!r.covered(k) || uv.y < 0.1 || uv.y > 0.9) continue;
+      ++covered;
+      radius = nanMax(radius, std::abs(glm::length(r.at("position", k)) - 1 - s * h(uv.y)));
+      const double e = 1e-6;
+      const glm::dvec3 n = glm::cross(X(uv.x + e, uv.y) - X(uv.x - e, uv.y), X(uv.x, uv.y + e) - X(uv.x, uv.y - e));
+      normal = nanMax(normal, angleDeg(r.at("normal", k), view * (glm::dot(n, X(uv.x, uv.y)) > 0 ? n : -n)));
     }
+    std::printf("%s: max ||p| - 1 - s·h| = %.3g, normal %.3g° over %zu pixels\n", m.variant, radius, normal, covered);
+    ASSERT_GT(covered, r.pixels() / 4);
+    EXPECT_LT(radius, m.radiusBound);
+    EXPECT_LT(normal, m.normalBoundDeg);
+  }
 }
 
 // The grid's error against h(uv)·s grows with every halving of the vertices, measured on the AOVs and by
@@ -198,6 +279,7 @@ TEST_F(HeightMapping, ErrorGrowsAsTheGridCoarsens) {
     const Comparison c = compareHeight(s.r, [&](glm::dvec2 uv) { return 0.2 * sine(uv.x, uv.y); });
     const double panel = s.measured.rmsHeight * 0.2;  // the map spans 0..1: relief = |s|
     std::printf("grid %3d: RMS height error %.3g (AOVs), %.3g (panel), max %.3g\n", grid, c.rms, panel, c.maxAbs);
+    ASSERT_GT(c.covered, s.r.pixels() / 2);
     EXPECT_GT(c.rms, last);
     const double bilinear = 0.2 * 0.5 * std::pow(2 * M_PI, 2) * (9 + 4) / 8 / (128.0 * 128.0);
     EXPECT_NEAR(panel, c.rms, 0.1 * c.rms + bilinear);
@@ -210,14 +292,17 @@ TEST_F(HeightMapping, ErrorGrowsAsTheGridCoarsens) {
 // normals are central differences one texel apart, whose slope is short by 1 − sin(kΔ)/(kΔ) = 0.36 % for
 // this sine at 129 texels (kΔ = 0.15 rad), at most 0.1°, and they are interpolated linearly across a
 // texel, which cuts the turning normal's arc by about (kΔ)²/8 of its swing, ~0.1°; the 1 % allows for
-// silhouette pixels. (At 65 texels both errors quadruple and 58 % of the pixels exceed 0.5°.)
+// silhouette pixels. (At 65 texels both errors quadruple and 58 % of the pixels exceed 0.5°.) The
+// tessellated patches on the same grid, within 0.1 px, take their normals one texel apart too (s = 0.2 and
+// `from_height` only: 32k patches take 1.5 s a frame).
 TEST_F(HeightMapping, NormalsFromHeightFollowTheSurfaceAndTheLecturesDoNot) {
   const std::string map = writeMap("sine129n", 129, 129, sine);
-  for (double s : {0.2, -0.2}) {
-    const std::vector<std::string> sets = topView({"heightmap=" + map, "grid=129", "height_scale=" + std::to_string(s)});
-    std::vector<std::string> lecture = sets;
-    lecture.push_back("normals=lecture");
-    const Render r = renderStep("10.5", sets, 160, 160), l = renderStep("10.5", lecture, 160, 160);
+  for (const auto& [variant, s] : {std::pair{"variant=vertex", 0.2}, std::pair{"variant=vertex", -0.2},
+                                   std::pair{"variant=tessellation", 0.2}}) {
+    SCOPED_TRACE(std::string(variant) + " s=" + std::to_string(s));
+    const std::vector<std::string> sets =
+        topView({"heightmap=" + map, "grid=129", "height_scale=" + std::to_string(s), variant, "pixel_error=0.1"});
+    const Render r = renderStep("10.5", sets, 160, 160);
     const glm::dmat3 view(glm::mat3(orbitCamera(prepare("10.5", sets).params, 1.0f).view));
     size_t covered = 0, within = 0;
     for (size_t k = 0; k < r.pixels(); ++k) {
@@ -228,11 +313,21 @@ TEST_F(HeightMapping, NormalsFromHeightFollowTheSurfaceAndTheLecturesDoNot) {
       const double hv = (sine(uv.x, uv.y + e) - sine(uv.x, uv.y - e)) / (2 * e);
       ++covered;
       within += angleDeg(r.at("normal", k), view * glm::dvec3(-s * hu / 2, 1, s * hv / 2)) <= 0.5;
+    }
+    std::printf("%s s=%+.1f: %.2f %% within 0.5° over %zu pixels\n", variant, s, 100.0 * within / covered, covered);
+    ASSERT_GT(covered, r.pixels() / 2);
+    EXPECT_GE(double(within), 0.99 * covered);
+    if (std::string(variant) == "variant=tessellation") continue;
+    std::vector<std::string> lecture = sets;
+    lecture.push_back("normals=lecture");
+    const Render l = renderStep("10.5", lecture, 160, 160);
+    size_t lectureCovered = 0;
+    for (size_t k = 0; k < l.pixels(); ++k)
       if (l.covered(k)) {
+        ++lectureCovered;
         ASSERT_LT(angleDeg(l.at("normal", k), view * glm::dvec3(0, 1, 0)), 1e-3);
       }
-    }
-    EXPECT_GE(double(within), 0.99 * covered) << "s = " << s;
+    ASSERT_GT(lectureCovered, l.pixels() / 2);
   }
 }
 
@@ -306,6 +401,7 @@ TEST_F(HeightMapping, ColourMapUsesItsLuminanceAndSaysSo) {
   for (const auto& note : s.notes) said |= note.warning && note.text.find("Rec.709 luminance") != std::string::npos;
   EXPECT_TRUE(said);
   const Comparison c = compareHeight(s.r, [&](glm::dvec2 uv) { return gridSurface(luminance, n, n, 0.2, uv); });
+  ASSERT_GT(c.covered, s.r.pixels() / 2);
   EXPECT_LT(c.maxAbs, 1e-5);  // float32 luminance and interpolation
 }
 
