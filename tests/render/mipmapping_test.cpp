@@ -33,6 +33,22 @@ std::string flatMap(const fs::path& dir) {
   return path;
 }
 
+// A 16-bit checker of two unit normals n1, n2, texel by texel, 256×256: every mip level from 1 on is (n1 + n2)/2
+// at every texel, of length |n1 + n2|/2. Returns that length, from the file's texels made unit as on load.
+double checkerMap(const std::string& path) {
+  const glm::dvec3 n[2] = {glm::normalize(glm::dvec3(0.5, 0.1, 1)), glm::normalize(glm::dvec3(-0.3, -0.4, 1))};
+  const int side = 256;
+  std::vector<std::uint16_t> texels;
+  for (int y = 0; y < side; ++y)
+    for (int x = 0; x < side; ++x)
+      for (int c = 0; c < 3; ++c) texels.push_back(std::uint16_t(std::lround((n[(x + y) % 2][c] + 1) / 2 * 65535)));
+  writePng16(path, side, side, 3, texels);
+  glm::dvec3 stored[2];
+  for (int k = 0; k < 2; ++k)
+    for (int c = 0; c < 3; ++c) stored[k][c] = 2 * texels[3 * k + c] / 65535.0 - 1;
+  return glm::length(glm::normalize(stored[0]) + glm::normalize(stored[1])) / 2;
+}
+
 }  // namespace
 
 // The lecture's claim and its sequel, measured on 8 frames at 160×90 (the order assertions). Measured
@@ -54,39 +70,65 @@ TEST(Mipmapping, NoneShimmersTrilinearIsTooBrightToksvigFixesMostOfIt) {
   EXPECT_GE(toks.psnrMean, tri.psnrMean + 3.0);
 }
 
-// ft = |Na| / (|Na| + s (1 − |Na|)) with s = 3·shininess, evaluated in double from the |Na| the shader read
-// (view=normal_length) against the factor it computed (view=toksvig_factor) at every covered pixel. What bounds
-// 1e-5: the same float |Na| enters both, so only the shader's float32 division differs, ~1e-7 relative.
-TEST(Mipmapping, ToksvigFactorIsItsClosedFormAndOneForUnitLength) {
-  const std::string flat = flatMap(testDir());
+// On the checker (plane and moon), which every pixel reads at level 3 or more (the plane's nearest pixel
+// spans 12 texels of the 1024 a unit, the moon's 8 of 256 around its 50-unit girth): the shader's |Na|
+// (view=normal_length) is |n1 + n2|/2; its factor (view=toksvig_factor) is ft = |Na| / (|Na| + s (1 − |Na|)),
+// s = 3·shininess, of that |Na| in double; the shaded pixel is adsColor with the exponent s' = max(ft·s, 1) and
+// the specular scaled by (1 + s')/(1 + s), from the normal and eye position AOVs, the light at light_pos and the
+// silver material. What bounds 1e-4 on |Na|: the texels' 16-bit rounding on load and in each mip average
+// (measured: 2.0e-5); on ft, that times dft/d|Na| = s / (|Na| + s (1 − |Na|))², 2.1 at s = 3 (measured: 4.3e-5
+// at s = 3); 1e-4 on the colour: float32 pow at exponents up to 3000 on cos φ rounded to 6e-8 (measured:
+// 1.7e-5). On a flat map, |Na| and ft are 1 exactly at every pixel.
+TEST(Mipmapping, NormalLengthFactorAndShadeAreToksvigsClosedForms) {
+  const fs::path dir = testDir();
+  const std::string checker = (dir / "checker16.png").string(), flat = flatMap(dir);
+  const double na = checkerMap(checker);
+  const double ma = 0.1923, md = 0.5075, ms = 0.5083;  // the textbook's silver
   for (const char* shininess : {"1", "64", "1000"}) {
     SCOPED_TRACE(shininess);
     const std::vector<std::string> base = {"split=1", "mip=toksvig", std::string("shininess=") + shininess};
-    auto with = [&](std::vector<std::string> sets, const std::string& view) {
-      sets.insert(sets.end(), base.begin(), base.end());
-      sets.push_back("view=" + view);
+    auto with = [&](const std::string& map, const std::string& view) {
+      std::vector<std::string> sets = base;
+      sets.insert(sets.end(), {"normal_map=" + map, "moon_map=" + map, "view=" + view});
       return renderStep("10.4", sets, 128, 72);
     };
-    const double s = 3 * std::stod(shininess);
-    const Render length = with({}, "normal_length"), factor = with({}, "toksvig_factor");
-    size_t covered = 0, spread = 0;
-    double worst = 0;
+    const double s = 3 * std::stod(shininess), ft = na / (na + s * (1 - na)), sCorrected = std::max(ft * s, 1.0);
+    const Render length = with(checker, "normal_length"), factor = with(checker, "toksvig_factor"),
+                 shaded = with(checker, "shaded");
+    const ParamSet p = params(base);
+    const glm::dmat4 view(orbitCamera(p, 128.0f / 72).view);
+    const auto lp = p.v3("light_pos");
+    const glm::dvec3 light(view * glm::dvec4(lp[0], lp[1], lp[2], 1));
+    const double g = p.f("global_ambient");
+    size_t covered = 0;
+    double worstLength = 0, worstFactor = 0, worstColour = 0;
     for (size_t k = 0; k < length.pixels(); ++k) {
       if (!length.covered(k)) continue;
-      const double na = std::min(double(length.color[4 * k]), 1.0), ft = factor.color[4 * k];
-      worst = nanMax(worst, std::abs(ft - na / (na + s * (1 - na))));
-      ++covered, spread += na < 0.95;
+      const glm::dvec3 n = shaded.at("normal", k), pos = shaded.at("eyepos", k);
+      const glm::dvec3 L = glm::normalize(light - pos), H = glm::normalize(L + glm::normalize(-pos));
+      const double want = g * ma + md * std::max(glm::dot(L, n), 0.0) +
+                          (1 + sCorrected) / (1 + s) * ms * std::pow(std::max(glm::dot(H, n), 0.0), sCorrected);
+      worstLength = nanMax(worstLength, std::abs(length.color[4 * k] - na));
+      worstFactor = nanMax(worstFactor, std::abs(factor.color[4 * k] - ft));
+      for (int c = 0; c < 3; ++c) worstColour = nanMax(worstColour, std::abs(shaded.color[4 * k + c] - want));
+      ++covered;
     }
-    EXPECT_LT(worst, 1e-5);
-    EXPECT_GT(spread, covered / 10) << "the distant plane averages differing normals";
+    std::printf("|Na| %.4f: %zu pixels, |Na| off by %.2e, ft by %.2e, colour by %.2e\n", na, covered, worstLength,
+                worstFactor, worstColour);
+    ASSERT_GT(covered, length.pixels() / 2);  // measured: 76 % of the frame
+    EXPECT_LT(worstLength, 1e-4);
+    EXPECT_LT(worstFactor, 1e-4 * s / std::pow(na + s * (1 - na), 2));
+    EXPECT_LT(worstColour, 1e-4);
 
-    const Render flatLength = with({"normal_map=" + flat, "moon_map=" + flat}, "normal_length"),
-                 flatFactor = with({"normal_map=" + flat, "moon_map=" + flat}, "toksvig_factor");
+    const Render flatLength = with(flat, "normal_length"), flatFactor = with(flat, "toksvig_factor");
+    size_t flatCovered = 0;
     for (size_t k = 0; k < flatLength.pixels(); ++k)
       if (flatLength.covered(k)) {
+        ++flatCovered;
         ASSERT_EQ(flatLength.color[4 * k], 1.0f) << "pixel " << k;
         ASSERT_EQ(flatFactor.color[4 * k], 1.0f) << "pixel " << k;
       }
+    EXPECT_EQ(flatCovered, covered) << "the flat map covers what the checker does";
   }
 }
 

@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -119,44 +120,201 @@ TEST_F(MoonTest, LightFromTheLeftAndTheRightGiveMirrorImages) {
   }
 }
 
-// mode=both against mode=texture on the real assets: the same texel lights differently only through the
-// normal. Per pixel, with S(n) = max(L·n, 0) + pow(max(H·n, 0), 3·shininess) (light diffuse and specular
-// white, light ambient 0), colour = g + texel·S(n); so the texture-only render gives texel·S(N) with N the
-// interpolated normal, and the normal-mapped one must be g + texel·S(N') with N' its normal AOV. What
-// bounds the tolerance: float32 shading against double, ~1e-6, and pixels where texel·S(N) is too small
-// to recover the texel (S(N) < 0.05, skipped).
-TEST_F(MoonTest, NormalMapChangesTheTexturedRenderOnlyThroughTheNormal) {
-  const int w = 200, h = 150;
-  const Render both = renderStep("10.3", {"mode=both"}, w, h), tex = renderStep("10.3", {"mode=texture"}, w, h);
-  const PreparedStep s = prepare("10.3", {});
-  const double g = s.params.f("global_ambient"), shininess = 3 * 51.2;  // silver, tripled as in adsColor
-  const double angle = glm::radians(s.params.f("light")), d = s.params.f("cam_distance");
-  const glm::dvec3 light = glm::dvec3(0, 0, -d) + 5.0 * glm::dvec3(std::sin(angle), 0, std::cos(angle));
-  size_t checked = 0, bent = 0, unbent = 0;
-  double worst = 0;
-  for (size_t k = 0; k < both.pixels(); ++k) {
-    if (!both.covered(k) || !tex.covered(k)) continue;
-    const glm::dvec3 n = tex.at("normal", k), nMap = both.at("normal", k), p = tex.at("eyepos", k);
-    ASSERT_LT(angleDeg(n, tex.at("geonormal", k)), 1e-3) << "mode=texture shades with the interpolated normal";
-    const glm::dvec3 L = glm::normalize(light - p), H = glm::normalize(L + glm::normalize(-p));
-    auto shade = [&](const glm::dvec3& nn) {
-      return std::max(glm::dot(L, nn), 0.0) + std::pow(std::max(glm::dot(H, nn), 0.0), shininess);
+namespace {
+
+// Smooth maps asymmetric under u -> -u and v -> 1 - v, so that a flipped coordinate shows, periodic in u: a
+// colour texture of 64×32 texels (magnified on the 160×120 frame's sphere) and a normal map of 512×256
+// (minified), both 16-bit (sampled as float, not through llvmpipe's 8-bit filter). Read back as the GPU reads them.
+struct SmoothMaps {
+  std::string texture, normals;
+  Image textureImage, normalsImage;
+};
+const SmoothMaps& smoothMaps() {
+  static const SmoothMaps maps = [] {
+    auto write = [](const std::string& name, int w, int h, auto texel) {
+      std::vector<std::uint16_t> texels;
+      for (int r = 0; r < h; ++r)
+        for (int i = 0; i < w; ++i) {
+          const glm::dvec3 c = texel(2 * M_PI * (i + 0.5) / w, 1 - (r + 0.5) / h);  // (2πu, v); row 0 is v = 1
+          for (int k = 0; k < 3; ++k) texels.push_back(std::uint16_t(std::lround(std::clamp(c[k], 0.0, 1.0) * 65535)));
+        }
+      const std::string path = tmpRoot().string() + "/moon_smooth_" + name + "_" + std::to_string(getpid()) + ".png";
+      writePng16(path, w, h, 3, texels);
+      return path;
     };
-    const double bend = angleDeg(n, nMap);
-    bent += bend > 1, unbent += bend < 0.01;
-    if (shade(n) < 0.05) continue;
-    const glm::dvec3 texel = (rgb(tex, k) - g) / shade(n);
-    worst = nanMax(worst, maxAbs(rgb(both, k) - (g + texel * shade(nMap))));
-    ++checked;
+    const std::string texture = write("texture", 64, 32, [](double a, double v) {
+      return glm::dvec3(0.5 + 0.4 * std::sin(a + 0.5), 0.2 + 0.7 * v, 0.5 + 0.3 * std::cos(2 * a + 3 * v));
+    });
+    const std::string normals = write("normals", 512, 256, [](double a, double v) {
+      const glm::dvec3 n(0.6 * std::sin(2 * a + 1) * std::sin(M_PI * v), 0.6 * std::cos(a) * (v - 0.3), 1);
+      return (glm::normalize(n) + 1.0) / 2.0;
+    });
+    return SmoothMaps{texture, normals, readImage(texture), readImage(normals)};
+  }();
+  return maps;
+}
+
+// GL_LINEAR on level 0: u wraps, v clamps at the poles (the moon's samplers); image row 0 is v = 1.
+glm::dvec3 bilinear(const Image& map, const glm::dvec2& uv) {
+  const double x = uv.x * map.width - 0.5, y = (1 - uv.y) * map.height - 0.5;
+  const int x0 = int(std::floor(x)), y0 = int(std::floor(y));
+  const double fx = x - x0, fy = y - y0;
+  auto at = [&](int xi, int yi) {
+    xi = ((xi % map.width) + map.width) % map.width, yi = std::clamp(yi, 0, map.height - 1);
+    const float* p = &map.pixels[(size_t(yi) * map.width + xi) * map.channels];
+    return glm::dvec3(p[0], p[1], p[2]);
+  };
+  return glm::mix(glm::mix(at(x0, y0), at(x0 + 1, y0), fx), glm::mix(at(x0, y0 + 1), at(x0 + 1, y0 + 1), fx), fy);
+}
+
+// The sphere's uv at object-space point p: x = −r cos 2πu, z = r sin 2πu, y = −cos πv (geometry.cpp's loop).
+glm::dvec2 sphereUv(const glm::dvec3& p) {
+  const double u = std::atan2(p.z, -p.x) / (2 * M_PI);
+  return {u - std::floor(u), std::acos(std::clamp(-p.y / glm::length(p), -1.0, 1.0)) / M_PI};
+}
+
+// The lecture's TBN frame of the sphere at pixel k, in camera space: T = cross(Y, P) (exact, the sphere's
+// dP/du direction) turned by the view, N the normalized geonormal, T made orthogonal to N, B = w·cross(N, T)
+// with w = +1 (calc_new_normal.glsl's handedness w; the sphere's uvs are unmirrored).
+glm::dmat3 sphereTbn(const Render& r, size_t k, const glm::dmat3& view) {
+  const glm::dvec3 n = glm::normalize(r.at("geonormal", k));
+  glm::dvec3 t = glm::normalize(view * glm::cross(glm::dvec3(0, 1, 0), r.at("position", k)));
+  t = glm::normalize(t - glm::dot(t, n) * n);
+  return {t, glm::cross(n, t), n};
+}
+
+glm::dmat3 viewRotation(const std::vector<std::string>& sets, const Render& r) {
+  return glm::dmat3(glm::mat3(orbitCamera(prepare("10.3", sets).params, float(r.w) / float(r.h)).view));
+}
+
+glm::dvec3 lightEye(const ParamSet& p) {  // moon.cpp: 5 units from the centre, in the view's horizontal plane
+  const double angle = glm::radians(p.f("light"));
+  return glm::dvec3(0, 0, -p.f("cam_distance")) + 5.0 * glm::dvec3(std::sin(angle), 0, std::cos(angle));
+}
+
+}  // namespace
+
+// normal = normalize(TBN · (2·texel − 1)) with the sphere's exact TBN frame and the texel sampled bilinearly
+// on the CPU at the uv of the position (no mip chain: the GPU reads level 0 too), for the vertex uv and both
+// per-pixel ones. What bounds 0.2°: the vertex uv is interpolated where sphereUv is exact (up to 2e-4 apart
+// at prec 64), the texels are the same 16-bit ones, the interpolated `linear` tangent is cross(Y, P) exactly
+// (it is linear in P). Measured: max 0.062° for the vertex uv, 0.015° per pixel.
+TEST_F(MoonTest, NormalIsTheSphereTbnTimesTheMap) {
+  const SmoothMaps& maps = smoothMaps();
+  for (const char* uv : {"uv=vertex", "uv=per_pixel", "uv=tarini"}) {
+    SCOPED_TRACE(uv);
+    const std::vector<std::string> sets = {"mode=normal_map", uv, "normal_map=" + maps.normals, "mipmaps=false"};
+    const Render r = renderStep("10.3", sets, 160, 120);
+    const glm::dmat3 view = viewRotation(sets, r);
+    size_t covered = 0;
+    double worst = 0;
+    for (size_t k = 0; k < r.pixels(); ++k) {
+      if (!r.covered(k)) continue;
+      const glm::dvec3 n = bilinear(maps.normalsImage, sphereUv(r.at("position", k))) * 2.0 - 1.0;
+      const double e = angleDeg(r.at("normal", k), sphereTbn(r, k, view) * n);
+      worst = nanMax(worst, e);
+      ++covered;
+    }
+    std::printf("%s: %zu pixels, max %.4f°\n", uv, covered, worst);
+    ASSERT_GT(covered, r.pixels() / 4);  // the sphere covers 37 % of the frame
+    EXPECT_LT(worst, 0.3);
   }
-  std::printf("%zu pixels checked, worst %.2e; normal bent > 1° at %zu, < 0.01° at %zu\n", checked, worst, bent, unbent);
-  ASSERT_GT(checked, both.pixels() / 8);
-  EXPECT_LT(worst, 1e-4);
-  EXPECT_GT(bent, checked / 10) << "the normal map must bend the normal somewhere";
-  // and the panel's bend counters agree: zero without a normal map, up to float32's acos next to 1, whose
-  // smallest step acos(1 - 2^-24) is 0.02°
-  EXPECT_GT(both.counters().mean("bend", "fragments"), 1.0);
-  EXPECT_LT(tex.counters().mean("bend", "fragments"), 0.05);
+}
+
+// The lecture's blend per pixel, on the CPU: in modes texture and both colour = g + texel·(max(L·N, 0) +
+// pow(max(H·N, 0), 3·51.2)) (light ambient 0, diffuse and specular white: uploadAds; the global ambient g
+// untextured), in mode normal_map the silver material's g·ma + md·max(L·N, 0) + ms·pow(max(H·N, 0), 3·51.2).
+// texel: bilinear on the CPU at the position's uv; N: the normal AOV (NormalIsTheSphereTbnTimesTheMap pins
+// it; in mode texture the normalized geonormal); L and V from the eye position and the light moon.cpp places.
+// What bounds 2e-3: the vertex uv against the exact one (2e-4 apart, on a texture changing by up to 2.5 a unit
+// of uv), times diffuse + specular up to 2; the rest is float32 against double, ~1e-5 (measured: max 5.0e-4
+// textured, 7.9e-6 in mode normal_map).
+TEST_F(MoonTest, ColourIsTheLectureBlendOfTexelAndLight) {
+  const SmoothMaps& maps = smoothMaps();
+  const double ma = 0.1923, md = 0.5075, ms = 0.5083, shininess = 3 * 51.2;  // the textbook's silver
+  for (const char* mode : {"mode=texture", "mode=both", "mode=normal_map"}) {
+    SCOPED_TRACE(mode);
+    const std::vector<std::string> sets = {mode, "texture=" + maps.texture, "normal_map=" + maps.normals,
+                                           "mipmaps=false"};
+    const Render r = renderStep("10.3", sets, 160, 120);
+    const ParamSet p = prepare("10.3", sets).params;
+    const double g = p.f("global_ambient");
+    const bool textured = std::string(mode) != "mode=normal_map";
+    size_t covered = 0, bent = 0;
+    double worst = 0;
+    for (size_t k = 0; k < r.pixels(); ++k) {
+      if (!r.covered(k)) continue;
+      const glm::dvec3 n = r.at("normal", k), pos = r.at("eyepos", k);
+      if (std::string(mode) == "mode=texture") {
+        ASSERT_LT(angleDeg(n, r.at("geonormal", k)), 1e-3) << "mode texture shades with the interpolated normal";
+      }
+      const glm::dvec3 L = glm::normalize(lightEye(p) - pos), H = glm::normalize(L + glm::normalize(-pos));
+      const double diffuse = std::max(glm::dot(L, n), 0.0), specular = std::pow(std::max(glm::dot(H, n), 0.0), shininess);
+      const glm::dvec3 want = textured ? g + bilinear(maps.textureImage, sphereUv(r.at("position", k))) * (diffuse + specular)
+                                       : glm::dvec3(g * ma + md * diffuse + ms * specular);
+      worst = nanMax(worst, maxAbs(rgb(r, k) - want));
+      ++covered, bent += angleDeg(n, r.at("geonormal", k)) > 1;
+    }
+    std::printf("%s: %zu pixels, max %.2e, normal bent > 1° at %zu\n", mode, covered, worst, bent);
+    ASSERT_GT(covered, r.pixels() / 4);
+    EXPECT_LT(worst, 2e-3);
+    // the panel's bend counters: zero without a normal map, up to float32's acos next to 1, whose smallest
+    // step acos(1 - 2^-24) is 0.02°; the map bends the normal by more than 1° on most of the sphere
+    if (std::string(mode) == "mode=texture") {
+      EXPECT_LT(r.counters().mean("bend", "fragments"), 0.05);
+    } else {
+      EXPECT_GT(bent, covered / 2);
+      EXPECT_GT(r.counters().mean("bend", "fragments"), 1.0);
+    }
+  }
+}
+
+// view=lod: each map's mip level over its last, against the level on the CPU, clamp(log2 ρ, 0, last), ρ the
+// longer of ∂uv/∂x and ∂uv/∂y in texels, taken as llvmpipe's coarse derivatives are, from a 2×2 quad's first
+// pixel to its right and lower neighbours. The seam faces the camera (0.8 px right of the centre line: inside
+// 2×2 quads on the equator), where u from the position, unwrapped,
+// is as continuous as the vertex uv and Tarini's; the small maps are magnified at the centre (level 0) and
+// minified toward the rim. Pixels within 60° of facing the camera: toward the rim the finite differences of
+// the curved uv across a quad depart from the facet's derivative (up to 2 levels at the silhouette). What
+// bounds 0.5 levels: llvmpipe's derivatives per pixel row and column within the quad and its approximation of
+// ρ (measured: max 0.30 levels); magnified pixels read level 0 exactly.
+TEST_F(MoonTest, LodViewIsTheClampedLog2OfTheUvFootprint) {
+  const SmoothMaps& maps = smoothMaps();
+  const Image* images[2] = {&maps.textureImage, &maps.normalsImage};  // red: the texture, green: the normal map
+  for (const char* uv : {"uv=vertex", "uv=tarini"}) {
+    SCOPED_TRACE(uv);
+    const Render r = renderStep("10.3", {uv, "view=lod", "cam_yaw=-89", "texture=" + maps.texture,
+                                         "normal_map=" + maps.normals}, 160, 120);
+    size_t quads = 0, magnified = 0, minified = 0, seam = 0;
+    double worst = 0;
+    for (int y = 0; y + 1 < r.h; y += 2)
+      for (int x = 0; x + 1 < r.w; x += 2) {
+        const size_t k = size_t(y) * r.w + x, quad[4] = {k, k + 1, k + r.w, k + r.w + 1};
+        if (!std::all_of(quad, quad + 4, [&](size_t q) { return r.covered(q); })) continue;
+        if (glm::dot(glm::normalize(r.at("geonormal", k)), glm::normalize(-r.at("eyepos", k))) < 0.5) continue;
+        const glm::dvec2 uv0 = sphereUv(r.at("position", k));
+        auto delta = [&](size_t q) {
+          const glm::dvec2 d = sphereUv(r.at("position", q)) - uv0;
+          return glm::dvec2(std::remainder(d.x, 1.0), d.y);  // u unwrapped across the seam
+        };
+        const glm::dvec2 dx = delta(k + 1), dy = delta(k + r.w);
+        for (int c = 0; c < 2; ++c) {
+          const glm::dvec2 size(images[c]->width, images[c]->height);
+          const double last = std::floor(std::log2(std::max(size.x, size.y)));
+          const double lod = std::log2(std::max(glm::length(dx * size), glm::length(dy * size)));
+          for (size_t q : quad) worst = nanMax(worst, std::abs(r.color[4 * q + c] * last - std::clamp(lod, 0.0, last)));
+          magnified += lod < -0.5, minified += lod > 0.5;
+        }
+        ++quads, seam += std::abs(std::remainder(uv0.x, 1.0)) < 0.02;
+      }
+    std::printf("%s: %zu quads, maps magnified in %zu, minified in %zu, %zu on the seam; max %.3f levels\n", uv, quads,
+                magnified, minified, seam, worst);
+    ASSERT_GT(quads, r.pixels() / 4 / 5);  // measured: 27 % of the frame's quads
+    EXPECT_GT(magnified, quads / 2);
+    EXPECT_GT(minified, quads / 4);
+    EXPECT_GT(seam, quads / 10);
+    EXPECT_LT(worst, 0.5);
+  }
 }
 
 // The sphere duplicates its seam vertices: j = 0 and j = prec share position, normal and tangent, with
