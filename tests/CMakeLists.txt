@@ -35,6 +35,9 @@ foreach(file ${mutant_files})
   add_test(NAME mutants.${step} COMMAND mutation_check $<TARGET_FILE:render_tests> ${file})
   set_tests_properties(mutants.${step} PROPERTIES LABELS mutation TIMEOUT 1500)
 endforeach()
+# The check itself: mutants that change nothing a test sees must be reported as survivors, and fail it.
+add_test(NAME mutants.self COMMAND mutation_check $<TARGET_FILE:render_tests> ${CMAKE_CURRENT_SOURCE_DIR}/mutation/self/equivalent.toml)
+set_tests_properties(mutants.self PROPERTIES LABELS mutation PASS_REGULAR_EXPRESSION "5 of 5 mutants passed every test")
 
 if(CGLAB_FUZZ)
   add_subdirectory(fuzz)
