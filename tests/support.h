@@ -122,7 +122,10 @@ inline std::vector<std::vector<std::string>> rangeEnds(const std::string& step) 
 }
 
 // Renders every case small and asserts no NaN or inf in the colour or any AOV, and a unit `normal`.
+// Some cases legitimately cover nothing (the camera inside a culled sphere), so the floor is over the cases:
+// most of them must draw the object, or the unit-length check runs on no pixel.
 inline void expectFiniteEverywhere(const std::string& step, const std::vector<std::vector<std::string>>& cases) {
+  size_t drawn = 0;
   for (const auto& c : cases) {
     std::string label;
     for (const auto& s : c) label += s + " ";
@@ -130,12 +133,17 @@ inline void expectFiniteEverywhere(const std::string& step, const std::vector<st
     const Render r = renderStep(step, c, 64, 48);
     EXPECT_TRUE(allFinite(r.color));
     for (const auto& [name, data] : r.aovs) EXPECT_TRUE(allFinite(data)) << name;
+    size_t covered = 0;
     for (size_t k = 0; k < r.pixels(); ++k) {
-      if (r.covered(k) && r.aovs.count("normal")) {
+      if (!r.covered(k)) continue;
+      ++covered;
+      if (r.aovs.count("normal")) {
         ASSERT_NEAR(glm::length(r.at("normal", k)), 1.0, 1e-4);
       }
     }
+    drawn += covered >= r.pixels() / 20;
   }
+  EXPECT_GE(drawn, cases.size() / 2) << "fewer than half of the cases drew the object on a twentieth of the frame";
 }
 
 }  // namespace cglab::test

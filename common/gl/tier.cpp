@@ -8,29 +8,21 @@ namespace cglab::gl {
 
 namespace {
 Capabilities g_caps;
+
+struct Named {
+  Tier tier;
+  const char *name, *option;
+};
+constexpr Named kTiers[] = {{Tier::Gl45, "GL 4.5 core", "4.5"}, {Tier::Gl41, "GL 4.1 core", "4.1"}, {Tier::Es30, "OpenGL ES 3.0", "es3.0"}};
+const Named& named(Tier t) { return kTiers[int(t)]; }  // kTiers in the enum's order
 }  // namespace
 
-const char* tierName(Tier t) {
-  switch (t) {
-    case Tier::Gl45: return "GL 4.5 core";
-    case Tier::Gl41: return "GL 4.1 core";
-    case Tier::Es30: return "OpenGL ES 3.0";
-  }
-  return "";
-}
-
-const char* tierOption(Tier t) {
-  switch (t) {
-    case Tier::Gl45: return "4.5";
-    case Tier::Gl41: return "4.1";
-    case Tier::Es30: return "es3.0";
-  }
-  return "";
-}
+const char* tierName(Tier t) { return named(t).name; }
+const char* tierOption(Tier t) { return named(t).option; }
 
 std::optional<Tier> tierOfOption(const std::string& option) {
-  for (Tier t : {Tier::Gl45, Tier::Gl41, Tier::Es30})
-    if (option == tierOption(t)) return t;
+  for (const Named& n : kTiers)
+    if (option == n.option) return n.tier;
   return std::nullopt;
 }
 
