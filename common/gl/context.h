@@ -1,5 +1,6 @@
-// OpenGL contexts: EGL surfaceless for headless work (no X, no GLFW), GLFW for windows. Both load the same
-// GL 4.5 core entry points through glad, and both draw into a framework-owned Framebuffer.
+// OpenGL contexts: EGL surfaceless for headless work (no X, no GLFW), GLFW for windows. Both make the best
+// GL tier's context (common/gl/tier.h), load the same entry points through glad, and draw into a
+// framework-owned Framebuffer.
 #pragma once
 
 #include <string>
@@ -10,8 +11,9 @@ namespace cglab::gl {
 // errors reported through KHR_debug: a debug context with synchronous output costs about 1 ms a frame.
 bool debugRequested();
 
-// Headless GL 4.5 core context on EGL's Mesa surfaceless platform. Throws std::runtime_error with the
-// fix (install Mesa's EGL) if no such context can be made.
+// Headless context on EGL's Mesa surfaceless platform, of the first tier of gl::tiersToTry() EGL makes.
+// Throws std::runtime_error with the fix (install Mesa's EGL) when EGL is missing, and with what the machine
+// offers when no tier's context can be made.
 class HeadlessContext {
  public:
   explicit HeadlessContext(bool debug = debugRequested());
