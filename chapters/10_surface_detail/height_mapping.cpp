@@ -35,7 +35,8 @@ class HeightMapping : public Step {
                           "lecture: the undisplaced normal (lighting ignores the relief); from_height: the map's slope"),
         ParamDecl::choice("variant", "vertex", {"vertex", "tessellation"},
                           "displace the mesh's vertices (the lecture) or tessellated ones (GL 4 tessellation shaders)")
-            .cpuOnly(),
+            .cpuOnly()
+            .needing("tessellation", "tessellation"),
         ParamDecl::integer("grid", 0, 0, 2048, "vertices", "terrain vertices along the map's longer side; 0: from map and view")
             .cpuOnly(),
         ParamDecl::integer("prec", 48, 3, 1024, "", "moon sphere resolution (textbook 48)").cpuOnly(),

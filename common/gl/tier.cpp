@@ -3,11 +3,14 @@
 #include <cstdlib>
 
 #include "common/gl/gl.h"
+#include "common/i18n/text.h"
+#include "common/params/params.h"
 
 namespace cglab::gl {
 
 namespace {
 Capabilities g_caps;
+bool g_made = false;  // loadCapabilities ran: a context exists
 
 struct Named {
   Tier tier;
@@ -54,9 +57,23 @@ void loadCapabilities(Tier t) {
   c.floatColorTargets = !c.es || GLAD_GL_EXT_color_buffer_float;
   c.floatTextureFiltering = !c.es || GLAD_GL_OES_texture_float_linear;
   g_caps = c;
+  g_made = true;
 }
 
 const Capabilities& capabilities() { return g_caps; }
+
+namespace {
+// params' CapabilityCheck: on the context made, or before one on the tier asked for; "" where not known yet
+std::string missingCapability(const std::string& capability) {
+  const std::optional<Tier> t = g_made ? std::optional<Tier>(g_caps.tier) : requestedTier();
+  if (!t) return "";
+  const bool es = *t == Tier::Es30;  // what the tiers lack for good, context or not
+  if (capability == "tessellation" && es) return trf("%s has no tessellation shaders", tierName(*t));
+  if (capability == "geometry_shaders" && es) return trf("%s has no geometry shaders", tierName(*t));
+  return "";
+}
+[[maybe_unused]] const bool kCapabilityCheck = (setCapabilityCheck(&missingCapability), true);
+}  // namespace
 
 std::string shaderHeader() {
   const Capabilities& c = g_caps;

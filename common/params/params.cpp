@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -115,6 +116,20 @@ std::string ParamDecl::format(const std::array<double, 3>& v) const {
   return shortest(v[0]);
 }
 
+namespace {
+CapabilityCheck g_capabilityCheck = nullptr;
+}  // namespace
+
+CapabilityCheck setCapabilityCheck(CapabilityCheck check) { return std::exchange(g_capabilityCheck, check); }
+
+std::string unavailableChoice(const ParamDecl& d, size_t k) {
+  if (!g_capabilityCheck || k >= d.choices.size()) return "";
+  for (const auto& [choice, capability] : d.needs)
+    if (choice == d.choices[k])
+      if (std::string why = g_capabilityCheck(capability); !why.empty()) return why;
+  return "";
+}
+
 std::array<double, 3> ParamDecl::parse(const std::string& raw) const {
   const std::string text = trim(raw);
   auto fail = [&](const std::string& why) -> InputError {
@@ -122,8 +137,13 @@ std::array<double, 3> ParamDecl::parse(const std::string& raw) const {
                           typeName().c_str(), rangeText().c_str()) + (unit.empty() ? "" : " (" + unit + ")"));
   };
   if (type == ParamType::Enum) {
-    for (size_t k = 0; k < choices.size(); ++k)
-      if (choices[k] == text) return {double(k), 0, 0};
+    for (size_t k = 0; k < choices.size(); ++k) {
+      if (choices[k] != text) continue;
+      if (const std::string why = unavailableChoice(*this, k); !why.empty())
+        throw InputError(trf("parameter '%s': %s cannot be drawn here: %s; choose %s", name.c_str(),
+                             text.c_str(), why.c_str(), rangeText().c_str()));
+      return {double(k), 0, 0};
+    }
     throw fail("unknown choice");
   }
   if (type == ParamType::Bool) {

@@ -36,6 +36,8 @@ struct ParamDecl {
                                      // program per value, and the code the value rules out is not in it
   bool allowNone = false;            // Image, Mesh: empty text means "none" (the step does without)
   std::string group;                 // "": the step's own; else a shared group the panel folds ("light", "camera")
+  // Enum: choices that need a GL capability some tiers lack (common/gl/tier.h): choice, capability
+  std::vector<std::pair<std::string, std::string>> needs;
 
   // Builders, so a declaration reads as one line in a step.
   static ParamDecl real(std::string name, double def, double min, double max, std::string unit, std::string doc);
@@ -51,6 +53,10 @@ struct ParamDecl {
   ParamDecl& compiledIn();  // a choice, integer or flag only: the #define holds its index, value or true/false
   ParamDecl& orNone() { allowNone = true; return *this; }
   ParamDecl& inGroup(std::string g) { group = std::move(g); return *this; }
+  ParamDecl& needing(std::string choice, std::string capability) {
+    needs.emplace_back(std::move(choice), std::move(capability));
+    return *this;
+  }
 
   std::string typeName() const;
   bool isText() const { return type == ParamType::Image || type == ParamType::Mesh; }
@@ -61,6 +67,14 @@ struct ParamDecl {
   std::array<double, 3> parse(const std::string& text) const;
   nlohmann::json json() const;
 };
+
+// Why the GL that draws cannot do `capability` ("" where it can or where that is not known yet): set by the GL
+// layer (common/gl/tier.h), so that a choice needing it is refused by --set and shown disabled in the panel,
+// with the reason, before any shader fails.
+using CapabilityCheck = std::string (*)(const std::string& capability);
+CapabilityCheck setCapabilityCheck(CapabilityCheck check);  // returns the one before
+// Why choice `k` of `d` cannot be drawn here; "" when it can.
+std::string unavailableChoice(const ParamDecl& d, size_t k);
 
 // The values of one step's parameters. Declaration order is kept (it is the panel's order).
 class ParamSet {

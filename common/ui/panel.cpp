@@ -102,8 +102,12 @@ bool Panel::widget(const std::string& step, const ParamDecl& d, ParamSet& p) {
       const size_t now = size_t(v[0]);
       if (ImGui::BeginCombo(id.c_str(), seen(shownChoice(step, d, now)))) {
         for (size_t k = 0; k < d.choices.size(); ++k) {
+          const std::string why = unavailableChoice(d, k);  // the GL tier cannot draw it: shown, not chosen
+          if (!why.empty()) ImGui::BeginDisabled();
           if (ImGui::Selectable(seen(shownChoice(step, d, k)), k == now)) v[0] = double(k), changed = k != now;
-          if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", seen(shownChoiceMeaning(step, d, k)));
+          if (!why.empty()) ImGui::EndDisabled();
+          if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+            ImGui::SetTooltip("%s", seen(why.empty() ? shownChoiceMeaning(step, d, k) : why));
         }
         ImGui::EndCombo();
       }
@@ -205,7 +209,10 @@ bool Panel::draw(const std::vector<StepInfo>& stepList, int& current, ParamSet& 
 
   measuredOpen_ = ImGui::CollapsingHeader(seen(tr("measured")), ImGuiTreeNodeFlags_DefaultOpen);
   if (measuredOpen_) {
-    if (status.measuredAgoS < 0)
+    if (!gl::capabilities().storageBuffers)  // counters.glsl counts into one
+      wrapped(trf("not measured on %s: its counting needs GL 4.3's storage buffers", gl::tierName(gl::capabilities().tier)),
+              &kWarningColour);
+    else if (status.measuredAgoS < 0)
       ImGui::TextDisabled("%s", seen(tr("measuring...")));
     else
       ImGui::TextDisabled("%s", seen(trf("one frame in %.1f s is measured (%.1f s ago), GPU %.2f ms", kSampleS,

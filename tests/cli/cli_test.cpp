@@ -560,3 +560,14 @@ TEST(Cli, ATierTheMachineCannotMakeIsNamed) {
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("--gl 3.3"), std::string::npos) << bad.err;
 }
+
+// What a tier cannot do is said: 10.5's tessellation on OpenGL ES 3.0 exits 2 naming the tier, before any
+// file is written.
+TEST(Cli, AChoiceTheTierCannotDrawExitsTwoNamingTheTier) {
+  const Result r = runCglab("--gl es3.0 render 10.5 --set variant=tessellation -o " + (testDir() / "t").string(),
+                            kTierEnv.at("es3.0"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("OpenGL ES 3.0 has no tessellation shaders"), std::string::npos) << r.err;
+  EXPECT_EQ(lines(r.err), 1u) << r.err;
+  EXPECT_FALSE(fs::exists(testDir() / "t.png"));
+}

@@ -169,3 +169,23 @@ TEST(Params, EmptyMeansNoneWhereTheParameterAllowsIt) {
     EXPECT_EQ(q.decl(name).allowNone, optional) << step << " " << name;
   }
 }
+
+// A choice that needs what the drawing GL lacks (common/gl/tier.h: tessellation on OpenGL ES 3.0) is refused
+// with the reason, the others are taken; the panel shows it disabled with the same reason.
+TEST(Params, AChoiceTheGlCannotDrawIsRefusedWithTheReason) {
+  const ParamDecl d = ParamDecl::choice("variant", "vertex", {"vertex", "tessellation"}, "").needing("tessellation", "tessellation");
+  const CapabilityCheck before = setCapabilityCheck(
+      [](const std::string& c) { return c == "tessellation" ? std::string("ES has no tessellation shaders") : std::string(); });
+  EXPECT_EQ(d.parse("vertex")[0], 0);
+  EXPECT_EQ(unavailableChoice(d, 0), "");
+  EXPECT_EQ(unavailableChoice(d, 1), "ES has no tessellation shaders");
+  try {
+    d.parse("tessellation");
+    ADD_FAILURE() << "a choice the GL cannot draw was taken";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("tessellation cannot be drawn here: ES has no tessellation shaders"), std::string::npos)
+        << e.what();
+  }
+  setCapabilityCheck(before);
+  EXPECT_EQ(d.parse("tessellation")[0], 1) << "where the GL has it, it is taken";
+}
