@@ -1,13 +1,12 @@
 #include "common/scene/obj.h"
 
+#include <algorithm>
 #include <array>
-#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <sstream>
 
 // Debian's libtinyobjloader-dev: the header, linked against its shared library (CMakeLists.txt).
 #include <tiny_obj_loader.h>
@@ -47,21 +46,22 @@ std::vector<Vec> unflatten(const std::vector<tinyobj::real_t>& flat) {
 
 // tinyobjloader reads what it cannot parse as 0 and does not bound indices, so every line it would use is
 // checked first, with its line number: numbers finite in float, faces of three or more corners whose indices
-// (1-based, or negative: counted back from the last one read) exist.
+// (1-based, or negative: counted back from the last one read) exist. The check cuts the file as
+// tinyobjloader does, or a line it reads differently slips past: lines end at \n, \r\n or a lone \r, a
+// line ends at its first NUL byte (tinyobjloader reads it as a C string), and only spaces and tabs part
+// the words (a vertical tab is part of a word: "v\v1 2 3" is no vertex to either).
 class ObjChecker {
  public:
   explicit ObjChecker(std::string path) : path_(std::move(path)) {}
 
   void check(std::istream& in) {
-    std::string text;
-    while (std::getline(in, text)) {
+    for (std::string text; nextLine(in, text);) {
       ++line_;
-      if (!text.empty() && text.back() == '\r') text.pop_back();
-      std::istringstream words(text.substr(0, commentStart(text)));
-      std::string keyword;
-      words >> keyword;
-      std::vector<std::string> args;
-      for (std::string w; words >> w;) args.push_back(w);
+      text = text.substr(0, std::min(text.find('\0'), commentStart(text)));
+      const std::vector<std::string> words = splitWords(text);
+      if (words.empty()) continue;
+      const std::string& keyword = words[0];
+      const std::vector<std::string> args(words.begin() + 1, words.end());
       if (keyword == "v") vertexLine(args, 3, "a vertex (v)", counts_[0]);
       else if (keyword == "vt") vertexLine(args, 1, "a texture coordinate (vt)", counts_[1]);
       else if (keyword == "vn") vertexLine(args, 3, "a normal (vn)", counts_[2]);
@@ -70,10 +70,39 @@ class ObjChecker {
   }
 
  private:
+  static bool nextLine(std::istream& in, std::string& text) {
+    text.clear();
+    for (int c; (c = in.get()) != EOF;) {
+      if (c == '\n') return true;
+      if (c == '\r') {
+        if (in.peek() == '\n') in.get();
+        return true;
+      }
+      text.push_back(char(c));
+    }
+    return !text.empty();
+  }
+
+  static bool isBlank(char c) { return c == ' ' || c == '\t'; }
+
+  static std::vector<std::string> splitWords(const std::string& text) {
+    std::vector<std::string> words;
+    for (size_t i = 0; i < text.size();) {
+      if (isBlank(text[i])) {
+        ++i;
+        continue;
+      }
+      const size_t end = std::find_if(text.begin() + i, text.end(), isBlank) - text.begin();
+      words.push_back(text.substr(i, end - i));
+      i = end;
+    }
+    return words;
+  }
+
   // A comment starts with a # at the start of a word; one inside a word ("67#/34") is part of it.
   static size_t commentStart(const std::string& text) {
     for (size_t i = 0; i < text.size(); ++i)
-      if (text[i] == '#' && (i == 0 || std::isspace(static_cast<unsigned char>(text[i - 1])))) return i;
+      if (text[i] == '#' && (i == 0 || isBlank(text[i - 1]))) return i;
     return text.size();
   }
 

@@ -108,6 +108,26 @@ TEST(ObjErrors, AHashInsideAWordIsNoComment) {
   EXPECT_EQ(loadObj(file, Position).indices.size(), 3u);
 }
 
+// Found by fuzzing (CI, stop 27): "v\v0 0 0" was a vertex to our check, which parted words at any white
+// space, and no line to tinyobjloader, which parts them at spaces and tabs only; a face naming it then
+// reached an index tinyobjloader never read. The check now cuts lines and words as tinyobjloader does.
+TEST(ObjErrors, LinesAndWordsAreCutAsTinyobjloaderCutsThem) {
+  const std::string header = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  // no vertex to either reader: the face names one that does not exist
+  expectHas(inputError([&] { loadObj(writeFile("vt.obj", header + "v\v1 1 0\nf 1 2 4\n"), Position); }),
+            "line 5: face corner '4' refers to vertex (v) 4, but 3 come before it");
+  // a lone carriage return ends a line: the vertex after it exists, and so does the face that names it
+  const MeshData cr = loadObj(writeFile("cr.obj", header + "# old Mac line ends\rv 1 1 0\rf 2 4 3\r"), Position);
+  ASSERT_EQ(cr.indices.size(), 3u);
+  EXPECT_EQ(cr.positions[cr.indices[1]], glm::vec3(1, 1, 0));
+  // a line ends at its first NUL byte: what follows it on the line is not read
+  const std::string nul = header + "v 1 1" + '\0' + " 0\nf 1 2 3\n";
+  expectHas(inputError([&] { loadObj(writeFile("nul.obj", nul), Position); }),
+            "line 4: a vertex (v) needs 3 numbers, this one has 2");
+  // a vertical tab inside an index is part of the word
+  expectHas(objError("f 1 2 3\v1"), "line 6: face corner '3\v1' has the index '3\v1'");
+}
+
 TEST(ObjErrors, RelativeIndicesCountBackFromTheLastOneRead) {
   const std::string file = writeFile("rel.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\nv 1 1 0\nf -3 -2 -1\n");
   const MeshData m = loadObj(file, Position);
