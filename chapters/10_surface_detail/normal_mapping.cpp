@@ -105,13 +105,12 @@ class NormalMapping : public Step {
   // The tangent frames the shading used, as line segments over the surface (a debug view, not in AOVs).
   static void drawFrames(const ParamSet& p, Frame& f, const gl::Mesh& mesh, const glm::mat4& model) {
     gl::Program& lines = f.gpu.program({"10_surface_detail/tangent_frame_lines.vert",
-                                        "10_surface_detail/tangent_frame_lines.geom",
                                         "10_surface_detail/tangent_frame_lines.frag"}, p);
     if (!lines.ok()) return;
     f.use(lines, p, model);
     lines.set("frameLength", float(p.f("frames")));
     lines.set("lectureBitangent", int(p.choice("handedness") == "lecture"));
-    mesh.draw();
+    mesh.drawPerVertex(GL_LINES, 6);  // per vertex: N, T and B, two ends each
   }
 
   // What a mesh file brings besides its triangles: its normal map, and its stored tangents against those we
