@@ -38,7 +38,7 @@ class Mipmapping : public Step {
         ParamDecl::choice("mip", "none", kModes,
                           "minification: none (GL_LINEAR, no mip chain), nearest mip, trilinear, anisotropic, "
                           "trilinear with Toksvig's shininess"),
-        ParamDecl::integer("aniso", 16, 1, 16, "", "anisotropic filtering degree (mip = anisotropic)").cpuOnly(),
+        ParamDecl::integer("aniso", 16, 1, 16, "", "anisotropic filtering degree (mip = anisotropic)"),
         ParamDecl::real("shininess", 64, 1, 1000, "", "the lecture's material shininess (exponent 3×)").log(),
         ParamDecl::real("split", 0.5, 0, 1, "", "the divider: `mip` left of it, `mip_right` right of it").cpuOnly(),
         ParamDecl::choice("mip_right", "trilinear", kModes, "minification right of the divider").cpuOnly(),

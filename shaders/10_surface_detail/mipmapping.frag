@@ -23,6 +23,7 @@ out vec4 fragColor;
 // MIP (MIP_NONE | _NEAREST | _TRILINEAR | _ANISOTROPIC | _TOKSVIG): a #define, as every choice is
 // VIEW (VIEW_SHADED | _MIP_LEVEL | _NORMAL_LENGTH | _TOKSVIG_FACTOR): a #define, so a shaded frame has no debug-view code
 uniform float shininess;   // the lecture's material.shininess; the exponent is 3 * shininess (ads.glsl)
+uniform int aniso;         // the sampler's anisotropic degree: the level lod.glsl computes where GL cannot query it
 
 // Per-frame sums for the panel, in fixed point (1/256): they overflow beyond ~16 M fragments a frame.
 #include "10_surface_detail/calc_new_normal.glsl"
@@ -53,7 +54,7 @@ void main(void)
     // The same lookup calcNewNormal() made (same tc, same footprint): the filtered map normal before its
     // normalize(). The TBN matrix is orthonormal, so this is also the length of tbn * retrievedNormal.
     float lengthNa = length(texture(normMap, tc).xyz * 2.0 - 1.0);
-    float level = mipLevel(normMap, tc);
+    float level = mipLevel(normMap, tc, MIP != MIP_NONE, MIP == MIP_ANISOTROPIC ? float(aniso) : 1.0);
 
     // the exponent 3·shininess widens to ft·3·shininess; keeping the lobe's integral over the hemisphere,
     // 2π / (s + 1), its height scales by (1 + s') / (1 + s). An exponent below 1 is no highlight any more:

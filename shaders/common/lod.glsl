@@ -13,13 +13,22 @@ float mipLevels(sampler2D s)
 #endif
 }
 
-float mipLevel(sampler2D s, vec2 uv)
+// The level a lookup with the sampler's filter reads: `mipmapped` false for a texture without a mip chain
+// (level 0), `anisotropy` the sampler's degree (1: none). textureQueryLod takes both from the sampler; the
+// derivative fallback is told them. With anisotropic filtering (EXT_texture_filter_anisotropic) N =
+// min(ceil(Pmax / Pmin), anisotropy) samples go along the footprint's major axis Pmax, each of it read at
+// λ = log2(Pmax / N) (on ES 3.0 at the default view of 10.4 the plain λ read 5.03 levels where 4.5 read 3.22).
+float mipLevel(sampler2D s, vec2 uv, bool mipmapped, float anisotropy)
 {
 #if CGLAB_TEXTURE_QUERY_LOD
     return textureQueryLod(s, uv).x;
 #else
     vec2 size = vec2(textureSize(s, 0));
-    vec2 dx = dFdx(uv) * size, dy = dFdy(uv) * size;
-    return clamp(0.5 * log2(max(dot(dx, dx), dot(dy, dy))), 0.0, mipLevels(s) - 1.0);
+    float px = length(dFdx(uv) * size), py = length(dFdy(uv) * size);
+    float pMax = max(px, py), pMin = min(px, py);
+    float n = clamp(ceil(pMax / max(pMin, 1e-30)), 1.0, anisotropy);
+    return mipmapped ? clamp(log2(pMax / n), 0.0, mipLevels(s) - 1.0) : 0.0;
 #endif
 }
+
+float mipLevel(sampler2D s, vec2 uv) { return mipLevel(s, uv, true, 1.0); }
