@@ -233,7 +233,8 @@ std::vector<CounterDecl> heightCounters() {
           {"max_height_error", CounterDecl::Max, "largest |height − s·h_full| / relief"},
           {"height_error2", CounterDecl::Sum, "Σ (that)²"},
           {"normal_error2", CounterDecl::Sum, "Σ (angle to the full-resolution normal in radians)²"},
-          {"tes_runs", CounterDecl::Events, "tessellation evaluation shader runs: the vertices tessellation made"},
+          {"tes_runs", CounterDecl::Events, "tessellation evaluation shader runs: the vertices tessellation made",
+           false},
           {"max_normal_error", CounterDecl::Max, "largest angle to the full-resolution normal, °"}};
 }
 

@@ -125,7 +125,10 @@ class HeightMapping : public Step {
                             : trf("%s vertices, mip level %.2f", meshLabel.c_str(), mesh.lod)},
         {"height map", d->map->text()}};
     const MeasuredError m = measuredError(c);
-    if (shown.tess) n.push_back({"tessellated vertices", trf("%u evaluation-shader runs", m.tesRuns)});
+    if (shown.tess && c.taken() && !c.counted("tes_runs"))  // counted per pixel: the fragment stage only
+      n.push_back({"tessellated vertices", tr("not counted: this GL counts per pixel, in the fragment stage only")});
+    else if (shown.tess)
+      n.push_back({"tessellated vertices", trf("%u evaluation-shader runs", m.tesRuns)});
     if (mesh.predictedPx >= 0)
       n.push_back({"grid height error (CPU, at the posts)",
                    trf("%.2f px on the screen, largest over the posts", mesh.predictedPx),

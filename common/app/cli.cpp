@@ -127,7 +127,7 @@ int renderCmd(const std::vector<std::string>& args) {
   describeCommand(app);
   std::vector<std::string> stepArgs, sets;
   std::string out, size, aovList, from, frames, dt;
-  bool filmstrip = false, mp4 = false;
+  bool filmstrip = false, mp4 = false, counters = false;
   addStep(app, stepArgs);
   addSets(app, sets);
   app.add_option("-o,--output", out, "the output's base path: writes PATH.png")->type_name("PATH");
@@ -139,6 +139,7 @@ int renderCmd(const std::vector<std::string>& args) {
   app.add_flag("--filmstrip", filmstrip, "with --frames: the frames side by side in PATH.filmstrip.png");
   app.add_flag("--mp4", mp4, "with --frames: the sequence as PATH.mp4 (ffmpeg)");
   app.add_option("--from", from, "re-render a figure from the metadata of its PNG (no step then)")->type_name("FIG.png");
+  app.add_flag("--counters", counters, "also PATH.counters.json: the frame measured, its counters and the panel's notes");
   if (!parseCommand(app, args)) return 0;
 
   RenderJob job;
@@ -164,6 +165,7 @@ int renderCmd(const std::vector<std::string>& args) {
     if (c > s) job.aovs.push_back(aovList.substr(s, c - s));
   }
   job.out = out;
+  job.counters = counters;
   job.frames = frames.empty() ? 0 : frameCount(frames);
   job.dt = dt.empty() ? 1.0 / 30 : positiveSeconds("--dt", dt, "a positive time step in seconds, e.g. --dt 0.04");
   if ((filmstrip || mp4) && job.frames < 2)
@@ -192,6 +194,7 @@ int renderCmd(const std::vector<std::string>& args) {
   }
   std::printf("wrote %s.png", job.out.c_str());
   for (const auto& v : job.aovs) std::printf(" %s.%s.exr", job.out.c_str(), v.c_str());
+  if (job.counters) std::printf(" %s.counters.json", job.out.c_str());
   std::printf("\n");
   return 0;
 }

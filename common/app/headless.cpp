@@ -4,7 +4,10 @@
 #include <cstdio>
 #include <filesystem>
 
+#include <nlohmann/json.hpp>
+
 #include "common/gl/errors.h"
+#include "common/os/atomic_file.h"
 #include "common/gl/tier.h"
 
 namespace cglab {
@@ -68,6 +71,28 @@ void removeFiles(const std::vector<std::string>& files) {
   }
 }
 
+namespace {
+
+std::string countersJson(const Step& step, const ParamSet& p, const Measured& m) {
+  nlohmann::ordered_json counters = nlohmann::ordered_json::object(), notes = nlohmann::ordered_json::array();
+  for (const CounterDecl& d : step.counters()) {
+    const char* kinds[] = {"events", "sum", "max"};
+    nlohmann::ordered_json v;  // null: not counted
+    if (m.counted(d.name) && d.kind == CounterDecl::Events) v = m.events(d.name);
+    else if (m.counted(d.name)) v = d.kind == CounterDecl::Sum ? m.sum(d.name) : m.max(d.name);
+    if (v.is_number_float() && std::isnan(v.get<double>())) v = "nan";  // JSON has no NaN
+    counters[d.name] = {{"kind", kinds[d.kind]}, {"value", v}, {"meaning", d.meaning}};
+  }
+  for (const Note& n : step.notes(p, m)) notes.push_back({n.label, n.text});
+  const nlohmann::ordered_json j = {{"gl", gl::tierName(gl::capabilities().tier)},
+                                    {"counting", m.countedBy() == Counting::Atomics ? "atomics" : "per visible pixel"},
+                                    {"counters", counters},
+                                    {"notes", notes}};
+  return j.dump(2) + "\n";
+}
+
+}  // namespace
+
 std::vector<std::string> render(const RenderJob& job, const Metadata& extra) {
   // everything that can be wrong with the input is checked before anything is drawn or written
   PreparedStep s = prepare(job.step, job.sets);
@@ -82,6 +107,7 @@ std::vector<std::string> render(const RenderJob& job, const Metadata& extra) {
   if (job.frames > 0 && !s.params.has("time"))
     throw InputError("--frames: step " + s.step->info().id + " has no time parameter, so every frame would be the same; drop --frames");
   if (!(job.dt > 0) || !std::isfinite(job.dt)) throw InputError("--dt must be a positive number of seconds");
+  if (job.counters && job.frames > 0) throw InputError("--counters measures one frame: drop --frames, or --counters");
   const double t0 = job.frames > 0 ? s.params.f("time") : 0;
   auto timeOf = [&](int frame) { return t0 + frame * job.dt; };
   if (job.frames > 0) {  // times grow with the frame: the last frame's is the one that can leave the range
@@ -108,7 +134,8 @@ std::vector<std::string> render(const RenderJob& job, const Metadata& extra) {
         out += num;
         s.params.setValue("time", {timeOf(frame), 0, 0});
       }
-      h.draw(*s.step, s.params, fb);  // throws on a shader or GL error before this frame's files exist
+      // throws on a shader or GL error before this frame's files exist
+      const FrameStats stats = h.draw(*s.step, s.params, fb, job.counters ? Measure::Now : Measure::None);
       const auto rgb = fb.readColor();
       std::vector<std::pair<std::string, std::vector<float>>> aovs;
       for (const auto& a : job.aovs) aovs.emplace_back(a, h.renderer().renderAov(*s.step, s.params, fb, a));
@@ -116,6 +143,10 @@ std::vector<std::string> render(const RenderJob& job, const Metadata& extra) {
       for (const auto& [name, data] : aovs) {
         written.push_back(out + "." + name + ".exr");
         writeExr(written.back(), job.width, job.height, data);
+      }
+      if (job.counters) {
+        written.push_back(out + ".counters.json");
+        writeTextAtomically(written.back(), countersJson(*s.step, s.params, stats.measured.value().counters));
       }
       Metadata meta = renderMetadata(*s.step, s.params, job.width, job.height);
       meta.insert(extra.begin(), extra.end());

@@ -19,6 +19,9 @@ struct RenderJob {
   std::string out;  // base path: OUT.png, OUT.<aov>.exr
   int frames = 0;   // > 0: a sequence OUT.0000.png ..., the step's `time` advancing by dt per frame
   double dt = 1.0 / 30;
+  // also OUT.counters.json: the frame measured (its counters by name, null where not counted, and how they
+  // were counted) with the panel's notes of it
+  bool counters = false;
 };
 
 // A step made ready to render: validated parameters, checked AOVs. Throws InputError before any GL work.

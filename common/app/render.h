@@ -2,6 +2,7 @@
 // renders, tests and the benchmark alike.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,6 +18,9 @@ namespace cglab {
 //   Later: counters and GPU time, collected by a later poll() once the GPU is done: the window (it waits only
 //          where GpuTimer times by the clock: llvmpipe, whose present waits for the frame anyway)
 enum class Measure { None, Now, Later };
+
+// Whether this GL can measure a frame: with atomics, or per pixel where float colour targets exist.
+bool measuringPossible();
 
 // The counters and GPU time of one measured frame, and the parameters it was drawn with.
 struct Measurement {
@@ -48,17 +52,25 @@ class Renderer {
   Resources& resources() { return res_; }
 
  private:
-  FrameRecord pass(Step& step, const ParamSet& p, gl::Framebuffer& fb, int aov, bool measure);  // -> Frame::drawn
+  // One pass of the step into fb -> Frame::drawn. `measured`: the frame is a measured one (Frame::measured);
+  // `counting`: how its programs count (Resources::kNotCounting, kAtomics or a group counted per pixel).
+  FrameRecord pass(Step& step, const ParamSet& p, gl::Framebuffer& fb, int aov, bool measured, int counting,
+                   bool newFrame = true);
+  // Per pixel: the frame again, once per group of four counters, into countTarget_, summed on the CPU into the
+  // layout the atomics leave (Measured decodes both alike).
+  Counters countPerPixel(Step& step, const ParamSet& p, int width, int height);
   Measurement collect();  // reads the counters and the timer of the pending frame (waits for it)
   Resources res_;
   gl::GpuTimer timer_;
-  unsigned counterBuffer_ = 0;
+  unsigned counterBuffer_ = 0;                  // with atomics
+  std::unique_ptr<gl::Framebuffer> countTarget_;  // per pixel: the counts in its RGBA32F attachment 1
   struct Pending {  // a measured frame not yet read back
     void* fence;
     std::vector<CounterDecl> decls;
     ParamSet params;
     FrameRecord drawn;
     bool built;
+    std::optional<Counters> perPixel;  // counted per pixel: already summed
   };
   std::optional<Pending> pending_;
 };

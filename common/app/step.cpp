@@ -11,6 +11,7 @@
 
 #include "common/assets/dem.h"
 #include "common/gl/framebuffer.h"
+#include "common/gl/tier.h"
 
 namespace cglab {
 
@@ -61,6 +62,13 @@ size_t Measured::slot(const std::string& name, CounterDecl::Kind kind) const {
   for (size_t k = 0; k < decls_.size(); ++k)
     if (decls_[k].name == name && decls_[k].kind == kind) return first[k];
   throw std::logic_error("no counter '" + name + "' of that kind is declared by the step");
+}
+
+bool Measured::counted(const std::string& name) const {
+  if (!taken_) return false;
+  for (const auto& d : decls_)
+    if (d.name == name) return by_ == Counting::Atomics || d.fragmentStage;
+  throw std::logic_error("no counter '" + name + "' is declared by the step");
 }
 
 unsigned Measured::events(const std::string& name) const { return taken_ ? raw_[slot(name, CounterDecl::Events)] : 0; }
@@ -150,12 +158,21 @@ size_t Resources::textureBytes() const {
   return n;
 }
 
-void Resources::beginFrame(bool measure, bool aovPass, const std::vector<CounterDecl>& counters) {
+void Resources::beginPass(bool aovPass, const std::vector<CounterDecl>& counters, int counting) {
   frameDefines_.clear();
-  appendDefine(frameDefines_, {"measure"}, measure);
+  appendDefine(frameDefines_, {"measure"}, counting != kNotCounting);
   appendDefine(frameDefines_, {"aov_pass"}, aovPass);
-  Measured::forEachSlot(counters,
-                        [&](const CounterDecl& c, size_t slot) { appendDefine(frameDefines_, {"count", c.name}, slot); });
+  if (counting >= 0) {  // per pixel: counter k is component k mod 4 of group k / 4
+    appendDefine(frameDefines_, {"count", "group"}, counting);
+    for (size_t k = 0; k < counters.size(); ++k) appendDefine(frameDefines_, {"count", counters[k].name}, k);
+  } else {
+    Measured::forEachSlot(counters,
+                          [&](const CounterDecl& c, size_t slot) { appendDefine(frameDefines_, {"count", c.name}, slot); });
+  }
+}
+
+void Resources::beginFrame(bool aovPass, const std::vector<CounterDecl>& counters, int counting) {
+  beginPass(aovPass, counters, counting);
   std::erase_if(meshes_, [](const auto& kv) { return !kv.second.used; });
   std::erase_if(textures_, [](const auto& kv) { return !kv.second.used; });
   for (auto& [k, c] : meshes_) c.used = false;
@@ -218,23 +235,32 @@ std::vector<float> Frame::subPass(const ParamSet& p, int w, int h, const std::fu
   GLint fbo = 0, counters = 0, viewport[4];
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &fbo);
   glGetIntegerv(GL_VIEWPORT, viewport);
-  glGetIntegeri_v(GL_SHADER_STORAGE_BUFFER_BINDING, 0, &counters);
+  // With atomics the nested pass counts into a scratch buffer, not into the frame's counters; per pixel its
+  // target has no counts attachment, so what it counts goes nowhere.
+  const bool atomics = gl::capabilities().storageBuffers;
+  GLuint scratch = 0;
+  if (atomics) {
+    glGetIntegeri_v(GL_SHADER_STORAGE_BUFFER_BINDING, 0, &counters);
+    glGenBuffers(1, &scratch);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, scratch);
+    glBufferData(GL_SHADER_STORAGE_BUFFER, sizeof(Counters), nullptr, GL_DYNAMIC_DRAW);
+  }
   gl::Framebuffer target(w, h, gl::ColorFormat::Float);
-  GLuint scratch = 0;  // the nested pass counts into this, not into the frame's counters
-  glGenBuffers(1, &scratch);
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, scratch);
-  glBufferData(GL_SHADER_STORAGE_BUFFER, sizeof(Counters), nullptr, GL_DYNAMIC_DRAW);
   target.bind();
   target.clear();
   Frame nested{orbitCamera(p, float(w) / float(h)), w, h, 0, gpu, measured, {}};
   draw(nested);
   std::vector<float> colour = target.readColorFloat();
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, GLuint(counters));
-  glDeleteBuffers(1, &scratch);
+  if (atomics) {
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, GLuint(counters));
+    glDeleteBuffers(1, &scratch);
+  }
   glBindFramebuffer(GL_FRAMEBUFFER, GLuint(fbo));
   glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
   return colour;
 }
+
+Counting countingOfThisGl() { return gl::capabilities().storageBuffers ? Counting::Atomics : Counting::PerPixel; }
 
 const std::vector<CounterDecl>& Step::counters() const {
   static const std::vector<CounterDecl> none;

@@ -43,7 +43,14 @@ struct CounterDecl {
   std::string name;  // lower case, as in the shader's COUNT_NAME
   Kind kind;
   std::string meaning;
+  bool fragmentStage = true;  // counted in a fragment shader, so also where counting is per pixel
 };
+
+// How a measured frame counts (shaders/common/counters.glsl): with GL 4.3's storage buffers, atomics count
+// every fragment shaded and every stage; without them (GL 4.1, OpenGL ES 3.0) each pixel's visible fragment
+// writes its counts into a float target that the CPU sums, four counters a pass, fragment stage only.
+enum class Counting { Atomics, PerPixel };
+Counting countingOfThisGl();
 constexpr size_t kCounterSlots = 16;  // FrameCounters in counters.glsl
 using Counters = std::array<unsigned, kCounterSlots>;
 
@@ -99,9 +106,13 @@ class Measured {
  public:
   Measured() = default;  // no frame: nothing measured, nothing drawn
   explicit Measured(FrameRecord drawn) : drawn_(std::move(drawn)) {}  // a frame drawn without measuring
-  Measured(std::vector<CounterDecl> decls, const Counters& raw, FrameRecord drawn)
-      : decls_(std::move(decls)), raw_(raw), taken_(true), drawn_(std::move(drawn)) {}
+  Measured(std::vector<CounterDecl> decls, const Counters& raw, FrameRecord drawn, Counting by = Counting::Atomics)
+      : decls_(std::move(decls)), raw_(raw), taken_(true), by_(by), drawn_(std::move(drawn)) {}
   bool taken() const { return taken_; }  // false: no frame was measured (every value reads 0)
+  Counting countedBy() const { return by_; }
+  // Whether the counter has a value: measured, and counted the way this frame counted (a counter of another
+  // stage than the fragment's is not counted per pixel, and reads 0)
+  bool counted(const std::string& name) const;
   // The record the step's draw() left in Frame::drawn, or nullptr when there is none (no frame yet)
   template <class T>
   const T* drawn() const {
@@ -129,6 +140,7 @@ class Measured {
   std::vector<CounterDecl> decls_;
   Counters raw_{};
   bool taken_ = false;
+  Counting by_ = Counting::Atomics;
   FrameRecord drawn_;
 };
 
@@ -158,16 +170,20 @@ class Resources {
     return mesh(std::string_view(key_), std::forward<Build>(build));
   }
   // A program cached by its stages; its preamble #defines NAME_CHOICE for every enum parameter, COUNT_NAME for
-  // every counter of the step drawn, and MEASURE 1 in a measured frame, else 0 (counters.glsl: no counting).
+  // every counter of the step drawn, and MEASURE 1 in a pass that counts, else 0 (counters.glsl: no counting).
   gl::Program& program(std::initializer_list<std::string_view> stages, const ParamSet& params);
   gl::Program& program(const std::vector<std::string>& stages, const ParamSet& params);
   // The texture of an image parameter (asset name or file), loaded once per value and options. A normal
   // map asset the manifest declares DirectX-style is turned to OpenGL's convention here, a DEM asset reads as
   // its converted 16-bit height map (common/assets/dem.h).
   const gl::Texture& texture(const ParamSet& p, const std::string& param, gl::TextureOptions opt);
-  // A frame begins: what the last one did not use is released; `measure`, `aovPass` and `counters` choose
-  // the programs (a shaded frame's program has no AOV output: the varyings only AOVs read are not interpolated).
-  void beginFrame(bool measure, bool aovPass, const std::vector<CounterDecl>& counters);
+  // Which programs a pass takes: `aovPass` (a shaded frame's program has no AOV output: the varyings only AOVs
+  // read are not interpolated) and how it counts `counters`: kNotCounting, kAtomics, or per pixel the group
+  // of four counters numbered `counting` (COUNT_GROUP).
+  static constexpr int kNotCounting = -2, kAtomics = -1;
+  void beginPass(bool aovPass, const std::vector<CounterDecl>& counters, int counting);
+  // A frame begins: what the last one did not use is released, then its first pass.
+  void beginFrame(bool aovPass, const std::vector<CounterDecl>& counters, int counting);
   bool reloadChanged();  // hot reload of every program; true when one was rebuilt or its error changed
   std::vector<std::string> errors() const;  // compile errors of the programs used in the last frame
   size_t meshBytes() const, vertices() const, triangles() const;

@@ -153,6 +153,7 @@ struct FrameLogEntry {
   double at, ms;  // ms < 0: the window slept before this frame
   bool whole;
   double yaw, pitch, distance;  // the camera the frame was drawn with
+  const char* measured;         // a measurement reached the panel in this frame: how it counted; else nullptr
 };
 void writeFrameLog(const std::string& path, const std::vector<FrameLogEntry>& log) {
   writeAtomically(path, [&](const std::string& tmp) {
@@ -163,8 +164,10 @@ void writeFrameLog(const std::string& path, const std::vector<FrameLogEntry>& lo
       std::fprintf(f, "%s\n{\"t\": %.4f, \"ms\": ", k ? "," : "", log[k].at);
       if (log[k].ms < 0) std::fprintf(f, "null");
       else std::fprintf(f, "%.4f", log[k].ms);
-      std::fprintf(f, ", \"presented\": \"%s\", \"camera\": [%.6g, %.6g, %.6g]}", log[k].whole ? "whole" : "scene",
+      std::fprintf(f, ", \"presented\": \"%s\", \"camera\": [%.6g, %.6g, %.6g], \"measured\": ", log[k].whole ? "whole" : "scene",
                    log[k].yaw, log[k].pitch, log[k].distance);
+      if (log[k].measured) std::fprintf(f, "\"%s\"}", log[k].measured);
+      else std::fprintf(f, "null}");
     }
     std::fprintf(f, "\n]\n");
     if (std::fclose(f) != 0) throw std::runtime_error("cannot write " + tmp);
@@ -256,8 +259,8 @@ int runWindow(const WindowOptions& opt) {
     int shownStep = -1;
     for (int frame = 1; !glfwWindowShouldClose(win) && (opt.seconds <= 0 || glfwGetTime() < opt.seconds);) {
       const bool animating = panel.playing() && s.params[size_t(current)].has("time");
-      // the picture changed since; counting needs storage buffers (gl::Capabilities)
-      const bool due = panel.measuredOpen() && measuredVersion != version && gl::capabilities().storageBuffers;
+      // the picture changed since (and this GL can count: Renderer)
+      const bool due = panel.measuredOpen() && measuredVersion != version && measuringPossible();
       if (opt.frames > 0 || animating || s.clock.settling() || renderer.measurementPending()) {
         glfwPollEvents();
       } else {
@@ -358,8 +361,9 @@ int runWindow(const WindowOptions& opt) {
       if (whole) presenter.presentWhole();
       else presenter.presentScene(viewW, fbh);
       const double done = glfwGetTime();
+      const char* counted = !fresh ? nullptr : measured->counters.countedBy() == Counting::Atomics ? "atomics" : "per visible pixel";
       frameLog.push_back({done, continuous ? 1000 * (done - s.lastSwap) : -1, whole, p.f("cam_yaw"), p.f("cam_pitch"),
-                          p.f("cam_distance")});
+                          p.f("cam_distance"), counted});
       s.clock.drawn(done, stats.cpuMs, continuous);
       s.lastSwap = done, continuous = true;
       ++frame;

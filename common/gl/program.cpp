@@ -154,7 +154,9 @@ bool Program::build() {
       std::vector<fs::path> files;
       std::vector<SourceLine> lines;
       std::vector<SamplerBinding> stageSamplers;
-      const std::string src = preprocess(shaderRoot() / rel, preamble_, files, &lines, &stageSamplers);
+      // CGLAB_FRAGMENT: the stage, for what only a fragment shader can do (shaders/common/counters.glsl)
+      const std::string stageDefine = std::string("#define CGLAB_FRAGMENT ") + (stageOf(rel) == GL_FRAGMENT_SHADER ? "1\n" : "0\n");
+      const std::string src = preprocess(shaderRoot() / rel, stageDefine + preamble_, files, &lines, &stageSamplers);
       samplers.insert(samplers.end(), stageSamplers.begin(), stageSamplers.end());
       for (const auto& f : files) watched[f] = fs::last_write_time(f);
       GLuint s = glCreateShader(stageOf(rel));

@@ -209,14 +209,20 @@ bool Panel::draw(const std::vector<StepInfo>& stepList, int& current, ParamSet& 
 
   measuredOpen_ = ImGui::CollapsingHeader(seen(tr("measured")), ImGuiTreeNodeFlags_DefaultOpen);
   if (measuredOpen_) {
-    if (!gl::capabilities().storageBuffers)  // counters.glsl counts into one
-      wrapped(trf("not measured on %s: its counting needs GL 4.3's storage buffers", gl::tierName(gl::capabilities().tier)),
-              &kWarningColour);
-    else if (status.measuredAgoS < 0)
-      ImGui::TextDisabled("%s", seen(tr("measuring...")));
-    else
-      ImGui::TextDisabled("%s", seen(trf("one frame in %.1f s is measured (%.1f s ago), GPU %.2f ms", kSampleS,
-                                         status.measuredAgoS, status.gpuMs)));
+    const char* tier = gl::tierName(gl::capabilities().tier);
+    if (!measuringPossible()) {  // shaders/common/counters.glsl
+      wrapped(trf("not measured on %s: counting needs GL 4.3's storage buffers or float colour targets "
+                  "(EXT_color_buffer_float)", tier), &kWarningColour);
+    } else {
+      if (countingOfThisGl() == Counting::PerPixel)
+        wrapped(trf("counted per visible pixel (%s has no storage buffers): a fragment hidden behind another is "
+                    "not counted", tier), &ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+      if (status.measuredAgoS < 0)
+        ImGui::TextDisabled("%s", seen(tr("measuring...")));
+      else
+        ImGui::TextDisabled("%s", seen(trf("one frame in %.1f s is measured (%.1f s ago), GPU %.2f ms", kSampleS,
+                                           status.measuredAgoS, status.gpuMs)));
+    }
     ImGui::TextUnformatted(seen(trf("vertices %zu   triangles %zu", s.vertices, s.triangles)));
     ImGui::TextUnformatted(seen(trf("buffers %.1f KiB   textures %.1f KiB", s.bufferBytes / 1024.0, s.textureBytes / 1024.0)));
     for (const auto& n : notes) wrapped(tr(n.label) + ": " + n.text, n.warning ? &kWarningColour : nullptr);

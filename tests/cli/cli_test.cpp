@@ -7,10 +7,12 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <tuple>
 
 #include "common/grade/assignment.h"
 #include "common/image/image_io.h"
 #include "tests/huge_png.h"
+#include "tests/tiers.h"
 
 using namespace cglab;
 namespace fs = std::filesystem;
@@ -494,40 +496,51 @@ TEST(Cli, BenchGradeGradesEveryAssignmentsSolutionMutantAndBrokenCopy) {
   }
 }
 
-namespace {
-
-// Mesa standing in for the tiers we cannot have here: a Mac's GL 4.1 core, without the extensions a Mac does
-// not have (storage buffers, atomic counters, image load/store, compute, clip control, texture views, buffer
-// storage; Mesa 22.3 cannot take away direct state access, multi-bind or KHR_debug, which the loader of
-// common/gl/gl.h does not hold anyway), and WebGL2's OpenGL ES 3.0.
-const std::map<std::string, std::string> kTierEnv = {
-    {"4.5", ""},
-    {"4.1", "MESA_GL_VERSION_OVERRIDE=4.1 MESA_GLSL_VERSION_OVERRIDE=410 MESA_EXTENSION_OVERRIDE='"
-            "-GL_ARB_shader_storage_buffer_object -GL_ARB_shader_atomic_counters -GL_ARB_shader_image_load_store "
-            "-GL_ARB_compute_shader -GL_ARB_clip_control -GL_ARB_texture_view -GL_ARB_buffer_storage'"},
-    {"es3.0", "MESA_GLES_VERSION_OVERRIDE=3.0"},
-};
-
-}  // namespace
-
 // `--gl 4.1` and `--gl es3.0` draw every step's default picture as GL 4.5 does: within 1/255 on at least 99.9 %
 // of the pixels (the one set of shaders, compiled for each tier; llvmpipe runs the same code for all three),
-// and the metadata names the tier that drew it. Under the overrides 4.5 is not to be had, so the tier drawn is
-// the one asked for and not a newer context.
-TEST(Cli, EveryStepDrawsTheSamePictureOnEachGlTier) {
+// and the metadata names the tier that drew it (tests/tiers.h: Mesa standing in for each).
+//
+// And they count what GL 4.5 counts (shaders/common/counters.glsl): 4.5 with atomics over every fragment
+// shaded, 4.1 and ES 3.0 per visible pixel. The two differ only where a fragment is hidden behind another
+// (a pixel of overdraw), so a count may be lower, by at most 1 % here (measured at 160x120: 4 of 14598
+// fragments in 10.4, none elsewhere; 8 of 13308 in 10.1 at 320x240). A largest value is that of a visible
+// fragment and a mean one over them: within 2 % (measured: 0.4 %, 10.4's mean mip level, 2.921 from ES 3.0's
+// derivatives against 2.909 from textureQueryLod). A counter of another stage (10.5's tessellation runs) is
+// not counted per pixel, and the file says null for it. Where the defaults leave a counter at 0, a second
+// setting of the step makes it count (10.1's flipped normals at a = 1, 10.2's pole error with the lecture's
+// tangents seen from above, 10.4's Toksvig pixels), and the test asserts it did. 10.2's tangent-frame lines,
+// instanced where they once needed a geometry shader, are drawn on every tier.
+TEST(Cli, EveryStepDrawsAndCountsOnEachGlTierAsGl45Does) {
   const fs::path dir = testDir();
-  for (const char* step : {"10.1", "10.2", "10.3", "10.4", "10.5", "10.6"}) {
-    SCOPED_TRACE(step);
+  // step, its --set values, a counter they make count
+  const std::vector<std::tuple<std::string, std::string, std::string>> cases = {
+      {"10.1", "", ""}, {"10.1", "a=1", "flipped"}, {"10.2", "", ""}, {"10.2", "tangents=lecture cam_pitch=70", "max_cap_error"},
+      {"10.2", "frames=0.3 prec=16", ""},
+      {"10.3", "", ""}, {"10.4", "", ""}, {"10.4", "mip_right=toksvig", "toksvig"}, {"10.5", "", ""}, {"10.6", "", ""}};
+  for (const auto& [step, set, counts] : cases) {
+    SCOPED_TRACE(step + " " + set);
     std::map<std::string, Image> drawn;
-    for (const auto& [tier, env] : kTierEnv) {
-      const std::string out = (dir / (std::string(step) + "_" + tier)).string();
-      const Result r = runCglab(std::string("--gl ") + tier + " render " + step + " --size 160x120 -o " + out, env);
+    std::map<std::string, nlohmann::json> counted;
+    for (const auto& [tier, env] : test::tierEnvironment()) {
+      std::string sets;
+      std::istringstream words(set);
+      for (std::string w; words >> w;) sets += " --set " + w;
+      const std::string out = (dir / (step + "_" + std::to_string(std::hash<std::string>{}(set)) + "_" + tier)).string();
+      const Result r = runCglab("--gl " + tier + " render " + step + sets + " --size 160x120 --counters -o " + out, env);
       ASSERT_EQ(r.status, 0) << tier << ": " << r.err;
       const std::string name = tier == "4.5" ? "GL 4.5 core" : tier == "4.1" ? "GL 4.1 core" : "OpenGL ES 3.0";
       EXPECT_EQ(readMetadata(out + ".png").at("cglab.gl"), name);
       drawn[tier] = readImage(out + ".png");
+      counted[tier] = nlohmann::json::parse(slurp(out + ".counters.json"));
+      EXPECT_EQ(counted[tier]["gl"], name);
+      EXPECT_EQ(counted[tier]["counting"], tier == "4.5" ? "atomics" : "per visible pixel");
     }
     const Image& reference = drawn.at("4.5");
+    const nlohmann::json& atomics = counted.at("4.5")["counters"];
+    ASSERT_FALSE(atomics.empty()) << "every step counts something";
+    if (!counts.empty()) {
+      EXPECT_GT(atomics.at(counts).at("value").get<double>(), 0) << counts << " must count here";
+    }
     for (const char* tier : {"4.1", "es3.0"}) {
       const Image& other = drawn.at(tier);
       ASSERT_EQ(other.pixels.size(), reference.pixels.size()) << tier;
@@ -540,9 +553,35 @@ TEST(Cli, EveryStepDrawsTheSamePictureOnEachGlTier) {
         within += same;
         lit += reference.pixels[k * reference.channels] > 0.5f / 255;
       }
-      std::printf("%s %s: %.4f %% of the pixels within 1/255 of GL 4.5\n", step, tier, 100.0 * double(within) / double(pixels));
+      std::printf("%s %s %s: %.4f %% of the pixels within 1/255 of GL 4.5\n", step.c_str(), set.c_str(), tier,
+                  100.0 * double(within) / double(pixels));
       EXPECT_GT(lit, pixels / 10) << "the step's picture must not be black";
       EXPECT_GE(double(within), 0.999 * double(pixels)) << tier;
+
+      const nlohmann::json& perPixel = counted.at(tier)["counters"];
+      const double fragments = atomics.at("fragments").at("value").get<double>();
+      const double visible = perPixel.at("fragments").at("value").get<double>();
+      ASSERT_GT(fragments, 0) << "the step's frame must shade fragments";
+      for (const auto& [name, counter] : atomics.items()) {
+        SCOPED_TRACE(std::string(tier) + " " + name);
+        ASSERT_TRUE(perPixel.contains(name));
+        const nlohmann::json &value = counter.at("value"), &v = perPixel.at(name).at("value");
+        if (name == "tes_runs") {
+          EXPECT_TRUE(v.is_null()) << "a tessellation counter is not counted per pixel";
+          continue;
+        }
+        ASSERT_TRUE(value.is_number() && v.is_number()) << value << " " << v;
+        const double a = value.get<double>(), b = v.get<double>();
+        std::printf("%s %s %s %s: %.6g with atomics, %.6g per pixel\n", step.c_str(), set.c_str(), tier, name.c_str(), a, b);
+        if (counter.at("kind") == "events") {
+          EXPECT_LE(b, a);
+          EXPECT_GE(b, 0.99 * a);
+        } else if (counter.at("kind") == "max") {
+          EXPECT_NEAR(b, a, 0.02 * std::abs(a) + 1e-6);
+        } else {  // a sum: its mean over the fragments counted
+          EXPECT_NEAR(b / visible, a / fragments, 0.02 * std::abs(a / fragments) + 1e-6);
+        }
+      }
     }
   }
 }
@@ -565,7 +604,7 @@ TEST(Cli, ATierTheMachineCannotMakeIsNamed) {
 // file is written.
 TEST(Cli, AChoiceTheTierCannotDrawExitsTwoNamingTheTier) {
   const Result r = runCglab("--gl es3.0 render 10.5 --set variant=tessellation -o " + (testDir() / "t").string(),
-                            kTierEnv.at("es3.0"));
+                            test::tierEnvironment().at("es3.0"));
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("OpenGL ES 3.0 has no tessellation shaders"), std::string::npos) << r.err;
   EXPECT_EQ(lines(r.err), 1u) << r.err;

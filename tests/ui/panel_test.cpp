@@ -18,6 +18,7 @@
 #include "common/ui/panel.h"
 #include "common/ui/panel_image.h"
 #include "tests/support.h"
+#include "tests/tiers.h"
 
 using namespace cglab;
 using namespace cglab::test;
@@ -282,6 +283,22 @@ void drawDirectly(ImDrawData* d, gl::Framebuffer& fb, int left) {
   ImGui_ImplOpenGL3_RenderDrawData(d);
 }
 
+// The panel by way of the texture is the panel drawn directly: the same but for llvmpipe's rounding of an
+// antialiased edge drawn at another origin (the texture's columns start at 0, the window's at `left`): at most
+// one level in a channel, in at most 1 of 10000 channel values (seen: 3 values of 2.8 million on one machine,
+// none on another).
+void expectSamePicture(const std::vector<unsigned char>& got, const std::vector<unsigned char>& want, const char* what) {
+  ASSERT_EQ(got.size(), want.size()) << what;
+  size_t differ = 0;
+  int worst = 0;
+  for (size_t i = 0; i < got.size(); ++i) {
+    const int d = std::abs(int(got[i]) - int(want[i]));
+    differ += d > 0, worst = std::max(worst, d);
+  }
+  EXPECT_LE(worst, 1) << what << " is not the panel: a channel differs by " << worst << " levels";
+  EXPECT_LE(differ, got.size() / 10000) << what << " is not the panel: " << differ << " channel values differ";
+}
+
 // `fb` with its scene colour, then the panel by way of `image`; whether the lists were drawn.
 bool drawByImage(PanelImage& image, ImDrawData* d, gl::Framebuffer& fb, int left) {
   const float scene[] = {0.2f, 0.4f, 0.6f, 1};
@@ -312,11 +329,11 @@ TEST(PanelImage, CopiesThePanelAsDrawnAndDrawsAgainOnlyWhenItChanges) {
   drawDirectly(d, direct, left);
   EXPECT_TRUE(drawByImage(image, d, kept, left)) << "the first frame draws the panel";
   const auto shown = direct.readColor();
-  EXPECT_EQ(kept.readColor(), shown);
+  expectSamePicture(kept.readColor(), shown, "the panel drawn into the texture");
   for (int frame = 0; frame < 2; ++frame) {
     EXPECT_FALSE(drawByImage(image, ui.lists(panel, infos, current, s.params, away, false), kept, left))
         << "unchanged lists are drawn again";
-    EXPECT_EQ(kept.readColor(), shown) << "the copied panel is not the panel";
+    expectSamePicture(kept.readColor(), shown, "the copied panel");
   }
 
   s.params.setValue("a", {1.25, 0, 0});  // the slider shows another value
@@ -324,7 +341,7 @@ TEST(PanelImage, CopiesThePanelAsDrawnAndDrawsAgainOnlyWhenItChanges) {
   drawDirectly(d, direct, left);
   EXPECT_TRUE(drawByImage(image, d, kept, left)) << "a changed value is not drawn";
   EXPECT_NE(direct.readColor(), shown);
-  EXPECT_EQ(kept.readColor(), direct.readColor());
+  expectSamePicture(kept.readColor(), direct.readColor(), "the panel drawn again after a change");
 
   ASSERT_TRUE(panel.widgetRects().count("a"));
   const Panel::Rect r = panel.widgetRects().at("a");  // a's row: its tooltip, pushed left of the screen's edge
@@ -334,7 +351,7 @@ TEST(PanelImage, CopiesThePanelAsDrawnAndDrawsAgainOnlyWhenItChanges) {
   drawDirectly(d, direct, left);
   EXPECT_TRUE(drawByImage(image, d, kept, left));
   const auto withTip = kept.readColor();
-  EXPECT_EQ(withTip, direct.readColor());
+  expectSamePicture(withTip, direct.readColor(), "the panel with a tooltip over the picture");
   size_t overPicture = 0;  // pixels left of the panel that are not the scene colour any more
   for (size_t k = 0; k < withTip.size(); k += 3)
     overPicture += int(k / 3 % 1280) < left && withTip[k + 2] != 153;
@@ -494,7 +511,8 @@ namespace {
 struct LoggedFrame {
   double at;
   bool continuous;
-  glm::dvec3 camera;  // yaw, pitch, distance
+  glm::dvec3 camera;     // yaw, pitch, distance
+  std::string measured;  // how the measurement that reached the panel in this frame counted; "" for none
 };
 
 // `cglab run 10.1 --seconds S` under Xvfb, with `during` run beside it (a shell command, on the same display,
@@ -508,10 +526,18 @@ std::vector<LoggedFrame> windowFrames(const std::string& name, double seconds, c
   if (!during.empty())
     script += "xdotool search --sync --name \"CG Lab\" > /dev/null; sleep " + std::to_string(afterS) + "; " + during + "; ";
   script += "wait $!";
-  const std::string cmd = "xvfb-run -a -s '-screen 0 1280x720x24' sh -c '" + script + "'";
+  std::string quoted;  // the script as one single-quoted word: each ' in it (an env value's) closed, escaped, reopened
+  for (char c : script) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  const std::string cmd = "xvfb-run -a -s '-screen 0 1280x720x24' sh -c '" + quoted + "'";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
   std::vector<LoggedFrame> frames;
-  for (const auto& f : nlohmann::json::parse(std::ifstream(log))) frames.push_back({f["t"], f["ms"].is_number(), {f["camera"][0], f["camera"][1], f["camera"][2]}});
+  if (!std::filesystem::exists(log)) {
+    ADD_FAILURE() << "the window wrote no frame log: " << cmd;
+    return frames;
+  }
+  for (const auto& f : nlohmann::json::parse(std::ifstream(log)))
+    frames.push_back({f["t"], f["ms"].is_number(), {f["camera"][0], f["camera"][1], f["camera"][2]},
+                      f["measured"].is_string() ? f["measured"].get<std::string>() : ""});
   return frames;
 }
 
@@ -533,6 +559,24 @@ TEST(Window, GoesIdleWhenNothingChanges) {
   EXPECT_EQ(framesAfterSleeping(frames), 0u) << "it woke up with nothing changed";
   // the first frames compile both programs (measured and not): seconds on a loaded llvmpipe, then nothing
   EXPECT_LT(frames.back().at - frames.front().at, 3.0) << "it drew for longer than the first frames need";
+}
+
+// The panel's measured notes on every GL tier (tests/tiers.h): the window measures its first frame with the
+// storage buffers' atomics on GL 4.5 and per visible pixel on GL 4.1 and OpenGL ES 3.0, and the measurement
+// reaches the panel.
+TEST(Window, MeasuresOnEveryGlTier) {
+  for (const auto& [tier, env] : tierEnvironment()) {
+    SCOPED_TRACE(tier);
+    const auto frames = windowFrames("measured_" + tier, 5, "", 0, env + " CGLAB_GL=" + tier);
+    ASSERT_FALSE(frames.empty()) << "the window drew nothing";
+    size_t measured = 0;
+    for (const auto& f : frames) {
+      if (f.measured.empty()) continue;
+      ++measured;
+      EXPECT_EQ(f.measured, tier == "4.5" ? "atomics" : "per visible pixel");
+    }
+    EXPECT_GE(measured, 1u) << "no measurement reached the panel";
+  }
 }
 
 // A shader saved while the window sleeps is rebuilt and drawn (the window wakes every 0.25 s to look).
