@@ -165,6 +165,9 @@ void Resources::beginPass(bool aovPass, const std::vector<CounterDecl>& counters
   if (counting >= 0) {  // per pixel: counter k is component k mod 4 of group k / 4
     appendDefine(frameDefines_, {"count", "group"}, counting);
     for (size_t k = 0; k < counters.size(); ++k) appendDefine(frameDefines_, {"count", counters[k].name}, k);
+    // in every stage, so that a fragment shader that counts nothing (10.2's frame lines) writes its zero
+    // counts too, not whatever its second output would hold
+    frameDefines_ += "#include \"common/counters.glsl\"\n";
   } else {
     Measured::forEachSlot(counters,
                           [&](const CounterDecl& c, size_t slot) { appendDefine(frameDefines_, {"count", c.name}, slot); });

@@ -200,10 +200,11 @@ int runWindow(const WindowOptions& opt) {
   gl::Tier tier = gl::Tier::Gl45;
   std::string tried;
   for (gl::Tier t : gl::tiersToTry()) {  // the best first
-    const bool es = t == gl::Tier::Es30;
+    const gl::ContextVersion v = gl::contextVersion(t);
+    const bool es = v.es;
     glfwWindowHint(GLFW_CLIENT_API, es ? GLFW_OPENGL_ES_API : GLFW_OPENGL_API);
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, es ? 3 : 4);
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, t == gl::Tier::Gl45 ? 5 : t == gl::Tier::Gl41 ? 1 : 0);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, v.major);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, v.minor);
     glfwWindowHint(GLFW_OPENGL_PROFILE, es ? GLFW_OPENGL_ANY_PROFILE : GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, !es);  // macOS makes a core context only so
     if ((win = glfwCreateWindow(1280, 720, "CG Lab", nullptr, nullptr))) {
@@ -219,10 +220,8 @@ int runWindow(const WindowOptions& opt) {
   glfwSetWindowSizeLimits(win, kMinWidth, kMinHeight, GLFW_DONT_CARE, GLFW_DONT_CARE);
   glfwMakeContextCurrent(win);
   glfwSwapInterval(opt.frames > 0 ? 0 : 1);
-  const auto load = reinterpret_cast<GLADloadfunc>(glfwGetProcAddress);
-  if (!(tier == gl::Tier::Es30 ? gladLoadGLES2(load) : gladLoadGL(load)))
+  if (!gl::loadContext(tier, reinterpret_cast<gl::GetProc>(glfwGetProcAddress)))
     throw std::runtime_error(std::string("the ") + gl::tierName(tier) + " window's entry points did not load");
-  gl::loadCapabilities(tier);
   if (gl::debugRequested()) gl::installDebugOutput();
   glfwSetWindowUserPointer(win, &s);
   // before ImGui, which chains to them: any input wakes the window

@@ -1,20 +1,20 @@
 #include <glad/egl.h>
 
 #include <stdexcept>
-#include <cstdlib>
 #include <string>
 #include <vector>
 
 #include "common/gl/context.h"
 #include "common/gl/gl.h"
 #include "common/gl/tier.h"
+#include "common/os/process.h"
 
 namespace cglab::gl {
 
 namespace {
 // EGL itself missing: the fix where it applies (Debian, CI), elsewhere what is missing.
 [[noreturn]] void fail(const std::string& what) {
-  const bool apt = std::system("command -v apt-get > /dev/null 2>&1") == 0;
+  const bool apt = !findExecutable("apt-get").empty();
   throw std::runtime_error("headless OpenGL: " + what +
                            (apt ? "; install Mesa's EGL and llvmpipe (apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri)"
                                 : "; CG Lab draws headless through EGL's surfaceless platform (Mesa)"));
@@ -22,14 +22,14 @@ namespace {
 
 // The context of `tier` on the display, or EGL_NO_CONTEXT.
 EGLContext createContext(EGLDisplay dpy, Tier tier, bool debug) {
-  const bool es = tier == Tier::Es30;
+  const bool es = contextVersion(tier).es;
   if (!eglBindAPI(es ? EGL_OPENGL_ES_API : EGL_OPENGL_API)) return EGL_NO_CONTEXT;
   const EGLint cfgAttribs[] = {EGL_SURFACE_TYPE, 0, EGL_RENDERABLE_TYPE, es ? EGL_OPENGL_ES3_BIT : EGL_OPENGL_BIT, EGL_NONE};
   EGLConfig cfg = nullptr;
   EGLint count = 0;
   const bool haveCfg = eglChooseConfig(dpy, cfgAttribs, &cfg, 1, &count) && count > 0;
-  const EGLint major = es ? 3 : 4, minor = tier == Tier::Gl45 ? 5 : tier == Tier::Gl41 ? 1 : 0;
-  std::vector<EGLint> attribs = {EGL_CONTEXT_MAJOR_VERSION, major, EGL_CONTEXT_MINOR_VERSION, minor,
+  const ContextVersion v = contextVersion(tier);
+  std::vector<EGLint> attribs = {EGL_CONTEXT_MAJOR_VERSION, v.major, EGL_CONTEXT_MINOR_VERSION, v.minor,
                                  EGL_CONTEXT_OPENGL_DEBUG, debug ? EGL_TRUE : EGL_FALSE};
   if (!es) attribs.insert(attribs.end(), {EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT});
   attribs.push_back(EGL_NONE);
@@ -74,9 +74,8 @@ HeadlessContext::HeadlessContext(bool debug) {
     }
     display_ = dpy, context_ = ctx;
     makeCurrent();
-    const auto load = reinterpret_cast<GLADloadfunc>(eglGetProcAddress);
-    if (!(tier == Tier::Es30 ? gladLoadGLES2(load) : gladLoadGL(load))) fail(std::string(tierName(tier)) + " entry points did not load");
-    loadCapabilities(tier);
+    if (!loadContext(tier, reinterpret_cast<GetProc>(eglGetProcAddress)))
+      fail(std::string(tierName(tier)) + " entry points did not load");
     if (debug) installDebugOutput();
     return;
   }

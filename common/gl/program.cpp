@@ -69,23 +69,34 @@ void expand(const fs::path& file, std::vector<fs::path>& files, std::vector<Sour
   const bool rewriteBindings = !capabilities().bindingQualifiers;
   std::string line;
   int n = 0;
+  auto include = [&](const std::string& name) {
+    const fs::path target = shaderRoot() / name;
+    if (!fs::exists(target))
+      throw std::runtime_error(file.string() + ":" + std::to_string(n) + ": #include \"" + name + "\" not found under " +
+                               shaderRoot().string());
+    expand(target, files, lines, out, "", samplers, depth + 1);
+  };
   while (std::getline(in, line)) {
     ++n;
     std::smatch m;
     if (std::regex_match(line, m, inc)) {
-      const fs::path target = shaderRoot() / m[1].str();
-      if (!fs::exists(target))
-        throw std::runtime_error(file.string() + ":" + std::to_string(n) + ": #include \"" + m[1].str() +
-                                 "\" not found under " + shaderRoot().string());
-      expand(target, files, lines, out, "", samplers, depth + 1);
+      include(m[1].str());
       continue;
     }
     if (line.rfind("#version", 0) == 0) {  // the tier's #version and defines, then the generated #defines
-      const std::string header = shaderHeader() + preamble;
-      out << header;
-      lines.push_back({id, n});
-      for (size_t c = 1; c < header.size(); ++c)  // its first line stands for the file's #version line
-        if (header[c - 1] == '\n') lines.push_back({-1, 0});
+      // An #include among them is a framework file the pass puts in every stage (the per-pixel counting of
+      // shaders/common/counters.glsl); the header's first line stands for the file's #version line.
+      std::istringstream generated(shaderHeader() + preamble);
+      bool first = true;
+      for (std::string g; std::getline(generated, g); first = false) {
+        std::smatch gm;
+        if (std::regex_match(g, gm, inc)) {
+          include(gm[1].str());
+          continue;
+        }
+        out << g << "\n";
+        lines.push_back(first ? SourceLine{id, n} : SourceLine{-1, 0});
+      }
       continue;
     }
     if (rewriteBindings && std::regex_match(line, m, binding)) {  // the unit set after linking instead

@@ -10,7 +10,7 @@ namespace cglab::gl {
 
 namespace {
 Capabilities g_caps;
-bool g_made = false;  // loadCapabilities ran: a context exists
+bool g_made = false;  // loadContext ran: a context exists
 
 struct Named {
   Tier tier;
@@ -44,7 +44,18 @@ std::vector<Tier> tiersToTry() {
   return {Tier::Gl45, Tier::Gl41, Tier::Es30};
 }
 
-void loadCapabilities(Tier t) {
+ContextVersion contextVersion(Tier t) {
+  switch (t) {
+    case Tier::Gl45: return {4, 5, false};
+    case Tier::Gl41: return {4, 1, false};
+    case Tier::Es30: return {3, 0, true};
+  }
+  return {4, 5, false};
+}
+
+bool loadContext(Tier t, GetProc getProc) {
+  const auto load = reinterpret_cast<GLADloadfunc>(getProc);
+  if (!(t == Tier::Es30 ? gladLoadGLES2(load) : gladLoadGL(load))) return false;
   Capabilities c;
   c.tier = t;
   c.es = t == Tier::Es30;
@@ -58,6 +69,7 @@ void loadCapabilities(Tier t) {
   c.floatTextureFiltering = !c.es || GLAD_GL_OES_texture_float_linear;
   g_caps = c;
   g_made = true;
+  return true;
 }
 
 const Capabilities& capabilities() { return g_caps; }

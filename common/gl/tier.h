@@ -39,8 +39,17 @@ struct Capabilities {
   bool floatColorTargets = false;  // RGBA32F colour buffers: desktop GL, EXT_color_buffer_float on ES
   bool floatTextureFiltering = false;  // linear filtering of RGBA32F textures: desktop GL, OES_texture_float_linear on ES
 };
-// Called once the context's entry points are loaded (glad): reads the context's version and extensions.
-void loadCapabilities(Tier t);
+// The context a tier asks EGL or GLFW for: OpenGL 4.5 or 4.1 core, or OpenGL ES 3.0.
+struct ContextVersion {
+  int major, minor;
+  bool es;
+};
+ContextVersion contextVersion(Tier t);
+// A function from an entry point's name to the entry point: eglGetProcAddress, glfwGetProcAddress.
+using GetProc = void (*(*)(const char*))();
+// With the tier's context current: loads its entry points (glad's GL or GLES2 loader) and reads what it can
+// do (capabilities()). False when the entry points did not load.
+bool loadContext(Tier t, GetProc getProc);
 const Capabilities& capabilities();
 
 // The lines that begin every shader on the current tier: the #version line, ES's default precisions, and

@@ -11,6 +11,8 @@
 //   its second colour output into a float target the framework sums on the CPU, four counters a pass
 //   (COUNT_GROUP picks which). Only the fragment left visible in a pixel is counted, and only the fragment
 //   stage counts (a tessellation counter reads as not counted there).
+#ifndef COUNTERS_GLSL   // once: the framework includes it first in every stage of a pass counting per pixel
+#define COUNTERS_GLSL
 const bool MEASURING = MEASURE != 0;
 #if MEASURE && CGLAB_STORAGE_BUFFERS
 layout(std430, binding = 0) buffer FrameCounters { uint frameCounters[16]; };
@@ -57,4 +59,5 @@ void main(void)
 void countEvent(int k) {}
 void countMax(int k, float x) {}
 void countSum(int k, float x) {}
+#endif
 #endif

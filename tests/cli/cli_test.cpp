@@ -7,7 +7,6 @@
 #include <fstream>
 #include <map>
 #include <sstream>
-#include <tuple>
 
 #include "common/grade/assignment.h"
 #include "common/image/image_io.h"
@@ -509,15 +508,25 @@ TEST(Cli, BenchGradeGradesEveryAssignmentsSolutionMutantAndBrokenCopy) {
 // not counted per pixel, and the file says null for it. Where the defaults leave a counter at 0, a second
 // setting of the step makes it count (10.1's flipped normals at a = 1, 10.2's pole error with the lecture's
 // tangents seen from above, 10.4's Toksvig pixels), and the test asserts it did. 10.2's tangent-frame lines,
-// instanced where they once needed a geometry shader, are drawn on every tier.
+// instanced where they once needed a geometry shader, are drawn on every tier; their counts are not compared,
+// as the lines hide the sphere's fragments from a count per visible pixel (measured: 9584 of 11228).
 TEST(Cli, EveryStepDrawsAndCountsOnEachGlTierAsGl45Does) {
   const fs::path dir = testDir();
-  // step, its --set values, a counter they make count
-  const std::vector<std::tuple<std::string, std::string, std::string>> cases = {
-      {"10.1", "", ""}, {"10.1", "a=1", "flipped"}, {"10.2", "", ""}, {"10.2", "tangents=lecture cam_pitch=70", "max_cap_error"},
-      {"10.2", "frames=0.3 prec=16", ""},
-      {"10.3", "", ""}, {"10.4", "", ""}, {"10.4", "mip_right=toksvig", "toksvig"}, {"10.5", "", ""}, {"10.6", "", ""}};
-  for (const auto& [step, set, counts] : cases) {
+  struct Case {
+    std::string step, sets, counts;  // the step, its --set values, a counter they make count
+    bool countsCompared = true;
+  };
+  const std::vector<Case> cases = {{"10.1", "", ""},
+                                   {"10.1", "a=1", "flipped"},
+                                   {"10.2", "", ""},
+                                   {"10.2", "tangents=lecture cam_pitch=70", "max_cap_error"},
+                                   {"10.2", "frames=0.3 prec=16", "", false},
+                                   {"10.3", "", ""},
+                                   {"10.4", "", ""},
+                                   {"10.4", "mip_right=toksvig", "toksvig"},
+                                   {"10.5", "", ""},
+                                   {"10.6", "", ""}};
+  for (const auto& [step, set, counts, countsCompared] : cases) {
     SCOPED_TRACE(step + " " + set);
     std::map<std::string, Image> drawn;
     std::map<std::string, nlohmann::json> counted;
@@ -558,6 +567,7 @@ TEST(Cli, EveryStepDrawsAndCountsOnEachGlTierAsGl45Does) {
       EXPECT_GT(lit, pixels / 10) << "the step's picture must not be black";
       EXPECT_GE(double(within), 0.999 * double(pixels)) << tier;
 
+      if (!countsCompared) continue;
       const nlohmann::json& perPixel = counted.at(tier)["counters"];
       const double fragments = atomics.at("fragments").at("value").get<double>();
       const double visible = perPixel.at("fragments").at("value").get<double>();
