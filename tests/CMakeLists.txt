@@ -1,7 +1,21 @@
 include(GoogleTest)
 
-# Tests find the binary and their scratch folder through these.
-set(TEST_DEFS CGLAB_BINARY="$<TARGET_FILE:cglab>" CGLAB_TEST_TMP="${CMAKE_BINARY_DIR}/test-tmp")
+# Mesa standing in for the GL tiers we cannot have here (docs/architecture.md, "GL tiers"): a Mac's GL 4.1
+# core without the extensions a Mac lacks (storage buffers, atomic counters, image load/store, compute, clip
+# control, texture views, buffer storage; Mesa 22.3 cannot take away direct state access, multi-bind or
+# KHR_debug, which the loader of common/gl/gl.h does not hold anyway), and WebGL2's OpenGL ES 3.0. Under
+# these 4.5 is not to be had, so the tier drawn is the one asked for and not a newer context.
+set(mac_lacks GL_ARB_shader_storage_buffer_object GL_ARB_shader_atomic_counters GL_ARB_shader_image_load_store
+    GL_ARB_compute_shader GL_ARB_clip_control GL_ARB_texture_view GL_ARB_buffer_storage)
+list(TRANSFORM mac_lacks PREPEND "-")
+list(JOIN mac_lacks " " mac_lacks)
+set(tier_env_gl41 MESA_GL_VERSION_OVERRIDE=4.1 MESA_GLSL_VERSION_OVERRIDE=410 "MESA_EXTENSION_OVERRIDE=${mac_lacks}")
+set(tier_env_es30 MESA_GLES_VERSION_OVERRIDE=3.0)
+
+# Tests find the binary, their scratch folder and the tiers' environments (tests/tiers.h) through these.
+set(TEST_DEFS CGLAB_BINARY="$<TARGET_FILE:cglab>" CGLAB_TEST_TMP="${CMAKE_BINARY_DIR}/test-tmp"
+    CGLAB_TIER_ENV_GL41="MESA_GL_VERSION_OVERRIDE=4.1 MESA_GLSL_VERSION_OVERRIDE=410 MESA_EXTENSION_OVERRIDE='${mac_lacks}'"
+    CGLAB_TIER_ENV_ES30="MESA_GLES_VERSION_OVERRIDE=3.0")
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test-tmp)
 
 # One test binary per folder; every *_test.cpp in it belongs to it. Its tests carry `label`.
@@ -19,6 +33,29 @@ endfunction()
 foreach(kind unit render cli ui)
   cglab_test_binary(${kind} ${kind})
 endforeach()
+# The render and ui suites once more on each of the other tiers (label tiers), each binary whole in one
+# CTest test, with CGLAB_GL asking for the tier (so children the ui tests start draw on it too). Left out
+# there, each for its reason: on ES 3.0 the one render test that is about tessellation alone (the tessellated
+# variant is refused there; the loops over both variants check that refusal, HeightMapping's drawnHere); in
+# ui, Window.MeasuresOnEveryGlTier, which makes each tier itself.
+foreach(tier gl41 es30)
+  set(option 4.1)
+  set(render_filter *)
+  if(tier STREQUAL es30)
+    set(option es3.0)
+    set(render_filter -HeightMapping.TessellationFixesTheCoarseMeshLimit)
+  endif()
+  foreach(kind render ui)
+    set(filter ${render_filter})
+    if(kind STREQUAL ui)
+      set(filter -Window.MeasuresOnEveryGlTier)
+    endif()
+    add_test(NAME ${kind}.on.${option} COMMAND ${kind}_tests --gtest_filter=${filter})
+    set_tests_properties(${kind}.on.${option} PROPERTIES LABELS tiers TIMEOUT 1200
+                         ENVIRONMENT "${tier_env_${tier}};CGLAB_GL=${option};CGLAB_GL_DEBUG=1;CGLAB_LANG=en")
+  endforeach()
+endforeach()
+
 # The allocation count replaces operator new and delete for its whole binary: one of its own, so that the
 # other render tests keep the sanitizer's allocator and its checks. Render tests all the same.
 cglab_test_binary(allocation render)

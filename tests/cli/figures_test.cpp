@@ -2,6 +2,8 @@
 // bad entries name their line, and the deck finds every figure and shader file it references.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -9,6 +11,7 @@
 #include "common/app/slides.h"
 #include "common/image/image_io.h"
 #include "common/params/params.h"
+#include "tests/tiers.h"
 
 using namespace cglab;
 namespace fs = std::filesystem;
@@ -54,6 +57,74 @@ TEST(Figures, EveryEntryOfTheManifestIsExported) {
     for (const auto& aov : f.aovs) EXPECT_TRUE(fs::exists((dir / f.id).string() + "." + aov + ".exr"));
   }
   EXPECT_NE(slurp(dir / "log").find("figures written to"), std::string::npos);
+}
+
+// Every figure of the manifest exported on GL 4.1 core and on OpenGL ES 3.0 (tests/tiers.h) is the GL 4.5
+// one: within 1/255 on at least 99.9 % of its pixels (every frame of a sequence). A figure a tier cannot draw
+// is named with the reason and not written: on ES 3.0 exactly those whose settings ask for 10.5's
+// tessellation, and the export exits 2 for them. One kind is not the same on ES 3.0: a view of the mip level
+// (10.3's `lod`, 10.4's `mip_level`), which ES cannot ask the sampler for. There shaders/common/lod.glsl
+// computes the spec's level from the footprint's length, where llvmpipe (whose level textureQueryLod gives
+// on 4.5) takes the footprint's largest component, as the spec allows: the two differ by up to log2 √2 =
+// 0.5 level, and a level's colour moves a channel by 1 per level, so those figures are held within half a
+// level, 128/255 (measured on ES: 10.4_mip_level 35.8 % of its pixels within 1/255, at most 110/255 apart;
+// 10.3_seam_mip_level 99.39 %, at most 12/255).
+TEST(Figures, EveryFigureOnEachGlTierIsTheGl45One) {
+  const fs::path dir = testDir();
+  const std::vector<FigureSpec> figures = readManifest(kManifest);
+  auto has = [](const FigureSpec& f, const std::string& set) {  // in the figure's settings or a panel's
+    std::vector<std::string> sets = f.sets;
+    for (const auto& p : f.panels) sets.insert(sets.end(), p.sets.begin(), p.sets.end());
+    return std::find(sets.begin(), sets.end(), set) != sets.end();
+  };
+  auto tessellated = [&](const FigureSpec& f) { return has(f, "variant=tessellation"); };
+  for (const std::string tier : {"4.5", "4.1", "es3.0"}) {  // GL 4.5's first: the reference
+    SCOPED_TRACE(tier);
+    const std::string& env = test::tierEnvironment().at(tier);
+    const fs::path out = dir / tier;
+    const int rc = std::system((env + " " CGLAB_BINARY " --gl " + tier + " export " + kManifest + " -o " + out.string() +
+                                " > " + (dir / "log").string() + " 2>&1").c_str());
+    const std::string log = slurp(dir / "log");
+    size_t refused = 0;
+    for (size_t at = log.find("has no tessellation shaders"); at != std::string::npos;
+         at = log.find("has no tessellation shaders", at + 1))
+      ++refused;
+    size_t cannot = 0;
+    for (const auto& f : figures) cannot += tier == "es3.0" && tessellated(f);
+    EXPECT_EQ(WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, cannot ? 2 : 0) << log;
+    EXPECT_EQ(refused, cannot) << log;
+    if (tier == "es3.0") EXPECT_GT(cannot, 0u) << "the manifest has no tessellated figure: the refusal is not tested";
+    if (tier == "4.5") continue;
+    for (const auto& f : figures) {
+      SCOPED_TRACE(f.id);
+      const std::string png = f.id + (f.frames > 0 ? ".0000.png" : ".png");
+      if (tier == "es3.0" && tessellated(f)) {
+        EXPECT_FALSE(fs::exists(out / png)) << "a figure the tier cannot draw was written";
+        continue;
+      }
+      const bool levelView = tier == "es3.0" && (has(f, "view=lod") || has(f, "view=mip_level"));
+      const float bound = levelView ? 128.5f / 255 : 1.5f / 255;
+      for (int frame = 0; frame < std::max(f.frames, 1); ++frame) {
+        char name[32] = "";
+        if (f.frames > 0) std::snprintf(name, sizeof name, ".%04d", frame);
+        const Image a = readImage((dir / "4.5" / (f.id + name + ".png")).string());
+        const Image b = readImage((out / (f.id + name + ".png")).string());
+        ASSERT_EQ(a.pixels.size(), b.pixels.size());
+        const size_t pixels = a.pixels.size() / size_t(a.channels);
+        size_t within = 0;
+        for (size_t k = 0; k < pixels; ++k) {
+          bool same = true;
+          for (int c = 0; c < a.channels; ++c)
+            same = same && std::abs(a.pixels[k * a.channels + c] - b.pixels[k * a.channels + c]) <= bound;
+          within += same;
+        }
+        if (frame == 0)
+          std::printf("%s %s: %.4f %% within %s of GL 4.5\n", tier.c_str(), f.id.c_str(), 100.0 * within / pixels,
+                      levelView ? "half a level (128/255)" : "1/255");
+        EXPECT_GE(double(within), 0.999 * double(pixels)) << "frame " << frame;
+      }
+    }
+  }
 }
 
 // A single supersampled render and a composite with captions, each re-rendered from its own PNG. The reference

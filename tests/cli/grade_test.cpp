@@ -20,6 +20,7 @@
 #include "common/grade/grade_cmd.h"
 #include "common/image/image_io.h"
 #include "common/params/params.h"
+#include "tests/tiers.h"
 
 using namespace cglab;
 using namespace cglab::grade;
@@ -266,6 +267,30 @@ TEST(Grade, MutantGetsAReportWithDiffImagesAndActionableLines) {
     EXPECT_NE(report.find(fs::path(image).filename().string()), std::string::npos);
     const Image diff = readImage(image);
     EXPECT_EQ(diff.width, 3 * 2 * 128);  // reference | submission | difference, twice the render's size
+  }
+}
+
+// Every assignment graded on GL 4.1 core and on OpenGL ES 3.0 (tests/tiers.h), as a student's Mac or browser
+// would draw it: the grader's renders are children that draw on the tier asked for (CGLAB_GL). On each, the
+// reference solution takes full marks and the assignment's first mutant of variants.toml loses some: the
+// references are drawn on the same tier, so the grading means the same.
+TEST(Grade, EveryAssignmentGradesAlikeOnEachGlTier) {
+  const fs::path dir = testDir();
+  for (const std::string tier : {"4.1", "es3.0"}) {
+    const std::string env = test::tierEnvironment().at(tier) + " CGLAB_GL=" + tier;
+    for (const std::string& id : assignmentIds()) {
+      SCOPED_TRACE(tier + " " + id);
+      const Assignment a = loadAssignment(id);
+      const auto mutant = std::find_if(a.variants.begin(), a.variants.end(), [](const Variant& v) { return v.mutant; });
+      ASSERT_NE(mutant, a.variants.end()) << "the assignment has no mutant to grade";
+      const fs::path solution = dir / tier / id / "solution", wrong = dir / tier / id / mutant->id;
+      writeSolution(a, solution);
+      writeVariant(a, *mutant, wrong);
+      ASSERT_EQ(gradeCmd({id, solution.string(), "-o", (solution.string() + ".json")}, env), 0);
+      ASSERT_EQ(gradeCmd({id, wrong.string(), "-o", (wrong.string() + ".json")}, env), 0);
+      EXPECT_DOUBLE_EQ(readResults(solution.string() + ".json")["score"].get<double>(), a.maxScore());
+      EXPECT_LT(readResults(wrong.string() + ".json")["score"].get<double>(), a.maxScore()) << mutant->id;
+    }
   }
 }
 

@@ -14,6 +14,7 @@
 
 #include "common/assets/dem.h"
 #include "common/gl/context.h"
+#include "common/gl/tier.h"
 #include "chapters/10_surface_detail/height_field.h"
 #include "tests/support.h"
 
@@ -131,6 +132,20 @@ std::string inputError(const std::vector<std::string>& sets) {
   return "(no InputError)";
 }
 
+// Whether this GL tier draws `variant` (the suite runs on each tier, tests/CMakeLists.txt): OpenGL ES 3.0 has
+// no tessellation, and there the tessellated variant must be refused with that reason; a loop over the
+// variants then checks the vertex one alone.
+bool drawnHere(const std::string& variant) {
+  try {
+    prepare("10.5", {variant});
+    return true;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("has no tessellation shaders"), std::string::npos) << e.what();
+    EXPECT_TRUE(gl::requestedTier() == gl::Tier::Es30) << "only ES 3.0 lacks tessellation: " << e.what();
+    return false;
+  }
+}
+
 }  // namespace
 
 // height_scale = 0 adds vertNormal·(h·0) = +0 to every coordinate: the grid stays exactly flat whatever
@@ -139,6 +154,7 @@ TEST_F(HeightMapping, ZeroScaleIsTheFlatGridBitForBit) {
   const std::string black = writeMap("black", 33, 33, [](double, double) { return 0.0; });
   const std::string sineMap = writeMap("sine33", 33, 33, sine), rampMap = writeMap("ramp33", 33, 33, ramp);
   for (const char* variant : {"variant=vertex", "variant=tessellation"}) {
+    if (!drawnHere(variant)) continue;
     SCOPED_TRACE(variant);
     auto render = [&](const std::string& map, const char* scale) {
       return renderStep("10.5", topView({"heightmap=" + map, scale, variant, "grid=33"}), 96, 96);
@@ -165,6 +181,7 @@ TEST_F(HeightMapping, ExtremeScalesStayFinite) {
   for (const char* object : {"object=terrain", "object=moon"})
     for (const char* variant : {"variant=vertex", "variant=tessellation"})
       for (const char* normals : {"normals=lecture", "normals=from_height"})
+        if (drawnHere(variant))
         for (const char* scale : {"height_scale=1000", "height_scale=-1000", "height_scale=-1.5"}) {
           SCOPED_TRACE(std::string(object) + " " + variant + " " + normals + " " + scale);
           const Render r = renderStep("10.5", {object, variant, normals, scale, "prec=12", "cam_distance=20"}, 64, 48);
@@ -187,7 +204,7 @@ TEST_F(HeightMapping, PositionIsHeightTimesScale) {
   for (const char* variant : {"variant=vertex", "variant=tessellation"})
     for (const auto& [name, f] : {std::pair{"ramp", ramp}, std::pair{"ridges", ridges}, std::pair{"sine", sine}})
       for (double s : {0.2, -0.2}) {
-        if (std::string(variant) == "variant=tessellation" && std::string(name) != "ridges") continue;
+        if ((std::string(variant) == "variant=tessellation" && std::string(name) != "ridges") || !drawnHere(variant)) continue;
         SCOPED_TRACE(std::string(variant) + " " + name + " s=" + std::to_string(s));
         const std::string map = writeMap(std::string(name) + "65", 65, 65, f);
         const Render r = renderStep(
@@ -239,6 +256,7 @@ TEST_F(HeightMapping, MoonIsDisplacedAlongItsNormal) {
     double radiusBound, normalBoundDeg;
   };
   for (const Case& m : {Case{"variant=vertex", "prec=192", 5e-4, 0.1}, Case{"variant=tessellation", "prec=48", 2.5e-3, 0.3}}) {
+    if (!drawnHere(m.variant)) continue;
     SCOPED_TRACE(m.variant);
     const std::vector<std::string> sets = {"object=moon", "moon_heightmap=" + map, "height_scale=0.2", m.prec, m.variant,
                                            "pixel_error=0.1", "cam_distance=2.6", "cam_pitch=20"};
@@ -299,6 +317,7 @@ TEST_F(HeightMapping, NormalsFromHeightFollowTheSurfaceAndTheLecturesDoNot) {
   const std::string map = writeMap("sine129n", 129, 129, sine);
   for (const auto& [variant, s] : {std::pair{"variant=vertex", 0.2}, std::pair{"variant=vertex", -0.2},
                                    std::pair{"variant=tessellation", 0.2}}) {
+    if (!drawnHere(variant)) continue;
     SCOPED_TRACE(std::string(variant) + " s=" + std::to_string(s));
     const std::vector<std::string> sets =
         topView({"heightmap=" + map, "grid=129", "height_scale=" + std::to_string(s), variant, "pixel_error=0.1"});

@@ -9,11 +9,15 @@
 
 using namespace cglab;
 
-// Every step, at its defaults and at each choice of each of its choice parameters, drawn measured (the notes
-// of a measurement), as drawn without measuring, and before any frame: under zh, no text the notes ask for is missing
-// from the catalogues, and no note shows a printf specifier.
+// Every step, at its defaults and at each choice of each of its choice parameters that this GL tier draws (ES
+// 3.0 has no tessellation), drawn measured (the notes of a measurement), as drawn without measuring, and
+// before any frame: under zh, no text the notes ask for is missing from the catalogues, and no note shows a
+// printf specifier.
 TEST(Notes, EveryNoteOfEveryStepIsInChinese) {
   Headless& headless = Headless::get();  // the GL context, before any framebuffer
+  struct English {  // back to English however the test ends, for the tests after it in this process
+    ~English() { setLanguage(Lang::En); }
+  } english;
   setLanguage(Lang::Zh);
   const std::regex unformatted("%[-+#0]*[0-9]*(\\.[0-9]+)?[a-zA-Z]");
   size_t notes = 0;
@@ -23,7 +27,8 @@ TEST(Notes, EveryNoteOfEveryStepIsInChinese) {
     const PreparedStep defaults = prepare(id, {});
     for (const auto& d : defaults.params.decls())
       if (d.type == ParamType::Enum)
-        for (const auto& c : d.choices) variants.push_back({d.name + "=" + c});
+        for (size_t k = 0; k < d.choices.size(); ++k)
+          if (unavailableChoice(d, k).empty()) variants.push_back({d.name + "=" + d.choices[k]});
     for (const auto& sets : variants) {
       PreparedStep s = prepare(id, sets);
       gl::Framebuffer fb(64, 48);

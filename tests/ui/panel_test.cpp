@@ -13,6 +13,7 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
+#include "common/gl/tier.h"
 #include "common/i18n/text.h"
 #include "common/ui/font.h"
 #include "common/ui/panel.h"
@@ -32,7 +33,7 @@ struct HeadlessImGui {
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;
     ImGui::GetIO().DisplaySize = ImVec2(1280, 720);
-    ImGui_ImplOpenGL3_Init("#version 450");
+    ImGui_ImplOpenGL3_Init(gl::capabilities().es ? "#version 300 es" : "#version 410 core");  // as the window does
   }
   ~HeadlessImGui() {
     ImGui_ImplOpenGL3_Shutdown();
