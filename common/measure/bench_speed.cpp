@@ -47,7 +47,13 @@ Row bareLoop(const std::string& mode) {
   std::vector<std::string> argv = mode == "window" ? displayPrefix() : std::vector<std::string>{};
   argv.insert(argv.end(), {CGLAB_BUILD_DIR "/cglab-bare-loop", mode, "1280x720", std::to_string(kWindowFrames)});
   const std::string out = tempPath("bare.txt");
-  if (!runProcess({.argv = argv, .stdoutFile = out}).succeeded()) throw std::runtime_error("bench speed: cglab-bare-loop " + mode + " failed");
+  // The baseline draws as the textbook's programs do, on the machine's own GL 4.5, whatever tier --gl asked
+  // of the steps: where Mesa stands in for GL 4.1 or ES 3.0 (its overrides, docs/architecture.md "GL
+  // tiers"), the bare loop runs without them, so each tier's frame is held to the same baseline.
+  const std::vector<std::string> nativeGl = {"MESA_GL_VERSION_OVERRIDE", "MESA_GLSL_VERSION_OVERRIDE",
+                                             "MESA_EXTENSION_OVERRIDE", "MESA_GLES_VERSION_OVERRIDE"};
+  if (!runProcess({.argv = argv, .env = nativeGl, .stdoutFile = out}).succeeded())
+    throw std::runtime_error("bench speed: cglab-bare-loop " + mode + " failed");
   Row r{"bare loop (" + mode + ")"};
   std::ifstream in(out);
   std::string line;

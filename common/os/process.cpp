@@ -32,13 +32,16 @@ std::vector<char*> pointers(const std::vector<std::string>& v) {
   return p;
 }
 
-// This process's environment with the NAME=VALUE entries of `over` replacing (or adding to) its own.
+// This process's environment with the NAME=VALUE entries of `over` replacing (or adding to) its own, and the
+// names `over` gives bare (NAME, no '=') taken out.
 std::vector<std::string> environment(const std::vector<std::string>& over) {
-  std::vector<std::string> env = over;
+  std::vector<std::string> env;
+  for (const auto& o : over)
+    if (o.find('=') != std::string::npos) env.push_back(o);
   for (char** e = environ; *e; ++e) {
-    const std::string entry = *e, name = entry.substr(0, entry.find('=') + 1);
+    const std::string entry = *e, name = entry.substr(0, entry.find('='));
     bool replaced = false;
-    for (const auto& o : over) replaced = replaced || o.rfind(name, 0) == 0;
+    for (const auto& o : over) replaced = replaced || o == name || o.rfind(name + "=", 0) == 0;
     if (!replaced) env.push_back(entry);
   }
   return env;

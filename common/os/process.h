@@ -12,7 +12,7 @@ namespace cglab {
 
 struct ProcessSpec {
   std::vector<std::string> argv{};  // argv[0]: a path, or a name looked up in PATH
-  std::vector<std::string> env{};   // NAME=VALUE, set in the child over this process's environment
+  std::vector<std::string> env{};   // NAME=VALUE, set in the child over this process's environment; NAME: unset
   std::string stdoutFile{}, stderrFile{};  // "": this process's own; else the file, created or truncated
   bool stdoutToStderr = false;         // the child's standard output goes to this process's standard error
   bool captureStdout = false;          // the child's standard output is read into Finished::out

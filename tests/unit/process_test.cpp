@@ -35,10 +35,13 @@ TEST(Process, ArgumentsReachTheChildWordForWordWithoutAShell) {
 TEST(Process, EnvironmentIsOursWithTheOverrides) {
   setenv("CGLAB_PROCESS_TEST_KEPT", "kept", 1);
   setenv("CGLAB_PROCESS_TEST_SET", "ours", 1);
-  const Finished f = runProcess({.argv = {"sh", "-c", "echo $CGLAB_PROCESS_TEST_KEPT $CGLAB_PROCESS_TEST_SET"},
-                                 .env = {"CGLAB_PROCESS_TEST_SET=theirs"},
-                                 .captureStdout = true});
-  EXPECT_EQ(f.out, "kept theirs\n");
+  setenv("CGLAB_PROCESS_TEST_UNSET", "ours", 1);
+  setenv("CGLAB_PROCESS_TEST_UNSET_LONGER", "kept too", 1);  // a name the unset one begins: not taken out
+  const Finished f = runProcess(
+      {.argv = {"sh", "-c", "echo $CGLAB_PROCESS_TEST_KEPT $CGLAB_PROCESS_TEST_SET ${CGLAB_PROCESS_TEST_UNSET-unset} $CGLAB_PROCESS_TEST_UNSET_LONGER"},
+       .env = {"CGLAB_PROCESS_TEST_SET=theirs", "CGLAB_PROCESS_TEST_UNSET"},
+       .captureStdout = true});
+  EXPECT_EQ(f.out, "kept theirs unset kept too\n");
 }
 
 TEST(Process, OutputGoesToTheFilesAskedFor) {
