@@ -1,5 +1,7 @@
 #include "common/app/cli.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -61,7 +63,7 @@ int listCmd(const std::vector<std::string>& args) {
   if (!parseCommand(app, args)) return 0;
   for (const auto& f : steps()) {
     const StepInfo i = f()->info();
-    std::printf("%-6s %-20s %s\n", i.id.c_str(), i.slug.c_str(), i.title.c_str());
+    std::printf("%-6s %-20s %s\n", i.id.c_str(), i.slug.c_str(), shownTitle(i.title).c_str());
   }
   return 0;
 }
@@ -92,9 +94,19 @@ int paramsCmd(const std::vector<std::string>& args) {
     std::cout << j.dump(2) << "\n";
     return 0;
   }
+  // Columns as wide as their widest cell, counted in terminal columns (a Chinese character takes two), so
+  // that they line up in both languages; the meaning last, unpadded.
+  std::vector<std::array<std::string, 7>> rows;
   for (const auto& d : s.params.decls())
-    std::printf("%-16s %-20s %-5s %-12s %-28s %-9s %s\n", d.name.c_str(), shownLabel(step, d).c_str(),
-                d.typeName().c_str(), d.defaultText().c_str(), d.rangeText().c_str(), d.unit.c_str(), tr(d.doc).c_str());
+    rows.push_back({d.name, shownLabel(step, d), d.typeName(), d.defaultText(), d.rangeText(), d.unit, tr(d.doc)});
+  std::array<size_t, 6> widths{};
+  for (const auto& r : rows)
+    for (size_t c = 0; c < widths.size(); ++c) widths[c] = std::max(widths[c], displayWidth(r[c]));
+  for (const auto& r : rows) {
+    std::string line;
+    for (size_t c = 0; c < widths.size(); ++c) line += padded(r[c], widths[c]) + " ";
+    std::printf("%s%s\n", line.c_str(), r[6].c_str());
+  }
   return 0;
 }
 

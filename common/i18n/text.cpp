@@ -197,4 +197,42 @@ std::string formatText(const char* fmt, ...) {
   return s;
 }
 
+std::string shownTitle(const std::string& title) {
+  const size_t open = title.rfind(" (");
+  if (language() != Lang::Zh || open == std::string::npos || title.back() != ')') return title;
+  return title.substr(open + 2, title.size() - open - 3) + " (" + title.substr(0, open) + ")";
+}
+
+namespace {
+// Unicode 15's East_Asian_Width W and F ranges, as far as text here can reach them.
+bool wide(char32_t c) {
+  static constexpr std::pair<char32_t, char32_t> ranges[] = {
+      {0x1100, 0x115F},   {0x2E80, 0x303E},   {0x3041, 0x33FF},   {0x3400, 0x4DBF}, {0x4E00, 0x9FFF},
+      {0xA000, 0xA4CF},   {0xAC00, 0xD7A3},   {0xF900, 0xFAFF},   {0xFE10, 0xFE19}, {0xFE30, 0xFE6F},
+      {0xFF00, 0xFF60},   {0xFFE0, 0xFFE6},   {0x1F300, 0x1F64F}, {0x1F900, 0x1F9FF}, {0x20000, 0x2FFFD},
+      {0x30000, 0x3FFFD}};
+  for (const auto& [lo, hi] : ranges)
+    if (c >= lo && c <= hi) return true;
+  return false;
+}
+}  // namespace
+
+size_t displayWidth(const std::string& utf8) {
+  size_t columns = 0;
+  for (size_t i = 0; i < utf8.size();) {
+    const unsigned char b = static_cast<unsigned char>(utf8[i]);
+    const size_t n = b < 0x80 ? 1 : b >> 5 == 0x6 ? 2 : b >> 4 == 0xE ? 3 : b >> 3 == 0x1E ? 4 : 1;  // bad bytes: one each
+    char32_t c = n == 1 ? b : b & (0x7F >> n);
+    for (size_t k = 1; k < n && i + k < utf8.size(); ++k) c = c << 6 | (static_cast<unsigned char>(utf8[i + k]) & 0x3F);
+    columns += wide(c) ? 2 : 1;
+    i += n;
+  }
+  return columns;
+}
+
+std::string padded(const std::string& utf8, size_t columns) {
+  const size_t w = displayWidth(utf8);
+  return w >= columns ? utf8 : utf8 + std::string(columns - w, ' ');
+}
+
 }  // namespace cglab

@@ -48,6 +48,15 @@ std::string shownLabel(const std::string& step, const ParamDecl& d);
 std::string shownChoice(const std::string& step, const ParamDecl& d, size_t k);
 std::string shownChoiceMeaning(const std::string& step, const ParamDecl& d, size_t k);
 
+// A step's title, "English (中文)", the language shown first: "中文 (English)" under zh.
+std::string shownTitle(const std::string& title);
+
+// The columns a UTF-8 text takes in a terminal: an East Asian wide or fullwidth character (Unicode's
+// East_Asian_Width W or F: CJK, kana, hangul, fullwidth forms) takes two, any other one.
+size_t displayWidth(const std::string& utf8);
+// The text followed by spaces up to `columns` display columns (none when it is that wide already).
+std::string padded(const std::string& utf8, size_t columns);
+
 // English texts asked for in Chinese that no catalogue has, since the program started.
 const std::set<std::string>& untranslated();
 // Every text of every catalogue, both languages: the glyphs the panel's font must have.

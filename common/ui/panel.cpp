@@ -43,11 +43,17 @@ bool Panel::widget(const std::string& step, const ParamDecl& d, ParamSet& p) {
   ImGui::TableNextRow();
   ImGui::TableNextColumn();
   const std::string label = shownLabel(step, d);
+  const ImVec2 start = ImGui::GetCursorScreenPos();
+  const float columnEnd = start.x + ImGui::GetContentRegionAvail().x;
   ImGui::TextUnformatted(seen(label));
-  if (label != d.name) {
-    ImGui::SameLine();
+  float right = ImGui::GetItemRectMax().x;
+  if (label != d.name) {  // the lecture's name beside the label where the column holds both, else under it: never cut
+    const float beside = ImGui::GetStyle().ItemSpacing.x + ImGui::CalcTextSize(d.name.c_str()).x;
+    if (right + beside <= columnEnd) ImGui::SameLine();
     ImGui::TextDisabled("%s", d.name.c_str());
+    right = std::max(right, ImGui::GetItemRectMax().x);
   }
+  rects_["label:" + d.name] = {start, ImVec2(right, ImGui::GetItemRectMax().y)};
   auto tip = [&] {  // built only for the row under the mouse, not for every row every frame
     return tr(d.doc) + (d.unit.empty() ? "" : "\n" + tr("unit: ") + d.unit) + "\n" + d.rangeText() + "\n" +
            tr("Ctrl+click a slider to type a value");
@@ -164,7 +170,7 @@ bool Panel::draw(const std::vector<StepInfo>& stepList, int& current, ParamSet& 
   const bool relabelled = ImGui::Combo("##language", &lang, languages, 2);
   if (relabelled) setLanguage(lang ? Lang::Zh : Lang::En);
   rects_["(language)"] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
-  wrapped(info.title);
+  wrapped(shownTitle(info.title));
   if (helpShown_)
     wrapped(tr("drag: orbit the camera · wheel: zoom · Ctrl+click a slider: type a value · Esc or Ctrl+Q: quit · "
                "? or F1: this help"));

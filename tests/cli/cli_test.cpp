@@ -6,9 +6,11 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "common/grade/assignment.h"
+#include "common/i18n/text.h"
 #include "common/image/image_io.h"
 #include "tests/huge_png.h"
 #include "tests/tiers.h"
@@ -493,6 +495,35 @@ TEST(Cli, BenchGradeGradesEveryAssignmentsSolutionMutantAndBrokenCopy) {
     EXPECT_LT(scores[a]["mutant"], 100);
     EXPECT_DOUBLE_EQ(scores[a]["compile"], 0);
   }
+}
+
+// `cglab params` keeps its columns in a terminal in both languages: on every row the type column and the
+// meaning (the last) begin at the same display column, a Chinese character counted as two (displayWidth).
+TEST(Cli, ParamsColumnsLineUpInBothLanguages) {
+  for (const char* step : {"10.1", "10.2", "10.3", "10.4", "10.5", "10.6"})
+    for (const char* lang : {"en", "zh"}) {
+      SCOPED_TRACE(std::string(step) + " " + lang);
+      const Result r = runCglab(std::string("--lang ") + lang + " params " + step);
+      const auto decls = nlohmann::json::parse(runCglab(std::string("params ") + step + " --json").out);
+      ASSERT_EQ(r.status, 0) << r.err;
+      std::istringstream in(r.out);
+      std::set<size_t> typeAt, meaningAt;
+      size_t k = 0;
+      for (std::string line; std::getline(in, line); ++k) {
+        ASSERT_LT(k, decls.size()) << line;
+        const auto& d = decls[k];
+        const std::string label = d.contains("label") ? d["label"][lang].get<std::string>() : d["name"].get<std::string>();
+        const std::string doc = std::string(lang) == "zh" && d.contains("doc_zh") ? d["doc_zh"] : d["doc"];
+        const size_t type = line.find(" " + d["type"].get<std::string>() + " ", line.find(label) + label.size());
+        ASSERT_NE(type, std::string::npos) << line;
+        ASSERT_TRUE(line.size() >= doc.size() && line.compare(line.size() - doc.size(), doc.size(), doc) == 0) << line;
+        typeAt.insert(displayWidth(line.substr(0, line.find_first_not_of(' ', type))));
+        meaningAt.insert(displayWidth(line.substr(0, line.size() - doc.size())));
+      }
+      EXPECT_EQ(k, decls.size());
+      EXPECT_EQ(typeAt.size(), 1u) << r.out;
+      EXPECT_EQ(meaningAt.size(), 1u) << r.out;
+    }
 }
 
 // `--gl 4.1` and `--gl es3.0` draw every step's default picture as GL 4.5 does: within 1/255 on at least 99.9 %

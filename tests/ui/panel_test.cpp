@@ -359,6 +359,32 @@ TEST(PanelImage, CopiesThePanelAsDrawnAndDrawsAgainOnlyWhenItChanges) {
   EXPECT_GT(overPicture, 100u) << "the tooltip does not reach over the picture: the test shows nothing";
 }
 
+// No label is cut, in either language: a parameter's display name and the lecture's name beside it (or under
+// it, where the name column cannot hold both: 10.6's "地形高度贴图 terrain_heightmap") end before the column
+// of its widget begins; and in Chinese the step's title begins with its Chinese name.
+TEST(Panel, EveryLabelFitsItsColumnInBothLanguages) {
+  StepPanels panels;
+  for (Lang lang : {Lang::En, Lang::Zh})
+    panels.forEachStep(lang, [&](PreparedStep& s, Panel& panel) {
+      const auto& rects = panel.widgetRects();
+      const std::string where = s.step->info().id + std::string(" ") + languageCode(lang);
+      size_t own = 0;
+      for (const auto& d : s.params.decls()) {
+        if (!d.group.empty()) continue;  // folded: not drawn
+        ++own;
+        ASSERT_TRUE(rects.count("label:" + d.name) && rects.count(d.name)) << where << " " << d.name;
+        EXPECT_LT(rects.at("label:" + d.name).max.x, rects.at(d.name).min.x) << where << " " << d.name << " is cut";
+      }
+      EXPECT_GT(own, 3u) << where;
+      const std::string& title = s.step->info().title;
+      const std::string first = shownTitle(title).substr(0, shownTitle(title).find(" ("));
+      EXPECT_EQ(first, lang == Lang::Zh ? title.substr(title.rfind(" (") + 2, title.size() - title.rfind(" (") - 3)
+                                        : title.substr(0, title.rfind(" (")))
+          << where;
+      EXPECT_EQ(displayWidth(first) < first.size(), lang == Lang::Zh) << where << ": " << first;  // wide: 3 bytes, 2 columns
+    });
+}
+
 // At 1280x720, in both languages, the frame rate, an input error and every parameter of the step's own (the
 // shared light and camera ones are folded) are on the screen without scrolling.
 TEST(Panel, FitsAt1280x720InBothLanguages) {

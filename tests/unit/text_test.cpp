@@ -110,3 +110,24 @@ TEST(Text, ParameterErrorsInChinese) {
     EXPECT_NE(m.find("[-2, 2]"), std::string::npos) << m;
   }
 }
+
+// Terminal columns: a CJK character, a kana and a fullwidth form take two, ASCII, Latin-1 and the symbols of
+// our texts (°, ×, ·, …) one; padding counts in those columns.
+TEST(Text, DisplayWidthCountsWideCharactersTwice) {
+  EXPECT_EQ(displayWidth("terrain_heightmap"), 17u);
+  EXPECT_EQ(displayWidth("地形高度贴图"), 12u);
+  EXPECT_EQ(displayWidth("かなＡ"), 6u);
+  EXPECT_EQ(displayWidth("45° × 2 · …"), 11u);
+  EXPECT_EQ(displayWidth(""), 0u);
+  EXPECT_EQ(padded("凸起", 6), "凸起  ");
+  EXPECT_EQ(padded("abc", 2), "abc");
+}
+
+// The title shows the panel's language first.
+TEST(Text, TitlesShowTheLanguageShownFirst) {
+  setLanguage(Lang::Zh);
+  EXPECT_EQ(shownTitle("Parallax occlusion mapping (视差遮蔽贴图)"), "视差遮蔽贴图 (Parallax occlusion mapping)");
+  EXPECT_EQ(shownTitle("A title without Chinese"), "A title without Chinese");
+  setLanguage(Lang::En);
+  EXPECT_EQ(shownTitle("Parallax occlusion mapping (视差遮蔽贴图)"), "Parallax occlusion mapping (视差遮蔽贴图)");
+}
