@@ -75,6 +75,7 @@ struct Session {  // every step of the chapter, each with its own parameter valu
   std::vector<StepInfo> infos;
   double scroll = 0, lastSwap = 0;
   bool toggleHelp = false;
+  bool escape = false;   // Esc pressed with no edit or popup open: closes the help, else quits
   bool exposed = false;  // the window system asked for a redraw: the front buffer may have lost the panel
   // A drag of the left button that began where the panel does not want the mouse: the cursor's motion since
   // the last frame, summed from the events, so that a drag shorter than a frame still orbits (polled once a
@@ -94,12 +95,14 @@ Session& onInput(GLFWwindow* w) {
   return s;
 }
 
-// Keys the panel does not take while a text field is being edited: Esc or Ctrl+Q quits, ? or F1 toggles
-// the help line.
+// Keys the panel does not take while a text field is being edited: Ctrl+Q quits, ? or F1 toggles the help
+// line, Esc closes what is open first (ImGui ends an edit or closes a popup on it itself; the help line is
+// closed by the frame) and quits only when nothing is: a stray Esc does not lose the window.
 void onKey(GLFWwindow* w, int key, int, int action, int mods) {
   Session& s = onInput(w);
   if (action != GLFW_PRESS || ImGui::GetCurrentContext() == nullptr || ImGui::GetIO().WantTextInput) return;
-  if (key == GLFW_KEY_ESCAPE || (key == GLFW_KEY_Q && (mods & GLFW_MOD_CONTROL))) glfwSetWindowShouldClose(w, 1);
+  if (key == GLFW_KEY_Q && (mods & GLFW_MOD_CONTROL)) glfwSetWindowShouldClose(w, 1);
+  if (key == GLFW_KEY_ESCAPE && !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) s.escape = true;
   if (key == GLFW_KEY_F1) s.toggleHelp = true;
 }
 
@@ -335,6 +338,9 @@ int runWindow(const WindowOptions& opt) {
       if (measured)  // in whole half seconds, for the reason status() gives
         status.measuredAgoS = Panel::kSampleS * std::floor((now - sampledAt) / Panel::kSampleS), status.gpuMs = measured->gpuMs;
       if (s.toggleHelp) panel.toggleHelp(), s.toggleHelp = false;
+      if (s.escape && panel.helpShown()) panel.toggleHelp();
+      else if (s.escape) glfwSetWindowShouldClose(win, 1);
+      s.escape = false;
       const int before = current;
       const auto notes = measured ? step.notes(measured->params, measured->counters) : step.notes(p, stats.unmeasured);
       if (panel.draw(s.infos, current, p, stats, status, notes, inputError) || current != before)

@@ -172,7 +172,7 @@ bool Panel::draw(const std::vector<StepInfo>& stepList, int& current, ParamSet& 
   rects_["(language)"] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
   wrapped(shownTitle(info.title));
   if (helpShown_)
-    wrapped(tr("drag: orbit the camera · wheel: zoom · Ctrl+click a slider: type a value · Esc or Ctrl+Q: quit · "
+    wrapped(tr("drag: orbit the camera · wheel: zoom · Ctrl+click a slider: type a value · Esc: close this, then quit · Ctrl+Q: quit · "
                "? or F1: this help"));
   else
     ImGui::TextDisabled("%s", seen(tr("? or F1: help")));

@@ -46,6 +46,7 @@ class Panel {
   bool playing() const { return playing_; }
   static constexpr float kWidth = 380;  // panel width in pixels
   void toggleHelp() { helpShown_ = !helpShown_; }
+  bool helpShown() const { return helpShown_; }
   // Characters the panel drew that the font atlas lacks (a typed or pasted path, say): the window adds them
   // to the atlas (UiFont::add). Cleared by the call.
   std::set<ImWchar> takeMissingGlyphs() { return std::move(missing_); }

@@ -4,6 +4,8 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
+#include <sys/wait.h>
+
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
@@ -632,6 +634,21 @@ TEST(Window, RedrawsWhenTheMouseOrbitsTheCamera) {
   const auto hovered = windowFrames("hover", 9, "xdotool mousemove 300 300 mousemove 360 320", 4);
   ASSERT_FALSE(hovered.empty());
   for (const auto& f : hovered) EXPECT_EQ(f.camera, hovered.front().camera) << "the camera moved without a drag";
+}
+
+// A stray Esc does not lose the window: with the help line open (`?`), Esc closes it and the window runs on;
+// the next Esc, with nothing open, quits.
+TEST(Window, EscapeClosesTheHelpBeforeItQuits) {
+  const std::string script = CGLAB_BINARY " run 10.1 --seconds 60 > /dev/null & pid=$!; "
+                             "xdotool search --sync --onlyvisible --name \"CG Lab\" windowfocus %1 sleep 1 key question sleep 1 "
+                             "key Escape sleep 2; kill -0 $pid || exit 3; xdotool key Escape; wait $pid";
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string cmd = "xvfb-run -a -s '-screen 0 1280x720x24' sh -c '" + script + "'";
+  const int rc = std::system(cmd.c_str());
+  EXPECT_NE(WEXITSTATUS(rc), 3) << "Esc with the help open quit the window";
+  EXPECT_EQ(rc, 0) << cmd;
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 30)
+      << "Esc with nothing open did not quit";
 }
 
 // Esc quits the window, as does Ctrl+Q: the process ends long before its --seconds. (The focus goes to the
