@@ -24,8 +24,22 @@ if(CGLAB_FUZZ)  # coverage for the fuzzers in every object they link (the parser
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+# Headless rendering: egl (EGL's surfaceless platform, Linux; the default) or glfw (a hidden GLFW window, where
+# there is no EGL: macOS, Windows). The glfw path is in every build (CGLAB_HEADLESS=glfw in the environment
+# picks it, as its tests do); -DCGLAB_HEADLESS=glfw builds without EGL and GLX (docs/architecture.md).
+set(CGLAB_HEADLESS egl CACHE STRING "headless rendering: egl (Linux) or glfw (macOS, Windows)")
+set_property(CACHE CGLAB_HEADLESS PROPERTY STRINGS egl glfw)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(DEPS REQUIRED IMPORTED_TARGET glfw3 egl glx OpenImageIO imgui)
+if(CGLAB_HEADLESS STREQUAL "egl")
+  pkg_check_modules(DEPS REQUIRED IMPORTED_TARGET glfw3 egl glx OpenImageIO imgui)
+  set(CGLAB_GLX 1)
+elseif(CGLAB_HEADLESS STREQUAL "glfw")
+  pkg_check_modules(DEPS REQUIRED IMPORTED_TARGET glfw3 OpenImageIO imgui)
+  pkg_check_modules(GLX IMPORTED_TARGET glx)  # where there is one: the window's partial presentation
+  set(CGLAB_GLX ${GLX_FOUND})
+else()
+  message(FATAL_ERROR "CGLAB_HEADLESS=${CGLAB_HEADLESS}: choose egl or glfw")
+endif()
 find_package(glm REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)  # the command line, header-only
@@ -55,16 +69,23 @@ set_target_properties(glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 file(GLOB_RECURSE COMMON_SOURCES CONFIGURE_DEPENDS common/*.cpp)
 list(FILTER COMMON_SOURCES EXCLUDE REGEX "common/app/main\\.cpp$")
+if(NOT CGLAB_HEADLESS STREQUAL "egl")
+  list(FILTER COMMON_SOURCES EXCLUDE REGEX "common/gl/egl_context\\.cpp$")
+endif()
 # OBJECT, like the chapters: benchmarks register themselves through static objects too
 add_library(cglab_common OBJECT ${COMMON_SOURCES})
 target_include_directories(cglab_common PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(cglab_common PUBLIC glad PkgConfig::DEPS glm::glm nlohmann_json::nlohmann_json CLI11::CLI11
                       tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF ZLIB::ZLIB)
+if(CGLAB_HEADLESS STREQUAL "glfw" AND GLX_FOUND)
+  target_link_libraries(cglab_common PUBLIC PkgConfig::GLX)
+endif()
 target_compile_definitions(cglab_common PUBLIC
   CGLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   CGLAB_VERSION="${PROJECT_VERSION}"
   CGLAB_BUILD_DIR="${CMAKE_BINARY_DIR}"
-  GLFW_INCLUDE_NONE GLM_FORCE_CXX17)
+  GLFW_INCLUDE_NONE GLM_FORCE_CXX17
+  CGLAB_EGL=$<BOOL:$<STREQUAL:${CGLAB_HEADLESS},egl>> CGLAB_GLX=$<BOOL:${CGLAB_GLX}>)
 
 # Steps register themselves through static objects: an OBJECT library keeps them all linked.
 file(GLOB_RECURSE CHAPTER_SOURCES CONFIGURE_DEPENDS chapters/*.cpp)
@@ -92,11 +113,13 @@ cglab_embed_texts(cglab_chapters chapters)
 add_executable(cglab common/app/main.cpp)
 target_link_libraries(cglab PRIVATE cglab_chapters cglab_common)
 
-# The speed baseline of `cglab bench speed`: no CG Lab code, only glad, GLFW, EGL and GLM.
-add_executable(cglab-bare-loop tools/bare_loop.cpp)
-target_link_libraries(cglab-bare-loop PRIVATE glad PkgConfig::DEPS glm::glm)
-target_compile_definitions(cglab-bare-loop PRIVATE GLFW_INCLUDE_NONE)
-add_dependencies(cglab cglab-bare-loop)
+# The speed baseline of `cglab bench speed`: no CG Lab code, only glad, GLFW, EGL and GLM (EGL builds only).
+if(CGLAB_HEADLESS STREQUAL "egl")
+  add_executable(cglab-bare-loop tools/bare_loop.cpp)
+  target_link_libraries(cglab-bare-loop PRIVATE glad PkgConfig::DEPS glm::glm)
+  target_compile_definitions(cglab-bare-loop PRIVATE GLFW_INCLUDE_NONE)
+  add_dependencies(cglab cglab-bare-loop)
+endif()
 
 include(CTest)
 if(BUILD_TESTING)

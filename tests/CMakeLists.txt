@@ -56,6 +56,12 @@ foreach(tier gl41 es30)
   endforeach()
 endforeach()
 
+# The headless path of builds without EGL (macOS, Windows; -DCGLAB_HEADLESS=glfw): the render suite drawn
+# through a hidden GLFW window (CGLAB_HEADLESS=glfw picks it in this build) under Xvfb, label tiers.
+add_test(NAME render.on.glfw COMMAND xvfb-run -a -s "-screen 0 1280x720x24" $<TARGET_FILE:render_tests>)
+set_tests_properties(render.on.glfw PROPERTIES LABELS tiers TIMEOUT 1200
+                     ENVIRONMENT "CGLAB_HEADLESS=glfw;CGLAB_GL_DEBUG=1;CGLAB_LANG=en")
+
 # The allocation count replaces operator new and delete for its whole binary: one of its own, so that the
 # other render tests keep the sanitizer's allocator and its checks. Render tests all the same.
 cglab_test_binary(allocation render)

@@ -127,7 +127,7 @@ int runCmd(const std::vector<std::string>& args) {
   if (!parseCommand(app, args)) return 0;
   if (!frames.empty()) w.frames = frameCount(frames);
   if (!seconds.empty()) w.seconds = positiveSeconds("--seconds", seconds, "how long the window stays open, e.g. --seconds 5");
-  if (debug) setenv("CGLAB_GL_DEBUG", "1", 1);  // read where the GL context is made
+  if (debug) setEnvironment("CGLAB_GL_DEBUG", "1");  // read where the GL context is made
   if (w.frames > 0 && !w.screenshot.empty() && w.screenshot.size() < 5)
     throw InputError("--screenshot '" + w.screenshot + "': give a file name ending in .png");
   w.step = oneStep(stepArgs, "run");

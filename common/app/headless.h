@@ -41,6 +41,7 @@ class Headless {
  public:
   static Headless& get();
   Renderer& renderer() { return *renderer_; }
+  const char* backendName() const { return context_.backendName(); }  // EGL, or GLFW's hidden window
   // Draws the colour pass, measured as `m` says; throws InputError when the step's shaders do not compile
   // (file:line).
   FrameStats draw(Step& step, const ParamSet& p, gl::Framebuffer& fb, Measure m = Measure::None);

@@ -17,6 +17,7 @@
 #include "common/assets/assets.h"
 #include "common/gl/context.h"
 #include "common/gl/gl.h"
+#include "common/gl/glfw_context.h"
 #include "common/gl/tier.h"
 #include "common/i18n/text.h"
 #include "common/os/atomic_file.h"
@@ -195,36 +196,15 @@ int runWindow(const WindowOptions& opt) {
   }
   if (!glfwInit())
     throw InputError("no display for a window (set DISPLAY, or run under xvfb-run); headless: cglab render");
-  // no stencil: the scene is drawn into the back buffer, and a packed depth-stencil buffer cost 10.1's frame
-  // 8.0 ms against 5.5-6.5 without (llvmpipe clears and tests depth in D24S8 around the stencil bits)
-  glfwWindowHint(GLFW_STENCIL_BITS, 0);
-  glfwWindowHint(GLFW_OPENGL_DEBUG_CONTEXT, gl::debugRequested());  // measured: +1 ms a frame
-  GLFWwindow* win = nullptr;
-  gl::Tier tier = gl::Tier::Gl45;
   std::string tried;
-  for (gl::Tier t : gl::tiersToTry()) {  // the best first
-    const gl::ContextVersion v = gl::contextVersion(t);
-    const bool es = v.es;
-    glfwWindowHint(GLFW_CLIENT_API, es ? GLFW_OPENGL_ES_API : GLFW_OPENGL_API);
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, v.major);
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, v.minor);
-    glfwWindowHint(GLFW_OPENGL_PROFILE, es ? GLFW_OPENGL_ANY_PROFILE : GLFW_OPENGL_CORE_PROFILE);
-    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, !es);  // macOS makes a core context only so
-    if ((win = glfwCreateWindow(1280, 720, "CG Lab", nullptr, nullptr))) {
-      tier = t;
-      break;
-    }
-    tried += (tried.empty() ? "" : ", ") + std::string(gl::tierName(t));
-  }
+  GLFWwindow* win = gl::openContextWindow(1280, 720, "CG Lab", true, gl::debugRequested(), tried);
   if (!win) {
     glfwTerminate();
     throw std::runtime_error("GLFW could not open a window with " + tried + " (docs/architecture.md, \"GL tiers\")");
   }
+  const gl::Tier tier = gl::capabilities().tier;
   glfwSetWindowSizeLimits(win, kMinWidth, kMinHeight, GLFW_DONT_CARE, GLFW_DONT_CARE);
-  glfwMakeContextCurrent(win);
   glfwSwapInterval(opt.frames > 0 ? 0 : 1);
-  if (!gl::loadContext(tier, reinterpret_cast<gl::GetProc>(glfwGetProcAddress)))
-    throw std::runtime_error(std::string("the ") + gl::tierName(tier) + " window's entry points did not load");
   if (gl::debugRequested()) gl::installDebugOutput();
   glfwSetWindowUserPointer(win, &s);
   // before ImGui, which chains to them: any input wakes the window

@@ -1,8 +1,10 @@
 // OpenGL contexts: EGL surfaceless for headless work (no X, no GLFW), GLFW for windows. Both make the best
 // GL tier's context (common/gl/tier.h), load the same entry points through glad, and draw into a
-// framework-owned Framebuffer.
+// framework-owned Framebuffer. Where there is no EGL (macOS, Windows: CMake's -DCGLAB_HEADLESS=glfw), headless
+// work draws into a hidden GLFW window instead.
 #pragma once
 
+#include <memory>
 #include <string>
 
 namespace cglab::gl {
@@ -11,9 +13,10 @@ namespace cglab::gl {
 // errors reported through KHR_debug: a debug context with synchronous output costs about 1 ms a frame.
 bool debugRequested();
 
-// Headless context on EGL's Mesa surfaceless platform, of the first tier of gl::tiersToTry() EGL makes.
-// Throws std::runtime_error with the fix (install Mesa's EGL) when EGL is missing, and with what the machine
-// offers when no tier's context can be made.
+// A headless context of the first tier of gl::tiersToTry() the machine makes: on EGL's Mesa surfaceless
+// platform (common/gl/egl_context.cpp), or in a hidden GLFW window (common/gl/glfw_context.cpp) where the build
+// has no EGL or CGLAB_HEADLESS=glfw asks for it. Throws std::runtime_error with the fix when the platform is
+// missing, and with what the machine offers when no tier's context can be made.
 class HeadlessContext {
  public:
   explicit HeadlessContext(bool debug = debugRequested());
@@ -21,11 +24,19 @@ class HeadlessContext {
   HeadlessContext(const HeadlessContext&) = delete;
   HeadlessContext& operator=(const HeadlessContext&) = delete;
   void makeCurrent();
+  const char* backendName() const { return backend_->name(); }  // "EGL" or "GLFW"
+
+  struct Backend {
+    virtual ~Backend() = default;
+    virtual void makeCurrent() = 0;
+    virtual const char* name() const = 0;
+  };
 
  private:
-  void* display_ = nullptr;
-  void* context_ = nullptr;
+  std::unique_ptr<Backend> backend_;
 };
+std::unique_ptr<HeadlessContext::Backend> eglContext(bool debug);   // in builds with EGL (CGLAB_HEADLESS=egl)
+std::unique_ptr<HeadlessContext::Backend> glfwContext(bool debug);  // in every build
 
 // "renderer string (GL version)" of the current context, for metadata and bench tables.
 std::string rendererString();

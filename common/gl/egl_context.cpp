@@ -55,7 +55,21 @@ std::string offered(EGLDisplay dpy) {
 }
 }  // namespace
 
-HeadlessContext::HeadlessContext(bool debug) {
+namespace {
+
+class EglContext final : public HeadlessContext::Backend {
+ public:
+  explicit EglContext(bool debug);
+  ~EglContext() override;
+  void makeCurrent() override;
+  const char* name() const override { return "EGL"; }
+
+ private:
+  EGLDisplay display_ = EGL_NO_DISPLAY;
+  EGLContext context_ = EGL_NO_CONTEXT;
+};
+
+EglContext::EglContext(bool debug) {
   if (!gladLoaderLoadEGL(EGL_NO_DISPLAY)) fail("libEGL could not be loaded");
   EGLDisplay dpy = EGL_NO_DISPLAY;
   if (GLAD_EGL_MESA_platform_surfaceless && GLAD_EGL_EXT_platform_base)  // client extensions, before any display
@@ -85,17 +99,18 @@ HeadlessContext::HeadlessContext(bool debug) {
                            "); CG Lab needs GL 4.5 core, GL 4.1 core or OpenGL ES 3.0 (--gl auto takes the best there is)");
 }
 
-HeadlessContext::~HeadlessContext() {
-  auto dpy = static_cast<EGLDisplay>(display_);
-  eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-  eglDestroyContext(dpy, static_cast<EGLContext>(context_));
-  eglTerminate(dpy);
+EglContext::~EglContext() {
+  eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+  eglDestroyContext(display_, context_);
+  eglTerminate(display_);
 }
 
-void HeadlessContext::makeCurrent() {
-  if (!eglMakeCurrent(static_cast<EGLDisplay>(display_), EGL_NO_SURFACE, EGL_NO_SURFACE,
-                      static_cast<EGLContext>(context_)))
-    fail("eglMakeCurrent failed");
+void EglContext::makeCurrent() {
+  if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) fail("eglMakeCurrent failed");
 }
+
+}  // namespace
+
+std::unique_ptr<HeadlessContext::Backend> eglContext(bool debug) { return std::make_unique<EglContext>(debug); }
 
 }  // namespace cglab::gl

@@ -4,6 +4,7 @@
 
 #include "common/gl/gl.h"
 #include "common/i18n/text.h"
+#include "common/os/process.h"
 #include "common/params/params.h"
 
 namespace cglab::gl {
@@ -35,8 +36,8 @@ std::optional<Tier> requestedTier() {
 }
 
 void requestTier(std::optional<Tier> t) {
-  if (t) setenv("CGLAB_GL", tierOption(*t), 1);
-  else unsetenv("CGLAB_GL");
+  if (t) setEnvironment("CGLAB_GL", tierOption(*t));
+  else unsetEnvironment("CGLAB_GL");
 }
 
 std::vector<Tier> tiersToTry() {

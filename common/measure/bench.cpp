@@ -1,8 +1,6 @@
 #include "common/measure/bench.h"
 
 #include <fcntl.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -44,7 +42,7 @@ void timePipelined(int frames, Timing& t, const std::function<void()>& submit) {
 }
 
 double timeFreshRender(const std::string& step, bool shaderCache) {
-  const std::string out = (std::filesystem::temp_directory_path() / ("cglab-bench-" + std::to_string(getpid()))).string();
+  const std::string out = (std::filesystem::temp_directory_path() / ("cglab-bench-" + std::to_string(processId()))).string();
   const std::string size = std::to_string(kWidth) + "x" + std::to_string(kHeight);
   const auto t0 = Clock::now();
   // the child's "wrote ..." line would break the table

@@ -2,12 +2,11 @@
 // figure and in all (goal: under 60 s on the 2-core machine without a GPU).
 #include <cstdio>
 #include <filesystem>
-#include <unistd.h>
-
 #include "common/app/cli.h"
 #include "common/app/figure.h"
 #include "common/app/headless.h"
 #include "common/measure/bench.h"
+#include "common/os/process.h"
 
 namespace cglab {
 namespace {
@@ -16,7 +15,7 @@ using namespace bench;
 
 void benchExport(double) {
   const std::string manifest = CGLAB_SOURCE_DIR "/slides/figures.toml";
-  const auto dir = std::filesystem::temp_directory_path() / ("cglab-bench-export-" + std::to_string(getpid()));
+  const auto dir = std::filesystem::temp_directory_path() / ("cglab-bench-export-" + std::to_string(processId()));
   std::filesystem::create_directories(dir);
   std::printf("\n== export: every figure of slides/figures.toml at its manifest size ==\n");
   std::printf("%-40s %11s %10s %8s\n", "figure", "size", "ms", "panels");

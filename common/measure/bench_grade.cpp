@@ -1,7 +1,5 @@
 // `cglab bench grade`: seconds to grade one submission per assignment, as `cglab grade` does it: a fresh
 // grader each time, so the reference renders are part of the cost. Goal (the issue): under 30 s here.
-#include <unistd.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +7,7 @@
 #include "common/grade/grader.h"
 #include "common/measure/bench.h"
 #include "common/params/params.h"
+#include "common/os/process.h"
 
 namespace cglab {
 namespace {
@@ -37,7 +36,7 @@ Graded gradeOnce(const grade::Assignment& a, const fs::path& submission) {
 }
 
 void benchGrade(double) {
-  const fs::path tmp = fs::temp_directory_path() / ("cglab-bench-grade-" + std::to_string(getpid()));
+  const fs::path tmp = fs::temp_directory_path() / ("cglab-bench-grade-" + std::to_string(processId()));
   fs::remove_all(tmp);
   std::printf("\n== grade: seconds to grade one submission, each by a fresh grader (reference renders included; "
               "reference and submission rendered side by side) ==\n");

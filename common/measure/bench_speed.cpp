@@ -7,8 +7,6 @@
 //             presentation included, the scene being the 900x720 left of the panel.
 // Goals: the first step at most 1.10x the bare loop headless and 1.5x in the window (measured again in
 // alternating rounds, alternatingRatios); every step in the window at most 4x the bare loop (60 fps here).
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -32,7 +30,7 @@ struct Row {
 };
 
 std::string tempPath(const std::string& name) {
-  return (fs::temp_directory_path() / ("cglab-speed-" + std::to_string(getpid()) + "-" + name)).string();
+  return (fs::temp_directory_path() / ("cglab-speed-" + std::to_string(processId()) + "-" + name)).string();
 }
 
 // The commands a window needs in front: none with a display, else a private Xvfb screen of the window's size.

@@ -154,4 +154,8 @@ Finished Process::wait(double limitS) {
 
 Finished runProcess(ProcessSpec spec, double limitS) { return Process(std::move(spec)).wait(limitS); }
 
+void setEnvironment(const std::string& name, const std::string& value) { setenv(name.c_str(), value.c_str(), 1); }
+void unsetEnvironment(const std::string& name) { unsetenv(name.c_str()); }
+long processId() { return long(getpid()); }
+
 }  // namespace cglab

@@ -93,7 +93,9 @@ TEST(Figures, EveryFigureOnEachGlTierIsTheGl45One) {
     for (const auto& f : figures) cannot += tier == "es3.0" && tessellated(f);
     EXPECT_EQ(WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, cannot ? 2 : 0) << log;
     EXPECT_EQ(refused, cannot) << log;
-    if (tier == "es3.0") EXPECT_GT(cannot, 0u) << "the manifest has no tessellated figure: the refusal is not tested";
+    if (tier == "es3.0") {
+      EXPECT_GT(cannot, 0u) << "the manifest has no tessellated figure: the refusal is not tested";
+    }
     if (tier == "4.5") continue;
     for (const auto& f : figures) {
       SCOPED_TRACE(f.id);
