@@ -85,7 +85,7 @@ std::string countersJson(const Step& step, const ParamSet& p, const Measured& m)
   }
   for (const Note& n : step.notes(p, m)) notes.push_back({n.label, n.text});
   const nlohmann::ordered_json j = {{"gl", gl::tierName(gl::capabilities().tier)},
-                                    {"counting", m.countedBy() == Counting::Atomics ? "atomics" : "per visible pixel"},
+                                    {"counting", countingName(m.countedBy())},
                                     {"counters", counters},
                                     {"notes", notes}};
   return j.dump(2) + "\n";

@@ -13,7 +13,7 @@ namespace cglab {
 bool measuringPossible() { return countingOfThisGl() == Counting::Atomics || gl::capabilities().floatColorTargets; }
 
 Renderer::Renderer() {
-  if (!gl::capabilities().storageBuffers) return;  // counted per pixel instead
+  if (countingOfThisGl() != Counting::Atomics) return;  // counted per pixel instead
   glGenBuffers(1, &counterBuffer_);
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, counterBuffer_);
   glBufferData(GL_SHADER_STORAGE_BUFFER, sizeof(Counters), nullptr, GL_DYNAMIC_READ);

@@ -240,7 +240,7 @@ std::vector<float> Frame::subPass(const ParamSet& p, int w, int h, const std::fu
   glGetIntegerv(GL_VIEWPORT, viewport);
   // With atomics the nested pass counts into a scratch buffer, not into the frame's counters; per pixel its
   // target has no counts attachment, so what it counts goes nowhere.
-  const bool atomics = gl::capabilities().storageBuffers;
+  const bool atomics = countingOfThisGl() == Counting::Atomics;
   GLuint scratch = 0;
   if (atomics) {
     glGetIntegeri_v(GL_SHADER_STORAGE_BUFFER_BINDING, 0, &counters);
@@ -264,6 +264,7 @@ std::vector<float> Frame::subPass(const ParamSet& p, int w, int h, const std::fu
 }
 
 Counting countingOfThisGl() { return gl::capabilities().storageBuffers ? Counting::Atomics : Counting::PerPixel; }
+const char* countingName(Counting c) { return c == Counting::Atomics ? "atomics" : "per visible pixel"; }
 
 const std::vector<CounterDecl>& Step::counters() const {
   static const std::vector<CounterDecl> none;

@@ -51,6 +51,7 @@ struct CounterDecl {
 // writes its counts into a float target that the CPU sums, four counters a pass, fragment stage only.
 enum class Counting { Atomics, PerPixel };
 Counting countingOfThisGl();
+const char* countingName(Counting c);  // "atomics", "per visible pixel": in render --counters and the frame log
 constexpr size_t kCounterSlots = 16;  // FrameCounters in counters.glsl
 using Counters = std::array<unsigned, kCounterSlots>;
 

@@ -346,7 +346,7 @@ int runWindow(const WindowOptions& opt) {
       if (whole) presenter.presentWhole();
       else presenter.presentScene(viewW, fbh);
       const double done = glfwGetTime();
-      const char* counted = !fresh ? nullptr : measured->counters.countedBy() == Counting::Atomics ? "atomics" : "per visible pixel";
+      const char* counted = fresh ? countingName(measured->counters.countedBy()) : nullptr;
       frameLog.push_back({done, continuous ? 1000 * (done - s.lastSwap) : -1, whole, p.f("cam_yaw"), p.f("cam_pitch"),
                           p.f("cam_distance"), counted});
       s.clock.drawn(done, stats.cpuMs, continuous);

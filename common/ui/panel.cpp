@@ -53,7 +53,7 @@ bool Panel::widget(const std::string& step, const ParamDecl& d, ParamSet& p) {
     ImGui::TextDisabled("%s", d.name.c_str());
     right = std::max(right, ImGui::GetItemRectMax().x);
   }
-  rects_["label:" + d.name] = {start, ImVec2(right, ImGui::GetItemRectMax().y)};
+  labelRects_[d.name] = {start, ImVec2(right, ImGui::GetItemRectMax().y)};
   auto tip = [&] {  // built only for the row under the mouse, not for every row every frame
     return tr(d.doc) + (d.unit.empty() ? "" : "\n" + tr("unit: ") + d.unit) + "\n" + d.rangeText() + "\n" +
            tr("Ctrl+click a slider to type a value");

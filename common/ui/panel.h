@@ -42,6 +42,7 @@ class Panel {
     ImVec2 min, max;
   };
   const std::map<std::string, Rect>& widgetRects() const { return rects_; }
+  const std::map<std::string, Rect>& labelRects() const { return labelRects_; }  // a parameter's label and name
   // For a step with a `time` parameter: whether the window should advance it every frame.
   bool playing() const { return playing_; }
   static constexpr float kWidth = 380;  // panel width in pixels
@@ -56,7 +57,7 @@ class Panel {
   bool table(const std::string& step, const std::string& group, ParamSet& p);
   const char* seen(const std::string& text);  // notes the glyphs the atlas lacks; returns text
   void wrapped(const std::string& text, const ImVec4* colour = nullptr);
-  std::map<std::string, Rect> rects_;
+  std::map<std::string, Rect> rects_, labelRects_;
   bool playing_ = false, measuredOpen_ = true, helpShown_ = false;
   std::string entryError_;
   std::set<ImWchar> missing_;

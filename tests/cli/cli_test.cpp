@@ -582,21 +582,13 @@ TEST(Cli, EveryStepDrawsAndCountsOnEachGlTierAsGl45Does) {
       EXPECT_GT(atomics.at(counts).at("value").get<double>(), 0) << counts << " must count here";
     }
     for (const char* tier : {"4.1", "es3.0"}) {
-      const Image& other = drawn.at(tier);
-      ASSERT_EQ(other.pixels.size(), reference.pixels.size()) << tier;
-      size_t within = 0, lit = 0;
+      const double within = test::shareWithin(reference, drawn.at(tier), 1.5f / 255);
       const size_t pixels = reference.pixels.size() / size_t(reference.channels);
-      for (size_t k = 0; k < pixels; ++k) {
-        bool same = true;
-        for (int c = 0; c < reference.channels; ++c)
-          same = same && std::abs(other.pixels[k * reference.channels + c] - reference.pixels[k * reference.channels + c]) <= 1.5f / 255;
-        within += same;
-        lit += reference.pixels[k * reference.channels] > 0.5f / 255;
-      }
-      std::printf("%s %s %s: %.4f %% of the pixels within 1/255 of GL 4.5\n", step.c_str(), set.c_str(), tier,
-                  100.0 * double(within) / double(pixels));
+      size_t lit = 0;
+      for (size_t k = 0; k < pixels; ++k) lit += reference.pixels[k * reference.channels] > 0.5f / 255;
+      std::printf("%s %s %s: %.4f %% of the pixels within 1/255 of GL 4.5\n", step.c_str(), set.c_str(), tier, 100 * within);
       EXPECT_GT(lit, pixels / 10) << "the step's picture must not be black";
-      EXPECT_GE(double(within), 0.999 * double(pixels)) << tier;
+      EXPECT_GE(within, 0.999) << tier;
 
       if (!countsCompared) continue;
       const nlohmann::json& perPixel = counted.at(tier)["counters"];

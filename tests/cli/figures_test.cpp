@@ -111,19 +111,11 @@ TEST(Figures, EveryFigureOnEachGlTierIsTheGl45One) {
         if (f.frames > 0) std::snprintf(name, sizeof name, ".%04d", frame);
         const Image a = readImage((dir / "4.5" / (f.id + name + ".png")).string());
         const Image b = readImage((out / (f.id + name + ".png")).string());
-        ASSERT_EQ(a.pixels.size(), b.pixels.size());
-        const size_t pixels = a.pixels.size() / size_t(a.channels);
-        size_t within = 0;
-        for (size_t k = 0; k < pixels; ++k) {
-          bool same = true;
-          for (int c = 0; c < a.channels; ++c)
-            same = same && std::abs(a.pixels[k * a.channels + c] - b.pixels[k * a.channels + c]) <= bound;
-          within += same;
-        }
+        const double within = test::shareWithin(a, b, bound);
         if (frame == 0)
-          std::printf("%s %s: %.4f %% within %s of GL 4.5\n", tier.c_str(), f.id.c_str(), 100.0 * within / pixels,
+          std::printf("%s %s: %.4f %% within %s of GL 4.5\n", tier.c_str(), f.id.c_str(), 100 * within,
                       levelView ? "half a level (128/255)" : "1/255");
-        EXPECT_GE(double(within), 0.999 * double(pixels)) << "frame " << frame;
+        EXPECT_GE(within, 0.999) << "frame " << frame;
       }
     }
   }

@@ -368,14 +368,14 @@ TEST(Panel, EveryLabelFitsItsColumnInBothLanguages) {
   StepPanels panels;
   for (Lang lang : {Lang::En, Lang::Zh})
     panels.forEachStep(lang, [&](PreparedStep& s, Panel& panel) {
-      const auto& rects = panel.widgetRects();
+      const auto &rects = panel.widgetRects(), &labels = panel.labelRects();
       const std::string where = s.step->info().id + std::string(" ") + languageCode(lang);
       size_t own = 0;
       for (const auto& d : s.params.decls()) {
         if (!d.group.empty()) continue;  // folded: not drawn
         ++own;
-        ASSERT_TRUE(rects.count("label:" + d.name) && rects.count(d.name)) << where << " " << d.name;
-        EXPECT_LT(rects.at("label:" + d.name).max.x, rects.at(d.name).min.x) << where << " " << d.name << " is cut";
+        ASSERT_TRUE(labels.count(d.name) && rects.count(d.name)) << where << " " << d.name;
+        EXPECT_LT(labels.at(d.name).max.x, rects.at(d.name).min.x) << where << " " << d.name << " is cut";
       }
       EXPECT_GT(own, 3u) << where;
       const std::string& title = s.step->info().title;
