@@ -26,7 +26,8 @@ function(cglab_test_binary folder label)
   target_compile_definitions(${folder}_tests PRIVATE ${TEST_DEFS})
   add_dependencies(${folder}_tests cglab)  # cli and ui tests run the binary
   # every test runs with a debug context, so that GL errors are counted (debugErrorCount), and in English
-  # whatever the locale (the tests that check Chinese choose it)
+  # whatever the locale (the tests that check Chinese choose it). (One variable a property: gtest_discover_tests
+  # splits a list into words. The window tests give each window CGLAB_STATE=off themselves.)
   gtest_discover_tests(${folder}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label} ENVIRONMENT CGLAB_GL_DEBUG=1
                        ENVIRONMENT_MODIFICATION CGLAB_LANG=set:en)
 endfunction()
@@ -52,7 +53,7 @@ foreach(tier gl41 es30)
     endif()
     add_test(NAME ${kind}.on.${option} COMMAND ${kind}_tests --gtest_filter=${filter})
     set_tests_properties(${kind}.on.${option} PROPERTIES LABELS tiers TIMEOUT 1200
-                         ENVIRONMENT "${tier_env_${tier}};CGLAB_GL=${option};CGLAB_GL_DEBUG=1;CGLAB_LANG=en")
+                         ENVIRONMENT "${tier_env_${tier}};CGLAB_GL=${option};CGLAB_GL_DEBUG=1;CGLAB_LANG=en;CGLAB_STATE=off")
   endforeach()
 endforeach()
 
@@ -60,7 +61,7 @@ endforeach()
 # through a hidden GLFW window (CGLAB_HEADLESS=glfw picks it in this build) under Xvfb, label tiers.
 add_test(NAME render.on.glfw COMMAND xvfb-run -a -s "-screen 0 1280x720x24" $<TARGET_FILE:render_tests>)
 set_tests_properties(render.on.glfw PROPERTIES LABELS tiers TIMEOUT 1200
-                     ENVIRONMENT "CGLAB_HEADLESS=glfw;CGLAB_GL_DEBUG=1;CGLAB_LANG=en")
+                     ENVIRONMENT "CGLAB_HEADLESS=glfw;CGLAB_GL_DEBUG=1;CGLAB_LANG=en;CGLAB_STATE=off")
 
 # The allocation count replaces operator new and delete for its whole binary: one of its own, so that the
 # other render tests keep the sanitizer's allocator and its checks. Render tests all the same.

@@ -16,6 +16,8 @@ struct WindowOptions {
   std::string screenshot;  // with frames: the window saved after the last
   double seconds = 0;       // > 0: close the window after this many seconds
   std::string frameLog;    // every frame drawn as JSON, written at exit (FrameLogEntry in window.cpp)
+  std::string panelLog;    // what the panel showed in its last frame, as JSON, written at exit (writePanelLog)
+  bool fresh = false;      // start from the defaults, not from the values the window kept (common/app/window_state.h)
 };
 int runWindow(const WindowOptions& options);  // app/window.cpp
 // The benchmarks named (all when none); their measured series into `seriesPath` when given, and with `json` on

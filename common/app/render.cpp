@@ -120,6 +120,7 @@ FrameStats Renderer::drawFrame(Step& step, const ParamSet& p, gl::Framebuffer& f
   s.vertices = res_.vertices(), s.triangles = res_.triangles();
   s.bufferBytes = res_.meshBytes(), s.textureBytes = res_.textureBytes();
   s.errors = res_.errors();
+  s.inputNotes = res_.inputNotes();
   return s;
 }
 

@@ -36,6 +36,7 @@ struct FrameStats {
   std::optional<Measurement> measured;  // with Measure::Now
   Measured unmeasured;              // the frame's Frame::drawn without counters: its notes when not measured
   std::vector<std::string> errors;  // shader compile errors, file:line
+  std::vector<Note> inputNotes;     // Resources::inputNotes
 };
 
 class Renderer {

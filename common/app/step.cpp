@@ -12,6 +12,7 @@
 #include "common/assets/dem.h"
 #include "common/gl/framebuffer.h"
 #include "common/gl/tier.h"
+#include "common/i18n/text.h"
 
 namespace cglab {
 
@@ -142,7 +143,7 @@ const gl::Texture& Resources::texture(const ParamSet& p, const std::string& para
   if (it == textures_.end()) {
     const Image img = readImage(resolveImage(param, value));  // a DEM asset reads as its 16-bit PNG
     try {
-      it = textures_.emplace(key_, CachedTexture{std::make_unique<gl::Texture>(img, opt)}).first;
+      it = textures_.emplace(key_, CachedTexture{std::make_unique<gl::Texture>(img, opt), param, value}).first;
       ++built_;
     } catch (const std::invalid_argument& e) {
       throw InputError(param + "=" + value + ": " + e.what());
@@ -150,6 +151,19 @@ const gl::Texture& Resources::texture(const ParamSet& p, const std::string& para
   }
   it->second.used = true;
   return *it->second.texture;
+}
+
+std::vector<Note> Resources::inputNotes() const {
+  std::vector<Note> notes;
+  for (const auto& [k, c] : textures_)
+    if (c.used && c.texture->meanNormalLength >= 0 && !(std::abs(c.texture->meanNormalLength - 1) <= kNormalLengthSlack))
+      notes.push_back({c.param, trf("the decoded normals' mean length |2c - 1| is %.3f, a normal map's is 1: is '%s' a "
+                                    "colour image or a height map?", c.texture->meanNormalLength, c.value.c_str()), true});
+  for (const auto& [k, c] : meshes_)
+    if (c.used && c.mesh->uvDegenerateTriangles > 0)
+      notes.push_back({"mesh", trf("%zu of %zu triangles have uvs that span no area: their tangents are guessed",
+                                   c.mesh->uvDegenerateTriangles, c.mesh->triangles), true});
+  return notes;
 }
 
 size_t Resources::textureBytes() const {

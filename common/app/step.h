@@ -186,6 +186,13 @@ class Resources {
   // A frame begins: what the last one did not use is released, then its first pass.
   void beginFrame(bool aovPass, const std::vector<CounterDecl>& counters, int counting);
   bool reloadChanged();  // hot reload of every program; true when one was rebuilt or its error changed
+  // What the inputs of the last frame hold that is legal but likely wrong, said with the number: a normal map
+  // whose decoded normals are far from unit length (a colour image, a height map), a mesh file with triangles
+  // whose uvs span no area. Empty for the chapter's own assets.
+  std::vector<Note> inputNotes() const;
+  // How far a normal map's mean decoded length may be from 1 unnoticed: an 8-bit map's rounding moves it by
+  // under 0.01, lossy compression by a few hundredths; a colour image is off by tenths (docs/architecture.md)
+  static constexpr double kNormalLengthSlack = 0.1;
   std::vector<std::string> errors() const;  // compile errors of the programs used in the last frame
   size_t meshBytes() const, vertices() const, triangles() const;
   size_t textureBytes() const;
@@ -211,6 +218,7 @@ class Resources {
   }
   struct CachedTexture {
     std::unique_ptr<gl::Texture> texture;
+    std::string param, value;  // read for
     bool used = false;
   };
   std::map<std::string, CachedMesh, std::less<>> meshes_;

@@ -7,12 +7,16 @@
 #include <cstdio>
 #include <optional>
 
+#include <nlohmann/json.hpp>
+
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 
 #include "common/app/cli.h"
 #include "common/app/headless.h"
+#include "common/app/last_good.h"
+#include "common/app/window_state.h"
 #include "common/app/present.h"
 #include "common/assets/assets.h"
 #include "common/gl/context.h"
@@ -46,6 +50,9 @@ class FrameClock {
     while (times_.size() > 2 && now - times_.front().at > Panel::kSampleS) times_.erase(times_.begin());
   }
   void idle() { times_.clear(), shown_ = {}; }
+  // The window stopped drawing half a second ago with a rate on the panel: one more frame shows the idle line
+  // instead (the last rate would otherwise stay on the screen as if it were still drawing).
+  bool idleDue(double now) const { return settle_ == 0 && times_.size() >= 2 && now - times_.back().at >= Panel::kSampleS; }
   // The rate over the last half second, renewed once every half second: a figure that changed in every
   // frame would make the panel's pixels change in every frame (PanelImage draws it again only then).
   PanelStatus status() {
@@ -70,10 +77,20 @@ class FrameClock {
   int settle_ = kSettleFrames;
 };
 
+// An input event for ImGui, queued until a frame takes it: ImGui 1.86 reads a key's state once a frame, so a
+// press and release that both came between two frames (Enter 20 ms after the last character typed) were lost.
+struct UiEvent {
+  enum Kind { Key, Char, Button, Scroll, CursorEnter, Focus } kind;
+  int a = 0, b = 0, c = 0, d = 0;  // Key: key, scancode, action, mods; Char: codepoint; Button: button, action,
+                                   // mods; CursorEnter, Focus: entered, focused
+  double x = 0, y = 0;             // Scroll
+};
+
 struct Session {  // every step of the chapter, each with its own parameter values
   std::vector<std::unique_ptr<Step>> steps;
   std::vector<ParamSet> params;
   std::vector<StepInfo> infos;
+  std::vector<LastGood> lastGood;  // each step's values drawn where a typed one cannot be
   double scroll = 0, lastSwap = 0;
   bool toggleHelp = false;
   bool escape = false;   // Esc pressed with no edit or popup open: closes the help, else quits
@@ -84,7 +101,39 @@ struct Session {  // every step of the chapter, each with its own parameter valu
   bool dragging = false;
   double cursorX = 0, cursorY = 0, dragX = 0, dragY = 0;
   FrameClock clock;
+  std::vector<UiEvent> events;  // for ImGui, in order (feedImGui)
 };
+
+// Hands ImGui the queued events of one frame: up to the second change of one key or mouse button, a release
+// after a press (Ctrl+A comes as Ctrl down, A down, Ctrl up, A up: the frame must see both down), or a
+// character after a press (ImGui reads a frame's characters before its keys). Each change reaches ImGui in the
+// order it came. Returns whether events are left for the next frame.
+bool feedImGui(Session& s, GLFWwindow* w) {
+  std::vector<int> changed;  // keys, and buttons as -1 - button, changed in this frame
+  bool pressed = false;
+  size_t k = 0;
+  for (; k < s.events.size(); ++k) {
+    const UiEvent& e = s.events[k];
+    const int action = e.kind == UiEvent::Key ? e.c : e.kind == UiEvent::Button ? e.b : GLFW_REPEAT;
+    if (action != GLFW_REPEAT) {
+      const int id = e.kind == UiEvent::Key ? e.a : -1 - e.a;
+      if (std::find(changed.begin(), changed.end(), id) != changed.end() || (action == GLFW_RELEASE && pressed)) break;
+      changed.push_back(id);
+    }
+    if (e.kind == UiEvent::Char && pressed) break;
+    pressed |= action == GLFW_PRESS;
+    switch (e.kind) {
+      case UiEvent::Key: ImGui_ImplGlfw_KeyCallback(w, e.a, e.b, e.c, e.d); break;
+      case UiEvent::Char: ImGui_ImplGlfw_CharCallback(w, unsigned(e.a)); break;
+      case UiEvent::Button: ImGui_ImplGlfw_MouseButtonCallback(w, e.a, e.b, e.c); break;
+      case UiEvent::Scroll: ImGui_ImplGlfw_ScrollCallback(w, e.x, e.y); break;
+      case UiEvent::CursorEnter: ImGui_ImplGlfw_CursorEnterCallback(w, e.a); break;
+      case UiEvent::Focus: ImGui_ImplGlfw_WindowFocusCallback(w, e.a); break;
+    }
+  }
+  s.events.erase(s.events.begin(), s.events.begin() + std::ptrdiff_t(k));
+  return !s.events.empty();
+}
 
 // The smallest window that shows a picture beside the panel; a smaller one says so instead.
 constexpr int kMinWidth = int(Panel::kWidth) + 160, kMinHeight = 360;
@@ -99,8 +148,9 @@ Session& onInput(GLFWwindow* w) {
 // Keys the panel does not take while a text field is being edited: Ctrl+Q quits, ? or F1 toggles the help
 // line, Esc closes what is open first (ImGui ends an edit or closes a popup on it itself; the help line is
 // closed by the frame) and quits only when nothing is: a stray Esc does not lose the window.
-void onKey(GLFWwindow* w, int key, int, int action, int mods) {
+void onKey(GLFWwindow* w, int key, int scancode, int action, int mods) {
   Session& s = onInput(w);
+  s.events.push_back({UiEvent::Key, key, scancode, action, mods});
   if (action != GLFW_PRESS || ImGui::GetCurrentContext() == nullptr || ImGui::GetIO().WantTextInput) return;
   if (key == GLFW_KEY_Q && (mods & GLFW_MOD_CONTROL)) glfwSetWindowShouldClose(w, 1);
   if (key == GLFW_KEY_ESCAPE && !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) s.escape = true;
@@ -109,6 +159,7 @@ void onKey(GLFWwindow* w, int key, int, int action, int mods) {
 
 void onChar(GLFWwindow* w, unsigned codepoint) {
   Session& s = onInput(w);
+  s.events.push_back({UiEvent::Char, int(codepoint)});
   if (codepoint == '?' && ImGui::GetCurrentContext() && !ImGui::GetIO().WantTextInput) s.toggleHelp = true;
 }
 
@@ -132,7 +183,11 @@ void drawTooSmall(int w, int h) {
 }
 
 
-void onScroll(GLFWwindow* w, double, double dy) { onInput(w).scroll += dy; }
+void onScroll(GLFWwindow* w, double dx, double dy) {
+  Session& s = onInput(w);
+  s.events.push_back({UiEvent::Scroll, 0, 0, 0, 0, dx, dy});
+  s.scroll += dy;
+}
 
 void onCursor(GLFWwindow* w, double x, double y) {
   Session& s = onInput(w);
@@ -140,8 +195,9 @@ void onCursor(GLFWwindow* w, double x, double y) {
   s.cursorX = x, s.cursorY = y;
 }
 
-void onMouseButton(GLFWwindow* w, int button, int action, int) {
+void onMouseButton(GLFWwindow* w, int button, int action, int mods) {
   Session& s = onInput(w);
+  s.events.push_back({UiEvent::Button, button, action, mods});
   if (button == GLFW_MOUSE_BUTTON_LEFT)
     s.dragging = action == GLFW_PRESS && ImGui::GetCurrentContext() && !ImGui::GetIO().WantCaptureMouse;
 }
@@ -178,6 +234,26 @@ void writeFrameLog(const std::string& path, const std::vector<FrameLogEntry>& lo
   });
 }
 
+// What the panel showed in its last frame, as JSON (--panel-log): each widget's rectangle, the values and the
+// entries typed, what was refused and why, the notice, the tooltip, and whether the rate or the idle line showed.
+void writePanelLog(const std::string& path, const Panel& panel, const StepInfo& info, const ParamSet& p,
+                   const LastGood& lastGood) {
+  nlohmann::json j;
+  j["step"] = info.id;
+  for (const auto& [name, r] : panel.widgetRects()) j["widgets"][name] = {r.min.x, r.min.y, r.max.x, r.max.y};
+  j["values"] = p.texts();
+  j["entries"] = nlohmann::json::array();
+  for (const auto& e : panel.entries())
+    j["entries"].push_back({{"param", e.param}, {"typed", e.typed}, {"used", e.used}, {"taken", e.taken}});
+  j["entry_errors"] = panel.entryErrors();
+  j["refused"] = nlohmann::json::object();
+  for (const auto& [name, r] : lastGood.refused()) j["refused"][name] = {{"value", r.value}, {"why", r.why}, {"drawn", r.drawn}};
+  j["notice"] = panel.notice();
+  j["tooltip"] = panel.tooltip();
+  j["rate_shown"] = panel.rateShown();
+  writeTextAtomically(path, j.dump(2) + "\n");
+}
+
 }  // namespace
 
 int runWindow(const WindowOptions& opt) {
@@ -187,7 +263,13 @@ int runWindow(const WindowOptions& opt) {
     s.steps.push_back(f());
     s.params.emplace_back(s.steps.back()->params());
     s.infos.push_back(s.steps.back()->info());
+    s.lastGood.emplace_back();
   }
+  // a student's window remembers; one that draws a set number of frames (tests, benches, screenshots) does not
+  const std::string statePath = opt.frames > 0 || !opt.screenshot.empty() ? "" : windowStatePath();
+  if (!opt.fresh)
+    for (const std::string& problem : loadWindowState(statePath, s.infos, s.params))
+      std::fprintf(stderr, "cglab: %s\n", problem.c_str());
   if (!opt.step.empty()) {
     const std::string id = makeStep(opt.step)->info().id;  // InputError for an unknown step
     for (size_t k = 0; k < s.infos.size(); ++k)
@@ -207,7 +289,7 @@ int runWindow(const WindowOptions& opt) {
   glfwSwapInterval(opt.frames > 0 ? 0 : 1);
   if (gl::debugRequested()) gl::installDebugOutput();
   glfwSetWindowUserPointer(win, &s);
-  // before ImGui, which chains to them: any input wakes the window
+  // any input wakes the window; what ImGui takes is queued for it (feedImGui)
   glfwSetScrollCallback(win, onScroll);
   glfwSetCursorPosCallback(win, onCursor);
   glfwSetMouseButtonCallback(win, onMouseButton);
@@ -215,14 +297,16 @@ int runWindow(const WindowOptions& opt) {
   glfwSetCharCallback(win, onChar);
   glfwSetWindowSizeCallback(win, [](GLFWwindow* w, int, int) { onInput(w); });
   glfwSetWindowRefreshCallback(win, [](GLFWwindow* w) { onInput(w).exposed = true; });
-  glfwSetWindowFocusCallback(win, [](GLFWwindow* w, int) { onInput(w); });
+  glfwSetWindowFocusCallback(win, [](GLFWwindow* w, int focused) { onInput(w).events.push_back({UiEvent::Focus, focused}); });
+  // the pointer leaving ends a hover and its tooltip: frames are drawn for ImGui to see it
+  glfwSetCursorEnterCallback(win, [](GLFWwindow* w, int entered) { onInput(w).events.push_back({UiEvent::CursorEnter, entered}); });
 
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini litter in the user's folder
   UiFont font;
   if (const std::string why = font.load(panelTexts()); !why.empty())
     std::fprintf(stderr, "cglab: %s; the panel shows Chinese as '?'\n", why.c_str());
-  ImGui_ImplGlfw_InitForOpenGL(win, true);
+  ImGui_ImplGlfw_InitForOpenGL(win, false);  // its callbacks are called from the queue
   ImGui_ImplOpenGL3_Init(tier == gl::Tier::Es30 ? "#version 300 es" : "#version 410 core");
   {
     Renderer renderer;
@@ -250,7 +334,9 @@ int runWindow(const WindowOptions& opt) {
         glfwWaitEventsTimeout(std::min(wait, FrameClock::kFileCheckS));
         continuous = false;
       }
+      const int oldW = fbw, oldH = fbh;
       glfwGetFramebufferSize(win, &fbw, &fbh);
+      if (fbw != oldW || fbh != oldH) ++version;  // a resized picture: the measured section measures it again
       const int viewW = fbw - int(Panel::kWidth);  // the scene left of the panel, same pixels as headless
       if (glfwGetWindowAttrib(win, GLFW_ICONIFIED) || fbw < 1 || fbh < 1) {  // nothing to draw into
         s.clock.idle();
@@ -258,6 +344,7 @@ int runWindow(const WindowOptions& opt) {
         continue;
       }
       if (fbw < kMinWidth || fbh < kMinHeight) {  // a window manager that ignores the size limits
+        feedImGui(s, win);
         drawTooSmall(fbw, fbh);
         presenter.presentWhole(false);
         s.clock.idle();
@@ -275,8 +362,11 @@ int runWindow(const WindowOptions& opt) {
       // its frame built a program, mesh or map: its GPU time is mostly that, so the frame is measured again
       if (fresh && measured->built) measuredVersion = 0;
       const bool measureNow = due && now - sampledAt >= Panel::kSampleS && !renderer.measurementPending();
-      if (!(opt.frames > 0 || animating || s.clock.settling() || measureNow || renderer.measurementPending() || fresh))
+      const bool goIdle = opt.frames <= 0 && !animating && s.clock.idleDue(now);
+      if (!(opt.frames > 0 || animating || s.clock.settling() || measureNow || renderer.measurementPending() || fresh ||
+            goIdle))
         continue;
+      if (goIdle) s.clock.idle();
 
       fb.resize(viewW, fbh);
       Step& step = *s.steps[size_t(current)];
@@ -303,14 +393,15 @@ int runWindow(const WindowOptions& opt) {
       FrameStats stats;
       std::string inputError;
       try {
-        stats = renderer.drawFrame(step, p, fb, measureNow ? Measure::Later : Measure::None);
+        stats = s.lastGood[size_t(current)].draw(renderer, step, p, fb, measureNow ? Measure::Later : Measure::None);
         if (measureNow) sampledAt = now, measuredVersion = version;
-      } catch (const InputError& e) {  // a corrupt image typed in the panel, say: shown at its top, not fatal
+      } catch (const InputError& e) {  // nothing to fall back on (a default asset that does not read): said at the top
         inputError = e.what();
       }
       glBindFramebuffer(GL_FRAMEBUFFER, 0);
       glViewport(0, 0, fbw, fbh);
 
+      if (feedImGui(s, win)) s.clock.input();  // events left: the next frame takes them
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();
@@ -323,7 +414,8 @@ int runWindow(const WindowOptions& opt) {
       s.escape = false;
       const int before = current;
       const auto notes = measured ? step.notes(measured->params, measured->counters) : step.notes(p, stats.unmeasured);
-      if (panel.draw(s.infos, current, p, stats, status, notes, inputError) || current != before)
+      if (panel.draw(s.infos, current, p, stats, status, notes, inputError, s.lastGood[size_t(current)].refused()) ||
+          current != before)
         ++version, s.clock.input();
       ImGui::Render();
       // the panel's columns untouched where the screen shows the kept panel; the last frame of --frames
@@ -354,6 +446,13 @@ int runWindow(const WindowOptions& opt) {
       ++frame;
     }
     if (!opt.frameLog.empty()) writeFrameLog(opt.frameLog, frameLog);
+    if (!opt.panelLog.empty()) writePanelLog(opt.panelLog, panel, s.infos[size_t(current)], s.params[size_t(current)],
+                                             s.lastGood[size_t(current)]);
+  }
+  try {
+    saveWindowState(statePath, s.infos, s.params);
+  } catch (const std::exception& e) {  // the window closes anyway: the values are lost, and the line says why
+    std::fprintf(stderr, "cglab: %s\n", trf("%s: %s; the values set are not kept", statePath.c_str(), e.what()).c_str());
   }
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();

@@ -7,6 +7,7 @@
 #include <map>
 #include <sstream>
 
+#include "common/i18n/text.h"
 #include "common/image/image_io.h"
 #include "common/os/process.h"
 #include "common/params/params.h"
@@ -126,6 +127,13 @@ std::string resolveInput(const std::string& param, const std::string& value) {
     throw InputError(param + "=" + value + ": no such file or asset; give a file path or one of: " + names);
   }
   return value;
+}
+
+void requireInput(const ParamDecl& d, const std::string& nameOrPath) {
+  if (nameOrPath.empty() || findAsset(nameOrPath) || findGeneratedAsset(nameOrPath) || std::filesystem::exists(nameOrPath))
+    return;  // empty: ParamSet::set refuses it where the parameter does not allow none
+  throw InputError(trf("parameter '%s': no asset or file '%s'; give %s", d.name.c_str(), nameOrPath.c_str(),
+                       d.rangeText().c_str()));
 }
 
 }  // namespace cglab

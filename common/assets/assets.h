@@ -9,6 +9,8 @@
 
 namespace cglab {
 
+struct ParamDecl;
+
 struct Asset {
   std::string name, source, inside, sha256, licence, kind, convention;  // the manifest's columns
   std::string file() const;  // its path in the cache
@@ -33,6 +35,10 @@ const GeneratedAsset* findGeneratedAsset(const std::string& name);
 // An input file for parameter `param`: an asset name gives its cache file, checked against its SHA-256;
 // a generated asset's name gives its cache file, made first if needed; anything else must be an existing file. Throws InputError naming the asset or file and the fix.
 std::string resolveInput(const std::string& param, const std::string& nameOrPath);
+// Throws InputError unless a value of the image or mesh parameter `d` names something: an asset, a generated
+// asset, an existing file, or nothing where `d` allows none. Cheap (no download, no read): checked before a
+// typed or remembered value replaces the last good one.
+void requireInput(const ParamDecl& d, const std::string& nameOrPath);
 
 std::string sha256File(const std::string& path);  // hex digest (sha256sum), "" if unreadable
 

@@ -18,7 +18,7 @@ void attribute(GLuint buffer, GLuint location, const std::vector<T>& data) {
 // The buffer of each attribute location (buffers_[4] holds the indices).
 constexpr int kBufferOf[5] = {0, 1, 2, 3, 5};
 
-Mesh::Mesh(const MeshData& d) : closed(d.closed) {
+Mesh::Mesh(const MeshData& d) : uvDegenerateTriangles(d.uvDegenerateTriangles), closed(d.closed) {
   glGenVertexArrays(1, &vao_);
   glGenBuffers(6, buffers_);
   glBindVertexArray(vao_);

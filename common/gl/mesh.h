@@ -19,6 +19,7 @@ class Mesh {
   // where a geometry shader would be GL only.
   void drawPerVertex(GLenum mode, GLsizei count) const;
   size_t vertices = 0, triangles = 0, bytes = 0;  // bytes: vertex + index buffers
+  size_t uvDegenerateTriangles = 0;                // MeshData's
   bool closed = false;
 
  private:

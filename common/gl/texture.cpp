@@ -39,6 +39,7 @@ Texture::Texture(const Image& img, const TextureOptions& opt) : width(img.width)
                                 "RGB or RG normal map, or make one: cglab normalmap --from-height H.png -o N.png");
   // RGBA, rows flipped so that image row 0 lands at v = 1; grey images fill RGB, A = 1
   std::vector<float> rgba(w * h * 4);
+  double lengths = 0;
   for (size_t y = 0; y < h; ++y)
     for (size_t x = 0; x < w; ++x) {
       const float* src = &img.pixels[((h - 1 - y) * w + x) * c];
@@ -47,8 +48,10 @@ Texture::Texture(const Image& img, const TextureOptions& opt) : width(img.width)
       dst[3] = c == 4 ? src[3] : 1.0f;
       if (opt.normalMap) normalTexel(src, c, img.floating, dst);
       if (opt.flipGreen) dst[1] = 1.0f - dst[1];
+      if (opt.normalMap) lengths += std::hypot(2.0 * dst[0] - 1, 2.0 * dst[1] - 1, 2.0 * dst[2] - 1);
       if (opt.unitNormals) unitNormal(dst);
     }
+  if (opt.normalMap) meanNormalLength = lengths / double(w * h);
   const bool mips = opt.min != MinFilter::Linear;
   levels = mips ? 1 + int(std::floor(std::log2(std::max(img.width, img.height)))) : 1;
   // keep the file's precision: 8-bit stays 8-bit, 16-bit 16-bit, half half, float float (a float file's

@@ -43,6 +43,9 @@ class Texture {
   // texture directly).
   std::vector<float> readLevel(int level) const;
   size_t bytes = 0;   // GPU bytes, the mip chain included
+  // A normal map's mean decoded length, the mean of |2c - 1| over its texels as read (before unitNormals): 1
+  // for a normal map, far from it for a colour image or a height map taken for one (-1 for other textures)
+  double meanNormalLength = -1;
   int width = 0, height = 0, levels = 1;
 
  private:

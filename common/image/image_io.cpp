@@ -8,6 +8,7 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include "common/i18n/text.h"
 #include "common/os/atomic_file.h"
 #include "common/params/params.h"
 
@@ -78,29 +79,28 @@ void writeExr(const std::string& path, int w, int h, const std::vector<float>& r
 }
 
 Image readImage(const std::string& path) {
-  if (!fs::exists(path)) throw InputError("image '" + path + "' does not exist; check the path");
+  if (!fs::exists(path)) throw InputError(trf("image '%s' does not exist; check the path", path.c_str()));
   // values as stored: OpenImageIO would otherwise multiply colour by alpha on read (a grey + alpha PNG,
   // which is what a two-channel RG normal map is, would come back with R·G for R)
   ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);
   auto in = ImageInput::open(path, &config);
-  if (!in) throw InputError("image '" + path + "' cannot be read (" + geterror() + "); give a PNG, JPEG, EXR or TIFF file");
+  if (!in) throw InputError(trf("image '%s' cannot be read (%s); give a PNG, JPEG, EXR or TIFF file", path.c_str(), geterror().c_str()));
   const ImageSpec& spec = in->spec();
   if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1)
-    throw InputError("image '" + path + "' has no pixels (" + std::to_string(spec.width) + "x" +
-                     std::to_string(spec.height) + ", " + std::to_string(spec.nchannels) + " channels); replace it");
+    throw InputError(trf("image '%s' has no pixels (%dx%d, %d channels); replace it", path.c_str(), spec.width,
+                         spec.height, spec.nchannels));
   if (spec.width > kMaxImageSide || spec.height > kMaxImageSide ||
       (long long)spec.width * spec.height > kMaxImagePixels)
-    throw InputError("image '" + path + "' is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
-                     " px; CG Lab reads up to " + std::to_string(kMaxImageSide) + " px a side and " +
-                     std::to_string(kMaxImagePixels >> 20) + " Mpixel: scale it down");
+    throw InputError(trf("image '%s' is %dx%d px; CG Lab reads up to %d px a side and %d Mpixel: scale it down",
+                         path.c_str(), spec.width, spec.height, int(kMaxImageSide), int(kMaxImagePixels >> 20)));
   Image img;
   img.width = spec.width, img.height = spec.height, img.channels = std::min(spec.nchannels, 4);
   img.bits = int(spec.format.basesize()) * 8;
   img.floating = spec.format.is_floating_point();
   img.pixels.resize(size_t(img.width) * img.height * img.channels);
   if (!in->read_image(0, 0, 0, img.channels, TypeDesc::FLOAT, img.pixels.data()))
-    throw InputError("image '" + path + "' is corrupt (" + in->geterror() + "); re-create or replace it");
+    throw InputError(trf("image '%s' is corrupt (%s); re-create or replace it", path.c_str(), in->geterror().c_str()));
   for (const auto& p : spec.extra_attribs)
     if (p.type() == TypeDesc::STRING) img.meta[p.name().string()] = p.get_string();
   return img;

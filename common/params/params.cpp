@@ -1,5 +1,6 @@
 #include "common/params/params.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <utility>
@@ -130,7 +131,7 @@ std::string unavailableChoice(const ParamDecl& d, size_t k) {
   return "";
 }
 
-std::array<double, 3> ParamDecl::parse(const std::string& raw) const {
+std::array<double, 3> ParamDecl::parse(const std::string& raw, bool nearest) const {
   const std::string text = trim(raw);
   auto fail = [&](const std::string& why) -> InputError {
     return InputError(trf("parameter '%s': %s '%s'; give %s %s", name.c_str(), tr(why).c_str(), raw.c_str(),
@@ -168,7 +169,10 @@ std::array<double, 3> ParamDecl::parse(const std::string& raw) const {
     if (p.empty() || r.ec != std::errc() || r.ptr != p.data() + p.size()) throw fail("not a number:");
     if (!std::isfinite(v[k])) throw fail("not a finite number:");
     if (type == ParamType::Int && v[k] != std::floor(v[k])) throw fail("not an integer:");
-    if (v[k] < min || v[k] > max) throw fail("out of range:");
+    if (v[k] < min || v[k] > max) {
+      if (!nearest) throw fail("out of range:");
+      v[k] = std::clamp(v[k], min, max);
+    }
   }
   return v;
 }

@@ -64,7 +64,8 @@ struct ParamDecl {
   std::string defaultText() const { return isText() ? defText : format(def); }
   std::string format(const std::array<double, 3>& v) const;  // canonical text, parses back exactly
   // Parses and validates text for this parameter; throws InputError naming parameter, range and value.
-  std::array<double, 3> parse(const std::string& text) const;
+  // `nearest`: a number out of range becomes the nearest end of it instead (a value typed in the panel).
+  std::array<double, 3> parse(const std::string& text, bool nearest = false) const;
   nlohmann::json json() const;
 };
 

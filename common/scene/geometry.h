@@ -26,6 +26,9 @@ struct MeshData {
   // A closed surface wound counter-clockwise seen from outside: its back faces are never visible, so they
   // are culled (measured, 10.2's default sphere at 1280x720 on llvmpipe: 155 ms a frame drawn, 44 ms culled).
   bool closed = false;
+  // Of a mesh file: its triangles whose uvs span no area, where dP/du and dP/dv, and so the tangent, are not
+  // defined (the tangent generator guesses one); shown as a note (Resources::inputNotes)
+  size_t uvDegenerateTriangles = 0;
   size_t vertexCount() const { return positions.size(); }
   size_t triangleCount() const { return indices.size() / 3; }
   size_t vertexBytes() const;  // bytes of the attribute arrays actually built

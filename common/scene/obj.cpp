@@ -11,6 +11,7 @@
 // Debian's libtinyobjloader-dev: the header, linked against its shared library (CMakeLists.txt).
 #include <tiny_obj_loader.h>
 
+#include "common/i18n/text.h"
 #include "common/params/params.h"
 #include "common/scene/tangents.h"
 
@@ -107,7 +108,7 @@ class ObjChecker {
   }
 
   [[noreturn]] void fail(const std::string& what, const std::string& fix) const {
-    throw InputError("mesh '" + path_ + "' line " + std::to_string(line_) + ": " + what + "; " + fix);
+    throw InputError(trf("mesh '%s' line %d: %s; %s", path_.c_str(), line_, what.c_str(), tr(fix).c_str()));
   }
 
   float number(const std::string& word) const {
@@ -115,24 +116,22 @@ class ObjChecker {
     double d = 0;
     const auto [end, err] = std::from_chars(begin, word.data() + word.size(), d);
     if (err != std::errc() || end != word.data() + word.size() || !std::isfinite(d))
-      fail("'" + word + "' is not a finite number", "write a decimal number such as 0.25");
+      fail(trf("'%s' is not a finite number", word.c_str()), "write a decimal number such as 0.25");
     if (!std::isfinite(float(d)))
-      fail("'" + word + "' is beyond the float range (about ±3.4e38)", "scale the mesh down or fix the value");
+      fail(trf("'%s' is beyond the float range (about ±3.4e38)", word.c_str()), "scale the mesh down or fix the value");
     return float(d);
   }
 
   void vertexLine(const std::vector<std::string>& args, size_t needed, const std::string& what, int& count) {
     if (args.size() < needed)
-      fail(what + " needs " + std::to_string(needed) + " numbers, this one has " + std::to_string(args.size()),
-           "complete the line");
+      fail(trf("%s needs %zu numbers, this one has %zu", tr(what).c_str(), needed, args.size()), "complete the line");
     for (const std::string& a : args) number(a);
     ++count;
   }
 
   void faceLine(const std::vector<std::string>& args) {
     if (args.size() < 3)
-      fail("a face (f) needs at least 3 corners, this one has " + std::to_string(args.size()),
-           "complete the face or delete the line");
+      fail(trf("a face (f) needs at least 3 corners, this one has %zu", args.size()), "complete the face or delete the line");
     for (const std::string& corner : args) {
       // v, v/vt, v//vn or v/vt/vn: only vt may be empty, and only between two slashes
       std::vector<std::string> parts(1);
@@ -141,7 +140,7 @@ class ObjChecker {
         else parts.back().push_back(ch);
       }
       if (parts.size() > 3 || (parts.size() == 2 && parts[1].empty()) || (parts.size() == 3 && parts[2].empty()))
-        fail("face corner '" + corner + "' is not v, v/vt, v//vn or v/vt/vn", "fix the face's indices");
+        fail(trf("face corner '%s' is not v, v/vt, v//vn or v/vt/vn", corner.c_str()), "fix the face's indices");
       for (size_t list = 0; list < parts.size(); ++list)
         if (!(list == 1 && parts[1].empty())) checkIndex(parts[list], int(list), corner);
     }
@@ -152,12 +151,12 @@ class ObjChecker {
     long i = 0;
     const auto [end, err] = std::from_chars(text.data(), text.data() + text.size(), i);
     if (err != std::errc() || end != text.data() + text.size() || i == 0)
-      fail("face corner '" + corner + "' has the index '" + text + "'",
+      fail(trf("face corner '%s' has the index '%s'", corner.c_str(), text.c_str()),
            "indices count from 1 (or back from -1, the last one read)");
     const long count = counts_[list];
     if (i > count || -i > count)
-      fail("face corner '" + corner + "' refers to " + names[list] + " " + text + ", but " +
-               std::to_string(count) + " come before it",
+      fail(trf("face corner '%s' refers to %s %s, but %ld come before it", corner.c_str(), tr(names[list]).c_str(),
+               text.c_str(), count),
            "fix the face's indices or re-export the mesh");
   }
 
@@ -168,7 +167,7 @@ class ObjChecker {
 
 tinyobj::ObjReader parseObj(const std::string& path) {
   if (!std::ifstream(path) || std::filesystem::is_directory(path))
-    throw InputError("cannot open mesh file '" + path + "'; check the path (a Wavefront .obj file is expected)");
+    throw InputError(trf("cannot open mesh file '%s'; check the path (a Wavefront .obj file is expected)", path.c_str()));
   std::ifstream in(path);
   ObjChecker(path).check(in);
   tinyobj::ObjReaderConfig config;
@@ -176,8 +175,8 @@ tinyobj::ObjReader parseObj(const std::string& path) {
   config.vertex_color = false;
   tinyobj::ObjReader reader;
   if (!reader.ParseFromFile(path, config))
-    throw InputError("mesh file '" + path + "' is not a valid OBJ (" + firstLine(reader.Error()) +
-                     "); fix the file or re-export it");
+    throw InputError(trf("mesh file '%s' is not a valid OBJ (%s); fix the file or re-export it", path.c_str(),
+                         firstLine(reader.Error()).c_str()));
   return reader;
 }
 
@@ -208,20 +207,20 @@ ObjFile readObj(const std::string& path) {
     }
   }
   if (f.faceSizes.empty())
-    throw InputError("mesh '" + path + "' has no faces (f lines); give an OBJ that holds a polygon mesh");
+    throw InputError(trf("mesh '%s' has no faces (f lines); give an OBJ that holds a polygon mesh", path.c_str()));
   return f;
 }
 
 void requireUvs(const ObjFile& f, const std::string& path) {
   if (f.uvs.empty())
-    throw InputError("mesh '" + path + "' has no texture coordinates (vt); export it with uvs, or use a mesh "
-                     "that has them (tangents and textures need uvs)");
+    throw InputError(trf("mesh '%s' has no texture coordinates (vt); export it with uvs, or use a mesh that has them "
+                         "(tangents and textures need uvs)", path.c_str()));
   size_t corner = 0;
   for (size_t face = 0; face < f.faceSizes.size(); ++face)
     for (unsigned k = 0; k < f.faceSizes[face]; ++k, ++corner)
       if (f.corners[corner].vt < 0)
-        throw InputError("mesh '" + path + "': face " + std::to_string(face) +
-                         " has a corner without texture coordinates (vt); give every face corner a vt");
+        throw InputError(trf("mesh '%s': face %zu has a corner without texture coordinates (vt); give every face "
+                             "corner a vt", path.c_str(), face));
 }
 
 // Angle-weighted smooth normals, one per file position (Thürmer and Wüthrich 1998): each triangle adds its

@@ -22,6 +22,7 @@
 #include "common/ui/panel_image.h"
 #include "tests/support.h"
 #include "tests/tiers.h"
+#include "tests/xwd.h"
 
 using namespace cglab;
 using namespace cglab::test;
@@ -63,6 +64,13 @@ struct HeadlessImGui {
     ImGui_ImplOpenGL3_RenderDrawData(d);
   }
 };
+
+// The message of the entry the panel refused for `param`, or "".
+std::string entryError(const Panel& panel, const std::string& param) {
+  const auto errors = panel.entryErrors();
+  const auto it = errors.find(param);
+  return it == errors.end() ? "" : it->second;
+}
 
 }  // namespace
 
@@ -192,21 +200,21 @@ TEST(Panel, EmptyFieldMeansNoneAndInputErrorsShowAtTheTop) {
 
   typeInto(ui, panel, infos, current, s.params, fb, "mesh", "");
   EXPECT_EQ(s.params.str("mesh"), "") << "an emptied mesh field means: no mesh, the `object` instead";
-  EXPECT_EQ(panel.entryError(), "");
+  EXPECT_TRUE(panel.entryErrors().empty());
 
   typeInto(ui, panel, infos, current, s.params, fb, "normal_map", "");  // a normal map is not optional
   EXPECT_EQ(s.params.str("normal_map"), "stone_normal");
-  EXPECT_NE(panel.entryError().find("parameter 'normal_map': empty"), std::string::npos) << panel.entryError();
+  EXPECT_NE(entryError(panel, "normal_map").find("parameter 'normal_map': empty"), std::string::npos) << entryError(panel, "normal_map");
 
   typeInto(ui, panel, infos, current, s.params, fb, "normal_map", "no_such_file.png");
   EXPECT_EQ(s.params.str("normal_map"), "stone_normal");
-  EXPECT_NE(panel.entryError().find("no asset or file 'no_such_file.png'"), std::string::npos) << panel.entryError();
+  EXPECT_NE(entryError(panel, "normal_map").find("no asset or file 'no_such_file.png'"), std::string::npos) << entryError(panel, "normal_map");
 
   // the error section sits above the parameters: with it shown they move down, without it they move back
   ui.frame(panel, infos, current, s.params, ImVec2(0, 0), false, fb);
   const float withError = panel.widgetRects().at("normal_map").min.y;
   typeInto(ui, panel, infos, current, s.params, fb, "normal_map", "stone_normal");
-  EXPECT_EQ(panel.entryError(), "");
+  EXPECT_TRUE(panel.entryErrors().empty());
   ui.frame(panel, infos, current, s.params, ImVec2(0, 0), false, fb);
   const float without = panel.widgetRects().at("normal_map").min.y;
   EXPECT_GT(withError, without + 10);
@@ -421,7 +429,7 @@ TEST(Panel, ChinesePathsDisplayAfterOneFrame) {
   Panel panel;
   const std::string path = "/home/鑫/桌面/甓.png";  // 甓 (a brick) is in no catalogue
   typeInto(panels.ui, panel, infos, current, s.params, panels.fb, "normal_map", path);
-  EXPECT_NE(panel.entryError().find(path), std::string::npos) << panel.entryError();
+  EXPECT_NE(entryError(panel, "normal_map").find(path), std::string::npos) << entryError(panel, "normal_map");
   const auto missing = panel.takeMissingGlyphs();
   EXPECT_TRUE(missing.count(0x7513)) << "甓 was in the atlas before";
   ASSERT_TRUE(panels.font.add(missing));
@@ -488,41 +496,13 @@ TEST(Window, SmokeTestUnderXvfbShowsThePanel) {
   EXPECT_LT(differ, size_t(x0) * 720 * 3 / 1000) << "window and headless disagree in more than 0.1 % of the values";
 }
 
-namespace {
-
-// The X screen as `xwd -root` wrote it: 32-bit ZPixmap pixels, least significant byte first, red in
-// 0xff0000 (Xvfb's depth 24); as RGB floats, top row first. Fails the test for any other layout.
-Image readXwd(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::vector<unsigned char> d((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  auto field = [&](size_t k) {  // the header's 32-bit big-endian fields
-    return k * 4 + 4 <= d.size() ? uint32_t(d[4 * k]) << 24 | uint32_t(d[4 * k + 1]) << 16 | uint32_t(d[4 * k + 2]) << 8 | d[4 * k + 3] : 0u;
-  };
-  Image img;
-  const uint32_t header = field(0), format = field(2), byteOrder = field(7), bitsPerPixel = field(11),
-                 bytesPerLine = field(12), redMask = field(14), colours = field(19);
-  img.width = int(field(4)), img.height = int(field(5)), img.channels = 3;
-  const size_t start = size_t(header) + size_t(colours) * 12;
-  EXPECT_TRUE(format == 2 && byteOrder == 0 && bitsPerPixel == 32 && redMask == 0xff0000 &&
-              start + size_t(bytesPerLine) * img.height <= d.size())
-      << path << ": not the 32-bit LSB-first ZPixmap of Xvfb's depth 24 (format " << format << ", byte order "
-      << byteOrder << ", " << bitsPerPixel << " bits, red mask " << redMask << ")";
-  if (::testing::Test::HasFailure()) return {};
-  for (int y = 0; y < img.height; ++y)
-    for (int x = 0; x < img.width; ++x)
-      for (int c : {2, 1, 0}) img.pixels.push_back(d[start + size_t(y) * bytesPerLine + 4 * size_t(x) + c] / 255.0f);
-  return img;
-}
-
-}  // namespace
-
 // A frame whose panel is on the screen already presents the scene alone (GLX_MESA_copy_sub_buffer), and the
 // screen still shows both: the X screen, taken while the window draws, has the panel's title bar and text
 // beside the gold torus, and most of the frames logged were presented in part.
 TEST(Window, PresentsTheSceneAloneWhileThePanelStaysOnTheScreen) {
   const std::string shot = std::string(CGLAB_TEST_TMP) + "/screen.xwd", log = std::string(CGLAB_TEST_TMP) + "/present.json";
   std::filesystem::remove(shot), std::filesystem::remove(log);
-  const std::string script = CGLAB_BINARY " run 10.1 --frames 400 --frame-log " + log + " > /dev/null & "
+  const std::string script = "CGLAB_STATE=off " CGLAB_BINARY " run 10.1 --frames 400 --frame-log " + log + " > /dev/null & "
                              "xdotool search --sync --onlyvisible --name \"CG Lab\" > /dev/null; sleep 1; "
                              "xwd -root -silent > " + shot + "; wait $!";
   const std::string cmd = "xvfb-run -a -s '-screen 0 1280x720x24' sh -c '" + script + "'";
@@ -550,7 +530,7 @@ std::vector<LoggedFrame> windowFrames(const std::string& name, double seconds, c
                                       double afterS = 0, const std::string& env = "") {
   const std::string log = std::string(CGLAB_TEST_TMP) + "/" + name + ".json";
   std::filesystem::remove(log);
-  std::string script = env + " " CGLAB_BINARY " run 10.1 --seconds " + std::to_string(seconds) + " --frame-log " + log +
+  std::string script = "CGLAB_STATE=off " + env + " " CGLAB_BINARY " run 10.1 --seconds " + std::to_string(seconds) + " --frame-log " + log +
                        " > /dev/null & ";
   if (!during.empty())
     script += "xdotool search --sync --name \"CG Lab\" > /dev/null; sleep " + std::to_string(afterS) + "; " + during + "; ";
@@ -639,7 +619,7 @@ TEST(Window, RedrawsWhenTheMouseOrbitsTheCamera) {
 // A stray Esc does not lose the window: with the help line open (`?`), Esc closes it and the window runs on;
 // the next Esc, with nothing open, quits.
 TEST(Window, EscapeClosesTheHelpBeforeItQuits) {
-  const std::string script = CGLAB_BINARY " run 10.1 --seconds 60 > /dev/null & pid=$!; "
+  const std::string script = "CGLAB_STATE=off " CGLAB_BINARY " run 10.1 --seconds 60 > /dev/null & pid=$!; "
                              "xdotool search --sync --onlyvisible --name \"CG Lab\" windowfocus %1 sleep 1 key question sleep 1 "
                              "key Escape sleep 2; kill -0 $pid || exit 3; xdotool key Escape; wait $pid";
   const auto t0 = std::chrono::steady_clock::now();
@@ -655,7 +635,7 @@ TEST(Window, EscapeClosesTheHelpBeforeItQuits) {
 // window once it is mapped: focusing it before, as a slow sanitized start allows, is an X error.)
 TEST(Window, EscapeOrCtrlQQuits) {
   for (const char* key : {"Escape", "ctrl+q"}) {
-    const std::string script = CGLAB_BINARY " run 10.1 --seconds 60 > /dev/null & "
+    const std::string script = "CGLAB_STATE=off " CGLAB_BINARY " run 10.1 --seconds 60 > /dev/null & "
                                "xdotool search --sync --onlyvisible --name \"CG Lab\" windowfocus %1 sleep 1 key " + std::string(key) +
                                "; wait $!";
     const auto t0 = std::chrono::steady_clock::now();

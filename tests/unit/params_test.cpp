@@ -189,3 +189,19 @@ TEST(Params, AChoiceTheGlCannotDrawIsRefusedWithTheReason) {
   setCapabilityCheck(before);
   EXPECT_EQ(d.parse("tessellation")[0], 1) << "where the GL has it, it is taken";
 }
+
+// A value typed in the panel: out of range, the nearest end of the range (each component of a vector, an
+// integer's end an integer); text that is no value is refused as with --set.
+TEST(Params, TypedValuesTakeTheNearestEndOfTheRange) {
+  const ParamSet p = sample();
+  using V = std::array<double, 3>;
+  EXPECT_EQ(p.decl("a").parse("5", true), (V{2, 0, 0}));
+  EXPECT_EQ(p.decl("a").parse("-1e9", true), (V{-2, 0, 0}));
+  EXPECT_EQ(p.decl("a").parse("0.5", true), (V{0.5, 0, 0}));
+  EXPECT_EQ(p.decl("prec").parse("2000", true), (V{1024, 0, 0}));
+  EXPECT_EQ(p.decl("light_pos").parse("60, 0, -99", true), (V{50, 0, -50}));
+  EXPECT_NE(errorOf([&] { p.decl("a").parse("5"); }).find("out of range"), std::string::npos);
+  for (const char* bad : {"abc", "nan", "inf", "", "1,2"})
+    EXPECT_NE(errorOf([&] { p.decl("a").parse(bad, true); }), "") << bad;
+  EXPECT_NE(errorOf([&] { p.decl("prec").parse("7.5", true); }).find("not an integer"), std::string::npos);
+}
