@@ -123,6 +123,8 @@ int runCmd(const std::vector<std::string>& args) {
   app.add_option("--screenshot", w.screenshot, "with --frames: the window saved after the last frame")->type_name("F.png");
   app.add_option("--seconds", seconds, "close the window after S seconds")->type_name("S");
   app.add_option("--frame-log", w.frameLog, "every frame drawn, as JSON, written at exit")->type_name("F.json");
+  app.add_option("--panel-log", w.panelLog, "what the panel showed last, as JSON, written at exit")->type_name("F.json");
+  app.add_flag("--fresh", w.fresh, "start from the defaults, not from the values kept when the window last quit");
   app.add_flag("--debug", debug, "a GL debug context: every GL error and warning printed");
   if (!parseCommand(app, args)) return 0;
   if (!frames.empty()) w.frames = frameCount(frames);
@@ -330,6 +332,7 @@ int runCli(const std::vector<std::string>& args) {
       }
       if (k + 1 == args.size()) throw InputError("--lang needs a value: zh (中文) or en (English)");
       setLanguage(parseLanguage(args[++k]));
+      setEnvironment("CGLAB_LANG", args[k]);  // chosen: for languageChosen(), and for the children it starts
     }
     if (argv.empty()) {
       if (haveDisplay()) return runWindow({});

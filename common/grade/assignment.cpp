@@ -12,6 +12,7 @@
 #include "common/app/headless.h"
 #include "common/app/toml_text.h"
 #include "common/gl/program.h"
+#include "common/i18n/text.h"
 
 namespace cglab::grade {
 
@@ -115,8 +116,8 @@ std::vector<std::string> words(const std::string& s) {
 GradeTest readTest(const Reader& r, const toml::table& t, const Assignment& a, const Thresholds& base) {
   GradeTest g;
   g.id = r.str(t, "id", "", true);
-  g.name = r.str(t, "name", g.id);
-  g.hint = r.str(t, "hint");
+  g.name = {r.str(t, "name", g.id), r.str(t, "name_zh")};
+  g.hint = {r.str(t, "hint"), r.str(t, "hint_zh")};
   if (!std::regex_match(g.id, std::regex("[a-z0-9_]+")))
     throw InputError(r.at(t) + ": test id '" + g.id + "' must be lower-case letters, digits and _ (it names files)");
   g.points = r.num(t, "points", 0);
@@ -174,7 +175,7 @@ std::string gradingSection(const Assignment& a) {
       f << "N is more than " << t.limits.maxAngleDeg << "° off, its length off by more than " << t.limits.lengthTol
         << ", or one render only covers it";
     if (t.color) f << (t.normal ? "; " : "") << "a colour channel off by more than " << t.limits.levels << ".5/255";
-    s << "| " << t.name << " | " << t.points << " | " << (t.normal ? t.color ? "normal, colour" : "normal" : "colour")
+    s << "| " << t.name.en << " | " << t.points << " | " << (t.normal ? t.color ? "normal, colour" : "normal" : "colour")
       << " | " << sets << " | " << f.str() << " | " << percent(t.limits.fullShare) << " / " << percent(t.limits.zeroShare)
       << (t.color ? "; PSNR " + std::to_string(int(t.limits.fullPsnr)) + " / " + std::to_string(int(t.limits.zeroPsnr)) + " dB" : "")
       << " |\n";
@@ -326,6 +327,8 @@ Assignment loadAssignment(const std::string& idOrPath) {
   try {
     const auto step = makeStep(a.step);
     a.title = r.str(doc, "title", step->info().title);
+    a.language = r.str(doc, "language");
+    if (!a.language.empty()) parseLanguage(a.language);  // zh or en, else an InputError naming them
     const auto aovs = step->aovs();
     if (std::find(aovs.begin(), aovs.end(), "normal") == aovs.end())
       throw InputError("step " + a.step + " writes no `normal` AOV, which grading compares");
@@ -379,6 +382,9 @@ Assignment loadAssignment(const std::string& idOrPath) {
   for (const auto& node : r.tables(doc, "test")) {
     a.tests.push_back(readTest(r, *node.as_table(), a, base));
     if (!ids.insert(a.tests.back().id).second) throw InputError(r.at(node) + ": a second test with id '" + a.tests.back().id + "'");
+    const GradeTest& t = a.tests.back();
+    if (t.name.zh.empty()) a.missingChinese.push_back(t.id + ": name_zh");
+    if (!t.hint.en.empty() && t.hint.zh.empty()) a.missingChinese.push_back(t.id + ": hint_zh");
   }
   a.variants = readVariants(a);
   return a;
@@ -480,8 +486,7 @@ std::map<std::string, fs::path> findSubmittedFiles(const Assignment& a, const fs
   for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
     if (!it->is_symlink() && it->is_regular_file()) {
       if (++files > kMaxSubmissionFiles) {
-        problems.push_back("your submission holds more than " + std::to_string(kMaxSubmissionFiles) +
-                           " files; upload only your shader files");
+        problems.push_back(trf("your submission holds more than %d files; upload only your shader files", int(kMaxSubmissionFiles)));
         return found;
       }
       byName[it->path().filename().string()].push_back(it->path());
@@ -495,10 +500,10 @@ std::map<std::string, fs::path> findSubmittedFiles(const Assignment& a, const fs
     else if (candidates.size() == 1)
       found[f] = candidates[0];
     else if (candidates.empty())
-      problems.push_back(name + " is missing from your submission; upload your " + name + " (the kit's shaders/" + f + ")");
+      problems.push_back(trf("%s is missing from your submission; upload your %s (the kit's shaders/%s)", name.c_str(),
+                             name.c_str(), f.c_str()));
     else
-      problems.push_back("your submission holds " + std::to_string(candidates.size()) + " files named " + name +
-                         "; upload only one");
+      problems.push_back(trf("your submission holds %zu files named %s; upload only one", candidates.size(), name.c_str()));
   }
   for (auto it = found.begin(); it != found.end();) {
     const std::uintmax_t bytes = fs::file_size(it->second, ec);
@@ -506,8 +511,9 @@ std::map<std::string, fs::path> findSubmittedFiles(const Assignment& a, const fs
       ++it;
       continue;
     }
-    problems.push_back(it->second.filename().string() + " is " + (ec ? "unreadable" : std::to_string(bytes / 1024) + " KiB") +
-                       "; a shader is at most " + std::to_string(kMaxShaderBytes / 1024) + " KiB: upload the shader itself");
+    const std::string size = ec ? tr("unreadable") : std::to_string(bytes / 1024) + " KiB";
+    problems.push_back(trf("%s is %s; a shader is at most %d KiB: upload the shader itself",
+                           it->second.filename().string().c_str(), size.c_str(), int(kMaxShaderBytes / 1024)));
     it = found.erase(it);
   }
   // An #include may name only files of the shader tree: no absolute path, no way out with ..
@@ -520,8 +526,8 @@ std::map<std::string, fs::path> findSubmittedFiles(const Assignment& a, const fs
       if (!std::regex_search(line, m, include)) continue;
       const fs::path target = fs::path(m[1].str()).lexically_normal();
       if (target.is_absolute() || target.empty() || *target.begin() == "..")
-        problems.push_back(fs::path(f).filename().string() + ":" + std::to_string(n) + ": #include \"" + m[1].str() +
-                           "\" leaves the shader folder; include only the course's files, e.g. \"common/safe.glsl\"");
+        problems.push_back(trf("%s:%d: #include \"%s\" leaves the shader folder; include only the course's files, e.g. "
+                               "\"common/safe.glsl\"", fs::path(f).filename().string().c_str(), int(n), m[1].str().c_str()));
     }
   }
   return found;

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "common/i18n/text.h"
+
 namespace cglab::grade {
 
 // When a comparison passes, and the ramp from full to no credit (docs/grading.md, "Credit").
@@ -32,7 +34,8 @@ struct Todo {
 };
 
 struct GradeTest {
-  std::string id, name, hint;              // id: file names (diff images); hint: shown when it loses credit
+  std::string id;                          // names files (diff images)
+  Bilingual name, hint;                    // hint: shown when it loses credit
   double points = 0;
   bool color = false, normal = false;      // what is compared: the shaded colour, the `normal` AOV
   std::vector<std::string> setTexts;       // each parameter set as written: "a=0.25 b=100"
@@ -51,6 +54,12 @@ struct Variant {
 struct Assignment {
   std::filesystem::path dir;               // the folder of assignment.toml
   std::string id, step, title;
+  // The course's language, for a report made where no language was chosen (Gradescope grades without a
+  // locale): "zh", "en", or "" (English)
+  std::string language;
+  // What the Chinese report lacks: each test's name_zh, and hint_zh where it has a hint ("torus: name_zh");
+  // `cglab assignment check` refuses the assignment while any is missing
+  std::vector<std::string> missingChinese;
   int width = 128, height = 96;            // every render's size
   double timeLimitS = 10;                  // per render (a submission's: or 5x its reference's time, if longer)
   double submissionLimitS = 180;           // a whole submission's renders together; after it, sets are not run

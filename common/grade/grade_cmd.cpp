@@ -9,6 +9,7 @@
 #include "common/grade/calibration.h"
 #include "common/os/atomic_file.h"
 #include "common/params/params.h"
+#include "common/i18n/text.h"
 
 namespace cglab::grade {
 
@@ -67,15 +68,17 @@ int runGradeCmd(const std::vector<std::string>& args) {
       throw InputError("grade takes an assignment and a submission folder: cglab grade bump submission/ -o results.json");
     if (!fs::is_directory(positional[1]))
       throw InputError("submission folder '" + positional[1] + "' does not exist; give the folder holding the student's files");
-    Grader grader(loadAssignment(positional[0]), {.binary = selfBinary(), .timeLimitS = limitS});
+    Assignment assignment = loadAssignment(positional[0]);
+    if (!languageChosen() && !assignment.language.empty()) setLanguage(parseLanguage(assignment.language));
+    Grader grader(std::move(assignment), {.binary = selfBinary(), .timeLimitS = limitS});
     const GradeResult r = grader.grade(positional[1], results);
     std::printf("%s", reportText(r).c_str());
-    std::printf("wrote %s\n", results.c_str());
+    std::printf("%s\n", trf("wrote %s", results.c_str()).c_str());
     return r.internalError ? 1 : 0;
   } catch (const std::exception& e) {
     if (results.empty()) throw;
     const bool input = dynamic_cast<const InputError*>(&e) != nullptr;
-    failed.output = std::string(input ? "Not graded: " : "The grader failed (ask course staff): ") + e.what() + "\n";
+    failed.output = tr(input ? "Not graded: " : "The grader failed (ask course staff): ") + e.what() + "\n";
     failed.internalError = !input;
     fs::create_directories(results.parent_path().empty() ? "." : results.parent_path());
     writeTextAtomically(results, gradescopeJson(failed).dump(2) + "\n");
@@ -135,6 +138,12 @@ int runAssignmentCmd(const std::vector<std::string>& args) {
     if (out.empty()) throw InputError("assignment " + what + ": no output folder given; add -o DIR");
     (make->parsed() ? writeKit : writeSolution)(as, out);
     return std::printf("wrote %s %s\n", make->parsed() ? "the starter kit into" : "the reference submission into", out.c_str()), 0;
+  }
+  if (!as.missingChinese.empty()) {
+    std::string missing;
+    for (const auto& m : as.missingChinese) missing += (missing.empty() ? "" : ", ") + m;
+    throw InputError(trf("assignment %s lacks its Chinese (%s); add them to its assignment.toml: the course's students "
+                         "read the report in Chinese", as.id.c_str(), missing.c_str()));
   }
   Grader grader(as, {.binary = selfBinary(), .timeLimitS = limitS});
   const auto rows = checkAssignment(grader);

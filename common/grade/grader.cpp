@@ -9,6 +9,7 @@
 
 #include "common/gl/program.h"
 #include "common/grade/compare.h"
+#include "common/i18n/text.h"
 #include "common/os/atomic_file.h"
 #include "common/os/process.h"
 #include "common/os/temp_dir.h"
@@ -78,7 +79,8 @@ Grader::Pending Grader::start(const fs::path& shaders, const std::vector<std::st
   // killed when it outlives its time limit (finish): a shader loop that never exits hangs a GPU, and takes
   // minutes on llvmpipe (which ends a loop after 65535 iterations), so the limit is the only way out of one
   return {std::make_shared<Process>(ProcessSpec{.argv = argv,
-                                                .env = {"CGLAB_SHADER_DIR=" + shaders.string()},
+                                                // English, whatever the report's language: finish() reads its errors
+                                                .env = {"CGLAB_SHADER_DIR=" + shaders.string(), "CGLAB_LANG=en"},
                                                 .stdoutFile = base.string() + ".out",
                                                 .stderrFile = base.string() + ".err",
                                                 .dieWithParent = true}),
@@ -97,11 +99,11 @@ Grader::Outcome Grader::finish(const Pending& p, double limitS) {
   const std::string compile = "shader does not compile: ", advice = "; fix the shader (cglab run shows the whole log)";
   if (c.ending == Finished::TimedOut) {
     o.kind = Outcome::TimedOut;
-    o.message = format("did not finish within %.3g s (an endless loop?), so it was stopped", limitS);
+    o.message = trf("did not finish within %.3g s (an endless loop?), so it was stopped", limitS);
   } else if (c.ending == Finished::NotStarted) {
-    o.message = "cannot run " + o_.binary;
+    o.message = trf("cannot run %s", o_.binary.c_str());
   } else if (c.ending == Finished::Signalled) {
-    o.message = "the render crashed (" + std::string(strsignal(c.code)) + ")";
+    o.message = trf("the render crashed (%s)", strsignal(c.code));
   } else if (c.code == 0 && fs::exists(base + ".png") && fs::exists(base + ".normal.exr")) {
     o.kind = Outcome::Ok;
   } else if (err.rfind(compile, 0) == 0) {
@@ -109,7 +111,7 @@ Grader::Outcome Grader::finish(const Pending& p, double limitS) {
     o.message = err.substr(compile.size());
     if (o.message.ends_with(advice)) o.message.resize(o.message.size() - advice.size());
   } else {
-    o.message = "the render failed (exit status " + std::to_string(c.code) + "): " + err;
+    o.message = trf("the render failed (exit status %d): %s", c.code, err.c_str());
   }
   return o;
 }
@@ -120,8 +122,8 @@ GradeResult Grader::grade(const fs::path& submission, const fs::path& results) {
     fs::create_directories(results.parent_path().empty() ? "." : results.parent_path());
     GradeResult placeholder;
     placeholder.assignment = a_.id, placeholder.maxScore = a_.maxScore(), placeholder.binary = o_.binary;
-    placeholder.output = "The grader stopped before it finished (it crashed or was stopped from outside): this is "
-                         "not your score. Ask course staff.";
+    placeholder.output = tr("The grader stopped before it finished (it crashed or was stopped from outside): this is "
+                            "not your score. Ask course staff.");
     writeTextAtomically(results, gradescopeJson(placeholder).dump(2) + "\n");
   }
   GradeResult r;
@@ -132,7 +134,7 @@ GradeResult Grader::grade(const fs::path& submission, const fs::path& results) {
   std::vector<std::string> problems;
   std::map<std::string, fs::path> files;
   if (fs::is_directory(submission)) files = findSubmittedFiles(a_, submission, problems);
-  else problems.push_back("the submission folder " + submission.string() + " does not exist");
+  else problems.push_back(trf("the submission folder %s does not exist", submission.string().c_str()));
   // the overlay: our shader tree with the student's files in place of ours
   const fs::path dir = work_ / ("submission" + std::to_string(graded_++)), shaders = dir / "shaders";
   PathNames names;
@@ -167,16 +169,16 @@ GradeResult Grader::grade(const fs::path& submission, const fs::path& results) {
   bool overBudget = false;
   for (const GradeTest& t : a_.tests) {
     const auto tt = Clock::now();
-    TestResult tr;
-    tr.id = t.id, tr.name = t.name, tr.maxScore = t.points;
+    TestResult result;
+    result.id = t.id, result.name = t.name.shown(), result.maxScore = t.points;
     double credits = 0, worst = 2;
     Render worstRef, worstSub;
     bool outOfTime = false;
     for (size_t i = 0; i < t.sets.size(); ++i) {
       SetResult sr;
       sr.set = t.setTexts[i];
-      std::string line = format("set %.0f of %.0f", double(i + 1), double(t.sets.size())) +
-                         (sr.set.empty() ? " (defaults)" : " (" + sr.set + ")") + ": ";
+      std::string line = trf("set %d of %d", int(i + 1), int(t.sets.size())) +
+                         (sr.set.empty() ? tr(" (defaults)") : " (" + sr.set + ")") + ": ";
       const auto ref = problems.empty() ? references_.at(setKey(t.sets[i])) : nullptr;
       overBudget = overBudget || submissionSeconds >= a_.submissionLimitS;
       std::optional<Pending> subRun;
@@ -189,14 +191,14 @@ GradeResult Grader::grade(const fs::path& submission, const fs::path& results) {
       const Outcome sub = subRun ? finish(*subRun, limit) : Outcome{};
       submissionSeconds += sub.seconds;
       if (!problems.empty()) {
-        sr.output = line + "not graded: see the summary\n";
+        sr.output = line + tr("not graded: see the summary") + "\n";
       } else if (ref->kind != Outcome::Ok) {
         r.internalError = true;
-        sr.output = line + "the reference could not be rendered (" + ref->message + "); not your fault: ask course staff\n";
+        sr.output = line + trf("the reference could not be rendered (%s); not your fault: ask course staff", ref->message.c_str()) + "\n";
       } else if (!subRun && overBudget) {
-        sr.output = line + format("not run: your renders used the whole submission's %.4g s", a_.submissionLimitS) + "\n";
+        sr.output = line + trf("not run: your renders used the whole submission's %.4g s", a_.submissionLimitS) + "\n";
       } else if (!subRun) {
-        sr.output = line + "not run: an earlier set ran out of time\n";
+        sr.output = line + tr("not run: an earlier set ran out of time") + "\n";
       } else {
         sr.metrics = {{"seconds_reference", ref->seconds}, {"seconds_submission", sub.seconds}};
         if (sub.kind == Outcome::Ok) {
@@ -205,31 +207,32 @@ GradeResult Grader::grade(const fs::path& submission, const fs::path& results) {
           const Comparison c = compare(R, S, t.limits);
           sr.credit = credit(c, t);
           sr.metrics.update(metricsJson(c));
-          sr.output = line + (sr.credit >= 1 ? "full credit\n" : format("%.3g %% credit\n", 100 * sr.credit)) + describe(c, t);
+          sr.output = line + (sr.credit >= 1 ? tr("full credit") : trf("%.3g %% credit", 100 * sr.credit)) + "\n" + describe(c, t);
           if (sr.credit < worst) worst = sr.credit, worstRef = R, worstSub = S;
         } else {
           outOfTime = sub.kind == Outcome::TimedOut;
           const std::string message = names(sub.message);
           if (sub.kind == Outcome::CompileError && compileError.empty()) compileError = message;
-          sr.output = line + "no credit: " + (sub.kind == Outcome::CompileError ? "your shader does not compile: " : "") + message + "\n";
+          sr.output = line + tr("no credit: ") + (sub.kind == Outcome::CompileError ? tr("your shader does not compile: ") : "") +
+                      message + "\n";
         }
       }
       credits += sr.credit;
-      tr.output += sr.output;
-      tr.sets.push_back(sr);
+      result.output += sr.output;
+      result.sets.push_back(sr);
     }
-    tr.score = round2(t.points * credits / double(t.sets.size()));
-    if (worst < 1 && !t.hint.empty()) tr.output += "hint: " + t.hint + "\n";  // a comparison lost credit
+    result.score = round2(t.points * credits / double(t.sets.size()));
+    if (worst < 1 && !t.hint.en.empty()) result.output += tr("hint: ") + t.hint.shown() + "\n";  // a comparison lost credit
     if (worst < 1 && !results.empty()) {
       const fs::path image = besideResults(results, "." + t.id + ".diff.png");
       writeDiffImage(image.string(), worstRef, worstSub, t);
-      tr.diffImage = image.string();
-      tr.output += "diff image of the set with the least credit (reference | yours | difference), beside this report: " +
-                   image.filename().string() + "\n";
+      result.diffImage = image.string();
+      result.output += trf("diff image of the set with the least credit (reference | yours | difference), beside this report: %s",
+                       image.filename().string().c_str()) + "\n";
     }
-    tr.seconds = secondsSince(tt);
-    r.score += tr.score;
-    r.tests.push_back(tr);
+    result.seconds = secondsSince(tt);
+    r.score += result.score;
+    r.tests.push_back(result);
   }
   std::error_code ec;
   fs::remove_all(dir, ec);  // the submission's renders are compared; the references stay for the next one
@@ -237,21 +240,23 @@ GradeResult Grader::grade(const fs::path& submission, const fs::path& results) {
   r.seconds = secondsSince(t0);
 
   std::string& s = r.output;
-  s = a_.id + format(": %.4g / %.4g points", r.score, r.maxScore) + " (step " + a_.step + ", " + a_.title + ")\n";
+  s = trf("%s: %.4g / %.4g points (step %s, %s)", a_.id.c_str(), r.score, r.maxScore, a_.step.c_str(),
+          chineseTitleOrWhole(a_.title).c_str()) + "\n";
   if (!problems.empty()) {
-    s += "Not graded, every test scores 0:\n";
+    s += tr("Not graded, every test scores 0:") + "\n";
     for (const auto& p : problems) s += "  " + p + "\n";
   } else if (!compileError.empty()) {
-    s += "Your shader does not compile, so every test it runs in scores 0:\n  " + compileError + "\n";
+    s += tr("Your shader does not compile, so every test it runs in scores 0:") + "\n  " + compileError + "\n";
   }
-  if (r.internalError) s += "The reference could not be rendered for some sets: the course's problem, not yours; ask course staff.\n";
+  if (r.internalError) s += tr("The reference could not be rendered for some sets: the course's problem, not yours; ask course staff.") + "\n";
   if (problems.empty())
-    s += format("Rendered here and now, our reference and your shaders, at %dx%d", a_.width, a_.height) +
-         (renderer.empty() ? "" : " on " + renderer) +
-         format("; every render a process of its own, yours stopped after %.3g s (or 5x the reference's time). "
-                "Graded in %.1f s.\n", a_.timeLimitS, r.seconds);
+    s += (renderer.empty() ? trf("Rendered here and now, our reference and your shaders, at %dx%d", a_.width, a_.height)
+                           : trf("Rendered here and now, our reference and your shaders, at %dx%d on %s", a_.width,
+                                 a_.height, renderer.c_str())) +
+         trf("; every render a process of its own, yours stopped after %.3g s (or 5x the reference's time). "
+             "Graded in %.1f s.", a_.timeLimitS, r.seconds) + "\n";
   for (const auto& t : r.tests)
-    s += format("  %6.2f / %-6.4g ", t.score, t.maxScore) + (t.passed() ? "passed  " : "FAILED  ") + t.name + "\n";
+    s += format("  %6.2f / %-6.4g ", t.score, t.maxScore) + padded(tr(t.passed() ? "passed" : "FAILED"), 8) + t.name + "\n";
 
   if (!results.empty()) {
     writeTextAtomically(besideResults(results, ".report.txt"), reportText(r));

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "common/i18n/text.h"
+
 namespace cglab::grade {
 
 namespace {
@@ -24,25 +26,25 @@ std::string describe(const Comparison& c, const GradeTest& t) {
   const Thresholds& l = t.limits;
   std::string s;
   if (t.normal) {
-    s += format("  normals: %.2f %% of the %.0f covered pixels fail (full credit up to %.3g %%, none from %.3g %%)\n",
-                100 * c.normalShare(), double(c.pixels), 100 * l.fullShare, 100 * l.zeroShare);
+    s += trf("  normals: %.2f %% of the %.0f covered pixels fail (full credit up to %.3g %%, none from %.3g %%)",
+             100 * c.normalShare(), double(c.pixels), 100 * l.fullShare, 100 * l.zeroShare) + "\n";
     if (c.bent)
-      s += format("    %.0f more than %.3g° from the reference's direction (mean %.3g°, max %.3g°)\n", double(c.bent),
-                  l.maxAngleDeg, c.meanAngleDeg, c.maxAngleDeg);
+      s += trf("    %.0f more than %.3g° from the reference's direction (mean %.3g°, max %.3g°)", double(c.bent),
+               l.maxAngleDeg, c.meanAngleDeg, c.maxAngleDeg) + "\n";
     if (c.nonUnit)
-      s += format("    %.0f of the wrong length: yours is %.4g to %.4g long, the reference's 1: normalize N\n",
-                  double(c.nonUnit), c.minLength, c.maxLength);
+      s += trf("    %.0f of the wrong length: yours is %.4g to %.4g long, the reference's 1: normalize N",
+               double(c.nonUnit), c.minLength, c.maxLength) + "\n";
     if (c.nonFinite)
-      s += format("    %.0f NaN or infinite: guard normalize() against zero-length vectors "
-                  "(safeNormalize in common/safe.glsl)\n", double(c.nonFinite));
+      s += trf("    %.0f NaN or infinite: guard normalize() against zero-length vectors (safeNormalize in common/safe.glsl)",
+               double(c.nonFinite)) + "\n";
     if (c.silhouette)
-      s += format("    %.0f covered in only one of the two renders: the outline moved (check the vertex positions)\n",
-                  double(c.silhouette));
+      s += trf("    %.0f covered in only one of the two renders: the outline moved (check the vertex positions)",
+               double(c.silhouette)) + "\n";
   }
   if (t.color)
-    s += format("  colour: %.2f %% of the covered pixels off by more than %.1f/255; PSNR %.1f dB "
-                "(full credit from %.3g dB, none at %.3g dB)\n",
-                100 * c.colorShare(), l.levels + 0.5, c.psnr, l.fullPsnr, l.zeroPsnr);
+    s += trf("  colour: %.2f %% of the covered pixels off by more than %.1f/255; PSNR %.1f dB "
+             "(full credit from %.3g dB, none at %.3g dB)",
+             100 * c.colorShare(), l.levels + 0.5, c.psnr, l.fullPsnr, l.zeroPsnr) + "\n";
   return s;
 }
 
@@ -83,7 +85,7 @@ nlohmann::json gradescopeJson(const GradeResult& r) {
 std::string reportText(const GradeResult& r) {
   std::string s = r.output;
   for (const auto& t : r.tests)
-    s += "\n== " + t.name + ": " + format("%.4g / %.4g", t.score, t.maxScore) + (t.passed() ? " (passed)" : " (lost credit)") +
+    s += "\n== " + t.name + ": " + format("%.4g / %.4g", t.score, t.maxScore) + tr(t.passed() ? " (passed)" : " (lost credit)") +
          " ==\n" + t.output;
   return s;
 }

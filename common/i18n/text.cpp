@@ -119,6 +119,16 @@ Lang languageFromEnvironment() {
   return Lang::En;
 }
 
+bool languageChosen() {
+  if (const char* v = std::getenv("CGLAB_LANG"); v && *v) return true;
+  for (const char* var : {"LC_ALL", "LC_MESSAGES", "LANG", "LANGUAGE"})
+    if (const char* v = std::getenv(var); v && *v) {
+      const std::string locale(v);
+      if (locale != "C" && locale != "POSIX" && locale.rfind("C.", 0) != 0) return true;
+    }
+  return false;
+}
+
 Lang parseLanguage(const std::string& text) {
   if (text == "zh") return Lang::Zh;
   if (text == "en") return Lang::En;
@@ -201,6 +211,12 @@ std::string shownTitle(const std::string& title) {
   const size_t open = title.rfind(" (");
   if (language() != Lang::Zh || open == std::string::npos || title.back() != ')') return title;
   return title.substr(open + 2, title.size() - open - 3) + " (" + title.substr(0, open) + ")";
+}
+
+std::string chineseTitleOrWhole(const std::string& title) {
+  const size_t open = title.rfind(" (");
+  if (language() != Lang::Zh || open == std::string::npos || title.back() != ')') return title;
+  return title.substr(open + 2, title.size() - open - 3);
 }
 
 namespace {

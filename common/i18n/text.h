@@ -19,6 +19,9 @@ void setLanguage(Lang l);
 // $CGLAB_LANG (zh or en) where set; else zh where the locale says Chinese (LC_ALL, else LC_MESSAGES, else LANG,
 // else LANGUAGE begins with "zh"); else en.
 Lang languageFromEnvironment();
+// Whether someone chose the language: $CGLAB_LANG (`--lang` sets it) or a locale other than C/POSIX. Where
+// none did (Gradescope grades without a locale), a course's own language may apply (an assignment's).
+bool languageChosen();
 // "zh" or "en"; an InputError otherwise.
 Lang parseLanguage(const std::string& text);
 const char* languageCode(Lang l);
@@ -32,7 +35,7 @@ std::string trf(const std::string& fmt, T... v);
 
 struct Bilingual {
   std::string en, zh;
-  const std::string& shown() const { return language() == Lang::Zh ? zh : en; }
+  const std::string& shown() const { return language() == Lang::Zh && !zh.empty() ? zh : en; }  // en where zh lacks
 };
 // A parameter's display name ("STEP/name" before the plain name), a choice's display name and meaning.
 std::optional<Bilingual> paramLabel(const std::string& step, const std::string& name);
@@ -50,6 +53,8 @@ std::string shownChoiceMeaning(const std::string& step, const ParamDecl& d, size
 
 // A step's title, "English (中文)", the language shown first: "中文 (English)" under zh.
 std::string shownTitle(const std::string& title);
+// The same title where one language is wanted throughout (the grader's report): under zh its Chinese alone.
+std::string chineseTitleOrWhole(const std::string& title);
 
 // The columns a UTF-8 text takes in a terminal: an East Asian wide or fullwidth character (Unicode's
 // East_Asian_Width W or F: CJK, kana, hangul, fullwidth forms) takes two, any other one.

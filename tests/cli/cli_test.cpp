@@ -374,7 +374,7 @@ TEST(Cli, EveryCommandAnswersHelpWithItsOptions) {
   const std::pair<std::string, std::vector<std::string>> commands[] = {
       {"list", {}},
       {"params", {"--json"}},
-      {"run", {"--set", "--frames", "--screenshot", "--seconds", "--frame-log", "--debug"}},
+      {"run", {"--set", "--frames", "--screenshot", "--seconds", "--frame-log", "--panel-log", "--fresh", "--debug"}},
       {"render", {"--set", "--output", "--size", "--aov", "--frames", "--dt", "--filmstrip", "--mp4", "--from"}},
       {"export", {"--output"}},
       {"slides", {"--output"}},

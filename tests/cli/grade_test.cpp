@@ -15,6 +15,8 @@
 #include <regex>
 #include <sstream>
 
+#include <toml++/toml.h>
+
 #include "common/gl/program.h"
 #include "common/grade/calibration.h"
 #include "common/grade/grade_cmd.h"
@@ -526,4 +528,80 @@ TEST_P(AssignmentFiles, KitShowsNoAnswerOutsideItsRegions) {
     const int rc = std::system(cmd.c_str());
     EXPECT_TRUE(WIFEXITED(rc) && WEXITSTATUS(rc) == 0) << v << ": " << slurp(dir / "log");
   }
+}
+
+namespace {
+
+// The English of ours a report may hold: the grader's catalogue (common/grade/text.toml) cut at its printf
+// specifiers, each piece of two words or more (a single word such as "normals" is also a parameter's name, which
+// stays the lecture's in both languages), the verdict words, and the assignment's English test names and hints.
+std::vector<std::string> englishOfOurs(const Assignment& a) {
+  const toml::table doc = toml::parse_file(CGLAB_SOURCE_DIR "/common/grade/text.toml");
+  std::vector<std::string> pieces;
+  const std::regex specifier("%[-+ 0-9.]*[a-zA-Z%]");
+  for (const auto& [key, value] : *doc["zh"].as_table()) {
+    const std::string text(key.str());
+    for (std::sregex_token_iterator it(text.begin(), text.end(), specifier, -1), end; it != end; ++it) {
+      std::string piece = *it;
+      piece.erase(0, piece.find_first_not_of(" (;:"));
+      piece.erase(piece.find_last_not_of(" ):;") + 1);
+      if (piece.find(' ') != std::string::npos &&
+          std::count_if(piece.begin(), piece.end(), [](char c) { return std::isalpha(static_cast<unsigned char>(c)); }) >= 6)
+        pieces.push_back(piece);
+    }
+  }
+  for (const char* verdict : {"passed", "FAILED", "lost credit", "full credit", "no credit"}) pieces.push_back(verdict);
+  for (const auto& t : a.tests) {
+    pieces.push_back(t.name.en);
+    if (!t.hint.en.empty()) pieces.push_back(t.hint.en);
+  }
+  return pieces;
+}
+
+}  // namespace
+
+// Graded under LANG=zh_CN.UTF-8, each assignment's solution, its first mutant and a copy that does not compile
+// get a report, and a results.json for Gradescope, with no English sentence of ours from the first line to the
+// last; with no locale at all (Gradescope's), the assignment's `language = "zh"` gives the same.
+TEST(Grade, ReportsReadInChineseFromTheFirstLineToTheLast) {
+  const fs::path dir = testDir();
+  for (const std::string& id : assignmentIds()) {
+    SCOPED_TRACE(id);
+    const Assignment a = loadAssignment(id);
+    EXPECT_TRUE(a.missingChinese.empty()) << ::testing::PrintToString(a.missingChinese);
+    const auto english = englishOfOurs(a);
+    const fs::path solution = dir / id / "solution", broken = dir / id / "broken";
+    writeSolution(a, solution);
+    writeSolution(a, broken);
+    std::ofstream(broken / "shaders" / a.files[0], std::ios::app) << "\nthis line is no GLSL\n";
+    const auto mutant = std::find_if(a.variants.begin(), a.variants.end(), [](const Variant& v) { return v.mutant; });
+    ASSERT_NE(mutant, a.variants.end());
+    writeVariant(a, *mutant, dir / id / "mutant");
+    for (const auto& [name, env] : {std::pair<std::string, std::string>{"solution", "LANG=zh_CN.UTF-8"},
+                                    {"mutant", "LANG=zh_CN.UTF-8"}, {"broken", "LANG=zh_CN.UTF-8"}, {"mutant", ""}}) {
+      SCOPED_TRACE(name + (env.empty() ? " (no locale)" : ""));
+      const fs::path out = dir / id / (name + (env.empty() ? "-nolocale" : "") + ".json");
+      ASSERT_EQ(gradeCmd({id, (dir / id / name).string(), "-o", out.string()},
+                         "env -u CGLAB_LANG -u LC_ALL -u LC_MESSAGES -u LANG -u LANGUAGE " + env), 0);
+      const auto j = readResults(out);
+      std::string everything = slurp(out.string().substr(0, out.string().size() - 5) + ".report.txt") + j["output"].get<std::string>();
+      for (const auto& t : j["tests"]) everything += t["name"].get<std::string>() + "\n" + t["output"].get<std::string>();
+      EXPECT_NE(everything.find("分"), std::string::npos) << "no Chinese at all:\n" << everything;
+      for (const auto& piece : english) EXPECT_EQ(everything.find(piece), std::string::npos) << "'" << piece << "' in:\n" << everything;
+    }
+  }
+}
+
+// `cglab assignment check` refuses an assignment whose tests lack their Chinese name or hint.
+TEST(Grade, AssignmentCheckRefusesAnAssignmentWithoutItsChinese) {
+  const fs::path dir = testDir();
+  fs::copy(fs::path(CGLAB_SOURCE_DIR) / "assignments/bump", dir / "bump");
+  std::string toml = slurp(dir / "bump/assignment.toml");
+  toml = std::regex_replace(toml, std::regex("\nhint_zh = [^\n]*"), "", std::regex_constants::format_first_only);
+  std::ofstream(dir / "bump/assignment.toml") << toml;
+  EXPECT_EQ(loadAssignment((dir / "bump").string()).missingChinese, std::vector<std::string>{"torus: hint_zh"});
+  const std::string cmd = "'" CGLAB_BINARY "' assignment check '" + (dir / "bump").string() + "' 2> '" + (dir / "err").string() + "'";
+  const int rc = std::system(cmd.c_str());
+  EXPECT_EQ(WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, 2);
+  EXPECT_NE(slurp(dir / "err").find("torus: hint_zh"), std::string::npos) << slurp(dir / "err");
 }
