@@ -89,14 +89,21 @@ std::string typeNumber(const nlohmann::json& panel, const std::string& slider, c
          "'; xdotool sleep 0.02 key Return sleep 0.3";
 }
 
+// The X screen into `file` once the window has stopped drawing: two shots half a second apart that are equal
+// (a slow build, the sanitizers', may still be drawing its first frames; at most 30 s).
+std::string stillScreen(const std::string& file) {
+  return "n=0; xwd -root -silent > " + file + "; while [ $n -lt 60 ]; do sleep 0.5; xwd -root -silent > " + file +
+         ".next; cmp -s " + file + " " + file + ".next && break; mv " + file + ".next " + file + "; n=$((n+1)); done";
+}
+
 // A file that is no image typed into normal_map, and a broken OBJ into mesh: the scene keeps every pixel, the
 // field keeps what was typed, and the reason is shown in the panel's language.
 void expectPictureKept(const std::string& field, const std::string& file, const std::string& zhReason) {
   const nlohmann::json panel = layout("10.2");
   const std::string before = xwd(field + "_before"), after = xwd(field + "_after");
-  const WindowRun run = runWindow("bad_" + field, "10.2 --seconds 60",
-                                  "xwd -root -silent > " + before + "; " + typeInto(panel, field, file) +
-                                      "; xwd -root -silent > " + after + "; xdotool key ctrl+q");
+  const WindowRun run = runWindow("bad_" + field, "10.2 --seconds 120",
+                                  stillScreen(before) + "; " + typeInto(panel, field, file) + "; " + stillScreen(after) +
+                                      "; xdotool key ctrl+q");
   ASSERT_EQ(run.rc, 0);
   EXPECT_EQ(sceneDifferences(before, after), 0u) << "the scene changed with a value that cannot be drawn";
   EXPECT_EQ(run.panel["values"][field], file) << "the field does not show what was typed";
