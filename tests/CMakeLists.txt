@@ -51,9 +51,10 @@ foreach(tier gl41 es30)
     if(kind STREQUAL ui)
       set(filter -Window.MeasuresOnEveryGlTier)
     endif()
+    # a scratch root of its own (tests/support.h, tmpRoot): the suite runs beside the same tests on GL 4.5
     add_test(NAME ${kind}.on.${option} COMMAND ${kind}_tests --gtest_filter=${filter})
     set_tests_properties(${kind}.on.${option} PROPERTIES LABELS tiers TIMEOUT 1200
-                         ENVIRONMENT "${tier_env_${tier}};CGLAB_GL=${option};CGLAB_GL_DEBUG=1;CGLAB_LANG=en;CGLAB_STATE=off")
+                         ENVIRONMENT "${tier_env_${tier}};CGLAB_GL=${option};CGLAB_GL_DEBUG=1;CGLAB_LANG=en;CGLAB_STATE=off;CGLAB_TEST_TMP=${CMAKE_BINARY_DIR}/test-tmp/on.${option}")
   endforeach()
 endforeach()
 

@@ -27,7 +27,8 @@ struct WindowRun {
 };
 
 // `cglab run ARGS` under Xvfb (a screen of `screen`), with `script` run beside it once the window shows and has
-// the keyboard (shell commands on the same display: xdotool, xwd); the window ends by the script or --seconds.
+// the keyboard (shell commands on the same display: xdotool, xwd); the window ends by the script, --seconds or
+// --frames. With no script nothing waits for the window to show (one of a few frames may be gone before it would).
 WindowRun runWindow(const std::string& name, const std::string& args, const std::string& script,
                     const std::string& env = "CGLAB_LANG=zh", const std::string& screen = "1280x720x24") {
   const std::filesystem::path dir = scratchDir("window_input");
@@ -35,8 +36,10 @@ WindowRun runWindow(const std::string& name, const std::string& args, const std:
   std::filesystem::remove(panel), std::filesystem::remove(frames);
   // the user's own state file never: off unless `env` names one
   const std::string shell = "CGLAB_STATE=off " + env + " " CGLAB_BINARY " run " + args + " --panel-log " + panel + " --frame-log " + frames +
-                            " > /dev/null & pid=$!; timeout 120 xdotool search --sync --onlyvisible --name \"CG Lab\" windowfocus %1 "
-                            "> /dev/null || { kill $pid; exit 3; }; sleep 2; " + script + "; wait $pid";
+                            " > /dev/null & pid=$!; " +
+                            (script.empty() ? "" : "timeout 120 xdotool search --sync --onlyvisible --name \"CG Lab\" windowfocus %1 "
+                                                   "> /dev/null || { kill $pid; exit 3; }; sleep 2; " + script + "; ") +
+                            "wait $pid";
   std::string quoted;  // one single-quoted word: each ' in it closed, escaped, reopened
   for (char c : shell) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
   const std::string cmd = "xvfb-run -a -s '-screen 0 " + screen + "' sh -c '" + quoted + "'";
@@ -62,7 +65,7 @@ std::string at(const nlohmann::json& panel, const std::string& widget) {
 }
 
 // The panel of STEP as it first shows, in Chinese: where its widgets are before anything is typed.
-nlohmann::json layout(const std::string& step) { return runWindow("layout_" + step, step + " --seconds 3", "true").panel; }
+nlohmann::json layout(const std::string& step) { return runWindow("layout_" + step, step + " --seconds 3", "").panel; }
 
 std::string xwd(const std::string& name) { return (scratchDir("window_input") / (name + ".xwd")).string(); }
 
@@ -165,11 +168,11 @@ TEST(Window, ValuesSetAreThereAfterQuittingAndStartingAgain) {
   ASSERT_EQ(set.rc, 0);
   EXPECT_EQ(set.panel["values"]["a"], "0.75");
   ASSERT_TRUE(std::filesystem::exists(state)) << "no state file written at quit";
-  const WindowRun again = runWindow("state_again", "10.1 --seconds 4", "true", env);
+  const WindowRun again = runWindow("state_again", "10.1 --seconds 4", "", env);
   EXPECT_EQ(again.panel["values"]["a"], "0.75") << "the value set was not kept";
-  const WindowRun fresh = runWindow("state_fresh", "10.1 --fresh --seconds 4", "true", env);
+  const WindowRun fresh = runWindow("state_fresh", "10.1 --fresh --seconds 4", "", env);
   EXPECT_EQ(fresh.panel["values"]["a"], panel["values"]["a"]) << "--fresh did not start from the defaults";
-  const WindowRun frames = runWindow("state_frames", "10.1 --frames 5", "true", env);
+  const WindowRun frames = runWindow("state_frames", "10.1 --frames 5", "", env);
   EXPECT_EQ(frames.panel["values"]["a"], panel["values"]["a"]) << "a run with --frames read the state file";
 }
 
