@@ -20,7 +20,7 @@ option(CGLAB_FUZZ "build the libFuzzer targets (clang only)" OFF)
 if(CGLAB_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "CGLAB_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
 endif()
-if(CGLAB_FUZZ)  # coverage for the fuzzers in every object they link (the parsers live in cglab_common)
+if(CGLAB_FUZZ)  # coverage for the fuzzers in every object they link (the parsers live in cglab_lesson and cglab_commands)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
@@ -30,13 +30,21 @@ endif()
 set(CGLAB_HEADLESS egl CACHE STRING "headless rendering: egl (Linux) or glfw (macOS, Windows)")
 set_property(CACHE CGLAB_HEADLESS PROPERTY STRINGS egl glfw)
 find_package(PkgConfig REQUIRED)
+# Two sets of system libraries (docs/architecture.md, "Two libraries"): the lesson runtime's (GLFW, Dear ImGui,
+# GLX for the window's partial presentation where there is one) and the commands' (OpenImageIO, EGL).
 if(CGLAB_HEADLESS STREQUAL "egl")
-  pkg_check_modules(DEPS REQUIRED IMPORTED_TARGET glfw3 egl glx OpenImageIO imgui)
+  pkg_check_modules(LESSON_DEPS REQUIRED IMPORTED_TARGET glfw3 glx imgui)
+  pkg_check_modules(COMMAND_DEPS REQUIRED IMPORTED_TARGET egl OpenImageIO)
   set(CGLAB_GLX 1)
 elseif(CGLAB_HEADLESS STREQUAL "glfw")
-  pkg_check_modules(DEPS REQUIRED IMPORTED_TARGET glfw3 OpenImageIO imgui)
   pkg_check_modules(GLX IMPORTED_TARGET glx)  # where there is one: the window's partial presentation
   set(CGLAB_GLX ${GLX_FOUND})
+  if(GLX_FOUND)
+    pkg_check_modules(LESSON_DEPS REQUIRED IMPORTED_TARGET glfw3 glx imgui)
+  else()
+    pkg_check_modules(LESSON_DEPS REQUIRED IMPORTED_TARGET glfw3 imgui)
+  endif()
+  pkg_check_modules(COMMAND_DEPS REQUIRED IMPORTED_TARGET OpenImageIO)
 else()
   message(FATAL_ERROR "CGLAB_HEADLESS=${CGLAB_HEADLESS}: choose egl or glfw")
 endif()
@@ -62,41 +70,69 @@ add_custom_command(
           --out-path ${GLAD_DIR} --reproducible --quiet c --loader
   COMMENT "Generating glad loaders (GL 4.1 core and OpenGL ES 3.0 merged, EGL 1.5)"
   VERBATIM)
-add_library(glad STATIC ${GLAD_DIR}/src/gl.c ${GLAD_DIR}/src/egl.c)
+add_library(glad STATIC ${GLAD_DIR}/src/gl.c)  # the GL loader: the lesson runtime's
 target_include_directories(glad PUBLIC ${GLAD_DIR}/include)
 target_link_libraries(glad PUBLIC ${CMAKE_DL_LIBS})
-set_target_properties(glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
+add_library(glad_egl STATIC ${GLAD_DIR}/src/egl.c)  # EGL's: the headless commands' alone
+target_link_libraries(glad_egl PUBLIC glad)
+set_target_properties(glad glad_egl PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-file(GLOB_RECURSE COMMON_SOURCES CONFIGURE_DEPENDS common/*.cpp)
-list(FILTER COMMON_SOURCES EXCLUDE REGEX "common/app/main\\.cpp$")
+# Two libraries (docs/architecture.md, "Two libraries"). The lesson runtime: the step contract, the render path,
+# the window and its panel, parameters, scene, text, images through a codec its program installs, assets, GL;
+# neither OpenImageIO nor EGL nor a child process. The commands stand on it: the CLI, headless renders, export,
+# figures, slides, grading, benches, tools, and the OpenImageIO codec. Each folder of common/ belongs to one,
+# os/ alone splitting (its child processes are the commands'). OBJECT libraries: steps, benchmarks, catalogues
+# and the codec register themselves through static objects, which an archive would drop.
+set(LESSON_FOLDERS lesson gl ui params scene i18n image assets measure os)
+set(COMMAND_FOLDERS commands grade bench)
+set(LESSON_SOURCES)
+foreach(folder ${LESSON_FOLDERS})
+  file(GLOB sources CONFIGURE_DEPENDS common/${folder}/*.cpp)
+  list(APPEND LESSON_SOURCES ${sources})
+endforeach()
+list(FILTER LESSON_SOURCES EXCLUDE REGEX "common/os/process\\.cpp$")
+set(COMMAND_SOURCES ${CMAKE_SOURCE_DIR}/common/os/process.cpp)
+foreach(folder ${COMMAND_FOLDERS})
+  file(GLOB sources CONFIGURE_DEPENDS common/${folder}/*.cpp)
+  list(APPEND COMMAND_SOURCES ${sources})
+endforeach()
+list(FILTER COMMAND_SOURCES EXCLUDE REGEX "common/commands/main\\.cpp$")
 if(NOT CGLAB_HEADLESS STREQUAL "egl")
-  list(FILTER COMMON_SOURCES EXCLUDE REGEX "common/gl/egl_context\\.cpp$")
+  list(FILTER COMMAND_SOURCES EXCLUDE REGEX "common/commands/egl_context\\.cpp$")
 endif()
-# OBJECT, like the chapters: benchmarks register themselves through static objects too
-add_library(cglab_common OBJECT ${COMMON_SOURCES})
-target_include_directories(cglab_common PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(cglab_common PUBLIC glad PkgConfig::DEPS glm::glm nlohmann_json::nlohmann_json CLI11::CLI11
+
+add_library(cglab_lesson OBJECT ${LESSON_SOURCES})
+target_include_directories(cglab_lesson PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(cglab_lesson PUBLIC glad PkgConfig::LESSON_DEPS glm::glm nlohmann_json::nlohmann_json
                       tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF ZLIB::ZLIB)
-if(CGLAB_HEADLESS STREQUAL "glfw" AND GLX_FOUND)
-  target_link_libraries(cglab_common PUBLIC PkgConfig::GLX)
-endif()
-target_compile_definitions(cglab_common PUBLIC
+target_compile_definitions(cglab_lesson PUBLIC
   CGLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   CGLAB_VERSION="${PROJECT_VERSION}"
   CGLAB_BUILD_DIR="${CMAKE_BINARY_DIR}"
   GLFW_INCLUDE_NONE GLM_FORCE_CXX17
   CGLAB_EGL=$<BOOL:$<STREQUAL:${CGLAB_HEADLESS},egl>> CGLAB_GLX=$<BOOL:${CGLAB_GLX}>)
 
-# Steps register themselves through static objects: an OBJECT library keeps them all linked.
+add_library(cglab_commands OBJECT ${COMMAND_SOURCES})
+target_link_libraries(cglab_commands PUBLIC cglab_lesson PkgConfig::COMMAND_DEPS CLI11::CLI11)
+if(CGLAB_HEADLESS STREQUAL "egl")
+  target_link_libraries(cglab_commands PUBLIC glad_egl)
+endif()
+
+# A chapter's steps belong to the lesson runtime; its benchmarks (files named *_bench.cpp) to the commands.
 file(GLOB_RECURSE CHAPTER_SOURCES CONFIGURE_DEPENDS chapters/*.cpp)
-add_library(cglab_chapters OBJECT ${CHAPTER_SOURCES})
-target_link_libraries(cglab_chapters PUBLIC cglab_common)
+set(STEP_SOURCES ${CHAPTER_SOURCES})
+list(FILTER STEP_SOURCES EXCLUDE REGEX "_bench\\.cpp$")
+set(BENCH_SOURCES ${CHAPTER_SOURCES})
+list(FILTER BENCH_SOURCES INCLUDE REGEX "_bench\\.cpp$")
+add_library(cglab_steps OBJECT ${STEP_SOURCES})
+target_link_libraries(cglab_steps PUBLIC cglab_lesson)
+add_library(cglab_benches OBJECT ${BENCH_SOURCES})
+target_link_libraries(cglab_benches PUBLIC cglab_steps cglab_commands)
 
 # The text catalogues (docs/architecture.md, "Languages"), compiled in: each folder's text.toml becomes a
 # registration in the library of that folder.
-function(cglab_embed_texts target tree)
-  file(GLOB_RECURSE catalogues CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${tree}/*/text.toml)
-  foreach(file ${catalogues})
+function(cglab_embed_texts target)
+  foreach(file ${ARGN})
     file(RELATIVE_PATH rel ${CMAKE_SOURCE_DIR} ${file})
     get_filename_component(folder ${rel} DIRECTORY)
     string(MAKE_C_IDENTIFIER ${folder} id)
@@ -107,16 +143,23 @@ function(cglab_embed_texts target tree)
     target_sources(${target} PRIVATE ${out})
   endforeach()
 endfunction()
-cglab_embed_texts(cglab_common common)
-cglab_embed_texts(cglab_chapters chapters)
+foreach(library lesson commands)
+  string(TOUPPER ${library} LIBRARY)
+  foreach(folder ${${LIBRARY}_FOLDERS})
+    file(GLOB catalogue CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/common/${folder}/text.toml)
+    cglab_embed_texts(cglab_${library} ${catalogue})
+  endforeach()
+endforeach()
+file(GLOB_RECURSE catalogues CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/chapters/*/text.toml)
+cglab_embed_texts(cglab_steps ${catalogues})
 
-add_executable(cglab common/app/main.cpp)
-target_link_libraries(cglab PRIVATE cglab_chapters cglab_common)
+add_executable(cglab common/commands/main.cpp)
+target_link_libraries(cglab PRIVATE cglab_benches cglab_steps cglab_commands cglab_lesson)
 
 # The speed baseline of `cglab bench speed`: no CG Lab code, only glad, GLFW, EGL and GLM (EGL builds only).
 if(CGLAB_HEADLESS STREQUAL "egl")
   add_executable(cglab-bare-loop tools/bare_loop.cpp)
-  target_link_libraries(cglab-bare-loop PRIVATE glad PkgConfig::DEPS glm::glm)
+  target_link_libraries(cglab-bare-loop PRIVATE glad_egl PkgConfig::LESSON_DEPS PkgConfig::COMMAND_DEPS glm::glm)
   target_compile_definitions(cglab-bare-loop PRIVATE GLFW_INCLUDE_NONE)
   add_dependencies(cglab cglab-bare-loop)
 endif()

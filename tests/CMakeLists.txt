@@ -15,16 +15,26 @@ set(tier_env_es30 MESA_GLES_VERSION_OVERRIDE=3.0)
 # Tests find the binary, their scratch folder and the tiers' environments (tests/tiers.h) through these.
 set(TEST_DEFS CGLAB_BINARY="$<TARGET_FILE:cglab>" CGLAB_TEST_TMP="${CMAKE_BINARY_DIR}/test-tmp"
     CGLAB_TIER_ENV_GL41="MESA_GL_VERSION_OVERRIDE=4.1 MESA_GLSL_VERSION_OVERRIDE=410 MESA_EXTENSION_OVERRIDE='${mac_lacks}'"
-    CGLAB_TIER_ENV_ES30="MESA_GLES_VERSION_OVERRIDE=3.0")
+    CGLAB_TIER_ENV_ES30="MESA_GLES_VERSION_OVERRIDE=3.0"
+    CGLAB_LESSON_BINARY="$<TARGET_FILE:lesson_window>" CGLAB_OBJECT_LISTS="${CMAKE_BINARY_DIR}/objects")
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test-tmp)
+
+# The lesson runtime alone (docs/architecture.md, "Two libraries"): the window linked from cglab_lesson and the
+# steps, none of the commands, as the browser build links them; and each library's object files, for the test
+# of what they use (tests/ui/lesson_alone_test.cpp).
+add_executable(lesson_window lesson/lesson_window.cpp)
+target_link_libraries(lesson_window PRIVATE cglab_steps cglab_lesson)
+file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/objects/lesson.txt
+     CONTENT "$<JOIN:$<TARGET_OBJECTS:cglab_lesson>,\n>\n$<JOIN:$<TARGET_OBJECTS:cglab_steps>,\n>\n")
+file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/objects/commands.txt CONTENT "$<JOIN:$<TARGET_OBJECTS:cglab_commands>,\n>\n")
 
 # One test binary per folder; every *_test.cpp in it belongs to it. Its tests carry `label`.
 function(cglab_test_binary folder label)
   file(GLOB sources CONFIGURE_DEPENDS ${folder}/*_test.cpp)
   add_executable(${folder}_tests ${sources})
-  target_link_libraries(${folder}_tests PRIVATE cglab_chapters cglab_common GTest::gtest_main)
+  target_link_libraries(${folder}_tests PRIVATE cglab_benches cglab_steps cglab_commands cglab_lesson GTest::gtest_main)
   target_compile_definitions(${folder}_tests PRIVATE ${TEST_DEFS})
-  add_dependencies(${folder}_tests cglab)  # cli and ui tests run the binary
+  add_dependencies(${folder}_tests cglab lesson_window)  # cli and ui tests run the binaries
   # every test runs with a debug context, so that GL errors are counted (debugErrorCount), and in English
   # whatever the locale (the tests that check Chinese choose it). (One variable a property: gtest_discover_tests
   # splits a list into words. The window tests give each window CGLAB_STATE=off themselves.)
@@ -72,7 +82,7 @@ cglab_test_binary(allocation render)
 # test a step (label mutation), run by ctest -j2 beside the rest. Not under the sanitizers: what it checks is
 # the tests' power, which a sanitized build does not change, at 2-3x the time.
 add_executable(mutation_check mutation/mutation_check.cpp)
-target_link_libraries(mutation_check PRIVATE cglab_common)
+target_link_libraries(mutation_check PRIVATE cglab_commands cglab_lesson)
 add_dependencies(mutation_check render_tests)
 file(GLOB mutant_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mutation/*.toml)
 foreach(file ${mutant_files})

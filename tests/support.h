@@ -12,7 +12,7 @@
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
 
-#include "common/app/headless.h"
+#include "common/commands/headless.h"
 #include "common/scene/camera.h"
 #include "tests/nan_max.h"
 

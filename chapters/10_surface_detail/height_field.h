@@ -15,7 +15,7 @@
 
 #include <glm/glm.hpp>
 
-#include "common/app/step.h"
+#include "common/lesson/step.h"
 #include "common/gl/texture.h"
 
 namespace cglab {

@@ -6,8 +6,8 @@
 #include <memory>
 
 #include "height_field.h"
-#include "common/app/headless.h"
-#include "common/measure/bench.h"
+#include "common/commands/headless.h"
+#include "common/bench/bench.h"
 
 namespace cglab {
 namespace {

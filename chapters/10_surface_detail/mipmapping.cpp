@@ -13,7 +13,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "common/app/step.h"
+#include "common/lesson/step.h"
 #include "common/gl/framebuffer.h"
 #include "common/measure/shimmer.h"
 #include "common/scene/lighting.h"

@@ -7,9 +7,9 @@
 #include <map>
 #include <memory>
 
-#include "common/app/headless.h"
+#include "common/commands/headless.h"
 #include "common/assets/assets.h"
-#include "common/measure/bench.h"
+#include "common/bench/bench.h"
 #include "common/measure/shimmer.h"
 
 namespace cglab {

@@ -12,7 +12,7 @@
 
 #include <glm/gtc/constants.hpp>
 
-#include "common/app/step.h"
+#include "common/lesson/step.h"
 #include "common/assets/assets.h"
 #include "common/image/normalmap.h"
 #include "common/measure/silhouette.h"

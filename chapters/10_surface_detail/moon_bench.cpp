@@ -6,10 +6,10 @@
 #include <cstdio>
 #include <memory>
 
-#include "common/app/headless.h"
+#include "common/commands/headless.h"
 #include "common/assets/assets.h"
 #include "common/image/normalmap.h"
-#include "common/measure/bench.h"
+#include "common/bench/bench.h"
 #include "common/measure/silhouette.h"
 
 namespace cglab {

@@ -10,7 +10,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "common/app/step.h"
+#include "common/lesson/step.h"
 #include "common/assets/assets.h"
 #include "common/scene/lighting.h"
 #include "common/scene/mesh_file.h"

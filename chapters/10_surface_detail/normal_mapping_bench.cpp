@@ -3,10 +3,10 @@
 #include <cmath>
 #include <cstdio>
 
-#include "common/app/headless.h"
+#include "common/commands/headless.h"
 #include "common/assets/assets.h"
 #include "common/image/normalmap.h"
-#include "common/measure/bench.h"
+#include "common/bench/bench.h"
 
 namespace cglab {
 namespace {

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "common/app/headless.h"
-#include "common/measure/bench.h"
+#include "common/commands/headless.h"
+#include "common/bench/bench.h"
 #include "parallax_plane.h"
 
 namespace cglab {
@@ -28,7 +28,7 @@ Row measure(const std::string& mode, int minLayers, int maxLayers) {
                                          "max_layers=" + std::to_string(maxLayers), "cam_yaw=45", "cam_pitch=0",
                                          "cam_distance=2.2"};
   PreparedStep s = prepare("10.6", sets);
-  const UvError e = measureUvError(*s.step, s.params, kErrorW, kErrorH);
+  const UvError e = measureUvError(Headless::get().renderer(), *s.step, s.params, kErrorW, kErrorH);
   gl::Framebuffer small(kErrorW, kErrorH);
   const Measured m = Headless::get().draw(*s.step, s.params, small, Measure::Now).measured.value().counters;
   gl::Framebuffer fb(kWidth, kHeight);

@@ -6,8 +6,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "common/app/headless.h"
-#include "common/measure/bench.h"
+#include "common/measure/quantile.h"
 
 namespace cglab {
 
@@ -85,11 +84,10 @@ double UvError::shareBelow(double limit) const {
 double UvError::quantile(double q) const {
   for (double e : texels)
     if (std::isnan(e)) return e;
-  return texels.empty() ? std::numeric_limits<double>::quiet_NaN() : bench::quantile(texels, q);
+  return texels.empty() ? std::numeric_limits<double>::quiet_NaN() : cglab::quantile(texels, q);
 }
 
-UvError measureUvError(Step& step, const ParamSet& p, int w, int h) {
-  Renderer& r = Headless::get().renderer();
+UvError measureUvError(Renderer& r, Step& step, const ParamSet& p, int w, int h) {
   gl::Framebuffer fb(w, h, gl::ColorFormat::Float);
   const std::vector<float> uv = r.renderAov(step, p, fb, "uv"), position = r.renderAov(step, p, fb, "position");
   const gl::Texture& map = r.resources().texture(p, heightParam(p), heightOptions(p));

@@ -8,7 +8,7 @@
 
 #include <glm/glm.hpp>
 
-#include "common/app/step.h"
+#include "common/lesson/render.h"
 #include "height_field.h"
 
 namespace cglab {
@@ -44,7 +44,7 @@ struct UvError {
   double shareBelow(double limit) const;
   double quantile(double q) const;  // NaN wins
 };
-// Renders `step` (10.6) with `p` headless at w × h: the uv and position AOVs, the height map read back.
-UvError measureUvError(Step& step, const ParamSet& p, int w, int h);
+// Renders `step` (10.6) with `p` through `r` at w × h: the uv and position AOVs, the height map read back.
+UvError measureUvError(Renderer& r, Step& step, const ParamSet& p, int w, int h);
 
 }  // namespace cglab

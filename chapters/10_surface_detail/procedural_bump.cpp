@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "common/app/step.h"
+#include "common/lesson/step.h"
 #include "common/scene/lighting.h"
 
 namespace cglab {

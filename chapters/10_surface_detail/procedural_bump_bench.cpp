@@ -5,8 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "common/app/headless.h"
-#include "common/measure/bench.h"
+#include "common/commands/headless.h"
+#include "common/bench/bench.h"
 #include "common/scene/lighting.h"
 
 namespace cglab {

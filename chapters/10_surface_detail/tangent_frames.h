@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "common/app/step.h"
+#include "common/lesson/step.h"
 #include "common/params/params.h"
 #include "common/scene/geometry.h"
 

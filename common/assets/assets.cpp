@@ -1,15 +1,14 @@
 #include "common/assets/assets.h"
 
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 
+#include "common/assets/sha256.h"
 #include "common/i18n/text.h"
 #include "common/image/image_io.h"
-#include "common/os/process.h"
 #include "common/params/params.h"
 
 namespace cglab {
@@ -98,13 +97,6 @@ const GeneratedAsset* findGeneratedAsset(const std::string& name) {
   for (const auto& g : generatedAssets())
     if (g.name == name) return &g;
   return nullptr;
-}
-
-std::string sha256File(const std::string& path) {
-  // sha256sum prints the hash, then the file's name
-  const Finished sum = runProcess({.argv = {"sha256sum", path}, .stderrFile = "/dev/null", .captureStdout = true});
-  char hex[65] = {};
-  return std::sscanf(sum.out.c_str(), "%64s", hex) == 1 ? hex : "";
 }
 
 std::string resolveInput(const std::string& param, const std::string& value) {

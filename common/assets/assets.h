@@ -40,6 +40,4 @@ std::string resolveInput(const std::string& param, const std::string& nameOrPath
 // typed or remembered value replaces the last good one.
 void requireInput(const ParamDecl& d, const std::string& nameOrPath);
 
-std::string sha256File(const std::string& path);  // hex digest (sha256sum), "" if unreadable
-
 }  // namespace cglab

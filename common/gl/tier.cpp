@@ -4,7 +4,7 @@
 
 #include "common/gl/gl.h"
 #include "common/i18n/text.h"
-#include "common/os/process.h"
+#include "common/os/environment.h"
 #include "common/params/params.h"
 
 namespace cglab::gl {

@@ -8,9 +8,9 @@
 
 #include <toml++/toml.h>
 
-#include "common/app/cli.h"
-#include "common/app/headless.h"
-#include "common/app/toml_text.h"
+#include "common/commands/cli.h"
+#include "common/commands/headless.h"
+#include "common/lesson/toml_text.h"
 #include "common/gl/program.h"
 #include "common/i18n/text.h"
 

@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "common/app/command_line.h"
+#include "common/commands/command_line.h"
 #include "common/grade/calibration.h"
 #include "common/os/atomic_file.h"
 #include "common/params/params.h"

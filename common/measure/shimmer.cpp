@@ -6,21 +6,9 @@
 #include <map>
 #include <memory>
 
-#include "common/app/headless.h"
 
 namespace cglab {
 
-RenderColor headlessColor(const std::string& stepName) {
-  std::shared_ptr<Step> step = makeStep(stepName);
-  auto fbs = std::make_shared<std::map<std::pair<int, int>, std::unique_ptr<gl::Framebuffer>>>();
-  return [step, fbs](const ParamSet& p, int w, int h) {
-    Headless& headless = Headless::get();  // the GL context, before any GL object
-    auto& fb = (*fbs)[{w, h}];
-    if (!fb) fb = std::make_unique<gl::Framebuffer>(w, h, gl::ColorFormat::Float);  // flicker in float
-    headless.draw(*step, p, *fb);
-    return fb->readColorFloat();
-  };
-}
 
 std::vector<float> displayed(const std::vector<float>& rgba, int w, int h, int factor) {
   const int ow = w / factor, oh = h / factor;

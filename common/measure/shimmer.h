@@ -14,8 +14,6 @@ namespace cglab {
 
 // A frame's colour as Framebuffer::readColorFloat returns it (RGBA32F, top row first) for parameters p.
 using RenderColor = std::function<std::vector<float>(const ParamSet& p, int w, int h)>;
-// Frames of `step` drawn by the headless renderer (Headless::draw), a framebuffer kept per size.
-RenderColor headlessColor(const std::string& step);
 
 // The RGBA32F samples as displayed RGB: clamped to [0, 1] (NaN as 0, as readColor), then averaged over
 // factor×factor blocks (a box filter, the resolve of factor² samples a pixel). w, h: the samples' size.

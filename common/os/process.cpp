@@ -51,15 +51,6 @@ int openOutput(const std::string& path) { return open(path.c_str(), O_WRONLY | O
 
 }  // namespace
 
-std::string findExecutable(const std::string& name) {
-  if (name.find('/') != std::string::npos) return access(name.c_str(), X_OK) == 0 ? name : "";
-  const char* path = std::getenv("PATH");
-  std::istringstream dirs(path ? path : "");
-  for (std::string dir; std::getline(dirs, dir, ':');)
-    if (!dir.empty() && access((fs::path(dir) / name).c_str(), X_OK) == 0) return (fs::path(dir) / name).string();
-  return "";
-}
-
 Process::Process(ProcessSpec spec) : spec_(std::move(spec)), t0_(Clock::now()) {
   if (spec_.argv.empty()) return;
   const std::string exe = findExecutable(spec_.argv[0]);
@@ -153,9 +144,5 @@ Finished Process::wait(double limitS) {
 }
 
 Finished runProcess(ProcessSpec spec, double limitS) { return Process(std::move(spec)).wait(limitS); }
-
-void setEnvironment(const std::string& name, const std::string& value) { setenv(name.c_str(), value.c_str(), 1); }
-void unsetEnvironment(const std::string& name) { unsetenv(name.c_str()); }
-long processId() { return long(getpid()); }
 
 }  // namespace cglab

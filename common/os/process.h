@@ -2,6 +2,8 @@
 // deck's tools): an argument vector, never a shell; the child's environment, output and lifetime as asked.
 #pragma once
 
+#include "common/os/environment.h"  // findExecutable, the children's environment
+
 #include <chrono>
 #include <string>
 #include <vector>
@@ -49,14 +51,5 @@ class Process {
 
 // Starts the child and waits for it (limitS as in Process::wait).
 Finished runProcess(ProcessSpec spec, double limitS = 0);
-
-// The executable a command name runs: itself when it holds a '/', else the first in PATH; "" when none.
-std::string findExecutable(const std::string& name);
-
-// This process's own environment: NAME set to `value` (children started after see it), or taken out.
-void setEnvironment(const std::string& name, const std::string& value);
-void unsetEnvironment(const std::string& name);
-// This process's id: a name no other process of the machine uses at the same time.
-long processId();
 
 }  // namespace cglab

@@ -1,6 +1,6 @@
 #include "common/ui/font.h"
 
-#include "common/app/step.h"
+#include "common/lesson/step.h"
 #include "common/assets/assets.h"
 #include "common/i18n/text.h"
 

@@ -11,8 +11,8 @@
 
 #include <imgui.h>
 
-#include "common/app/last_good.h"
-#include "common/app/render.h"
+#include "common/lesson/last_good.h"
+#include "common/lesson/render.h"
 
 namespace cglab {
 

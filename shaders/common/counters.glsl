@@ -1,4 +1,4 @@
-// Per-frame counters a step declares (CounterDecl in common/app/step.h), which the framework numbers as
+// Per-frame counters a step declares (CounterDecl in common/lesson/step.h), which the framework numbers as
 // COUNT_<NAME>, zeroes before a measured frame and decodes after it: a shader counts what the panel shows,
 // e.g. how many fragments took a fallback. Only measured frames count (MEASURE 1); in every other frame
 // these functions are empty and the compiler drops whatever only feeds them, so a frame nobody measures

@@ -11,9 +11,9 @@
 #include <fstream>
 #include <regex>
 
-#include "common/app/figure.h"
-#include "common/app/slides.h"
-#include "common/image/image_io.h"
+#include "common/commands/figure.h"
+#include "common/commands/slides.h"
+#include "common/commands/image_files.h"
 #include "common/params/params.h"
 #include "tests/support.h"
 

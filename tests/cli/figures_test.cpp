@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "common/app/figure.h"
-#include "common/app/slides.h"
+#include "common/commands/figure.h"
+#include "common/commands/slides.h"
 #include "common/image/image_io.h"
 #include "common/params/params.h"
 #include "tests/tiers.h"

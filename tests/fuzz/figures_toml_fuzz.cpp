@@ -1,11 +1,11 @@
-// Fuzzes the figure manifest reader (slides/figures.toml's format, common/app/figure.h): any text gives
+// Fuzzes the figure manifest reader (slides/figures.toml's format, common/commands/figure.h): any text gives
 // figures or InputErrors naming a line, nothing else.
 #include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "common/app/figure.h"
+#include "common/commands/figure.h"
 #include "common/params/params.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

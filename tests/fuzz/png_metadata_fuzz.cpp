@@ -1,4 +1,4 @@
-// Fuzzes what `render --from` makes of a PNG's text metadata (common/app/headless.h, figure.h): the
+// Fuzzes what `render --from` makes of a PNG's text metadata (common/commands/headless.h, figure.h): the
 // cglab.* entries back to a render job and its parameters, cglab.figure back to a figure. The input is
 // KEY=VALUE lines (a value's "\n" written as "\\n"); any input gives a job or an InputError, nothing else.
 #include <cstddef>
@@ -6,8 +6,8 @@
 #include <sstream>
 #include <string>
 
-#include "common/app/figure.h"
-#include "common/app/headless.h"
+#include "common/commands/figure.h"
+#include "common/commands/headless.h"
 #include "common/params/params.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "common/app/step.h"
+#include "common/lesson/step.h"
 #include "common/params/params.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

@@ -16,7 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/app/toml_text.h"
+#include "common/lesson/toml_text.h"
 #include "common/os/process.h"
 #include "common/os/temp_dir.h"
 #include "common/params/params.h"

@@ -1,8 +1,8 @@
-// A bad value never costs the picture (common/app/last_good.h), and legal inputs that are likely wrong are
+// A bad value never costs the picture (common/lesson/last_good.h), and legal inputs that are likely wrong are
 // named with their number (Resources::inputNotes).
 #include <gtest/gtest.h>
 
-#include "common/app/last_good.h"
+#include "common/lesson/last_good.h"
 #include "common/i18n/text.h"
 #include "common/image/image_io.h"
 #include "tests/support.h"

@@ -1,4 +1,4 @@
-// Measuring on demand (common/app/render.h): a frame nobody measures counts nothing and looks the same; a
+// Measuring on demand (common/lesson/render.h): a frame nobody measures counts nothing and looks the same; a
 // measured one counts exactly, whether it is read back at once (renders, tests, benches) or later, without
 // waiting (the window's sampled frames).
 #include <gtest/gtest.h>

@@ -26,7 +26,7 @@ constexpr size_t kMinWallPixels = 30000;
 
 UvError uvError(std::vector<std::string> sets, int w = 320, int h = 240) {
   PreparedStep s = prepare("10.6", sets);
-  const UvError e = measureUvError(*s.step, s.params, w, h);
+  const UvError e = measureUvError(Headless::get().renderer(), *s.step, s.params, w, h);
   EXPECT_GT(e.texels.size(), kMinWallPixels * w * h / (320 * 240)) << "the wall should cover much of the frame";
   return e;
 }

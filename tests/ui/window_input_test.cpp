@@ -13,47 +13,12 @@
 
 #include "common/image/image_io.h"
 #include "tests/support.h"
-#include "tests/xwd.h"
+#include "tests/window_run.h"
 
 using namespace cglab;
 using namespace cglab::test;
 
 namespace {
-
-struct WindowRun {
-  int rc = -1;
-  nlohmann::json panel;   // what its panel showed last (--panel-log)
-  nlohmann::json frames;  // every frame it drew (--frame-log)
-};
-
-// `cglab run ARGS` under Xvfb (a screen of `screen`), with `script` run beside it once the window shows and has
-// the keyboard (shell commands on the same display: xdotool, xwd); the window ends by the script, --seconds or
-// --frames. With no script nothing waits for the window to show (one of a few frames may be gone before it would).
-WindowRun runWindow(const std::string& name, const std::string& args, const std::string& script,
-                    const std::string& env = "CGLAB_LANG=zh", const std::string& screen = "1280x720x24") {
-  const std::filesystem::path dir = scratchDir("window_input");
-  const std::string panel = (dir / (name + ".panel.json")).string(), frames = (dir / (name + ".frames.json")).string();
-  std::filesystem::remove(panel), std::filesystem::remove(frames);
-  // the user's own state file never: off unless `env` names one
-  const std::string shell = "CGLAB_STATE=off " + env + " " CGLAB_BINARY " run " + args + " --panel-log " + panel + " --frame-log " + frames +
-                            " > /dev/null & pid=$!; " +
-                            (script.empty() ? "" : "timeout 120 xdotool search --sync --onlyvisible --name \"CG Lab\" windowfocus %1 "
-                                                   "> /dev/null || { kill $pid; exit 3; }; sleep 2; " + script + "; ") +
-                            "wait $pid";
-  std::string quoted;  // one single-quoted word: each ' in it closed, escaped, reopened
-  for (char c : shell) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  const std::string cmd = "xvfb-run -a -s '-screen 0 " + screen + "' sh -c '" + quoted + "'";
-  WindowRun run;
-  run.rc = std::system(cmd.c_str());
-  EXPECT_EQ(run.rc, 0) << cmd << (WEXITSTATUS(run.rc) == 3 ? "\n(no window showed within 120 s)" : "");
-  if (!std::filesystem::exists(panel) || !std::filesystem::exists(frames)) {
-    ADD_FAILURE() << "the window wrote no panel or frame log: " << cmd;
-    return run;
-  }
-  run.panel = nlohmann::json::parse(std::ifstream(panel));
-  run.frames = nlohmann::json::parse(std::ifstream(frames));
-  return run;
-}
 
 // The centre of a widget, as xdotool's "mousemove X Y", from the panel of a run that showed it.
 std::string at(const nlohmann::json& panel, const std::string& widget) {
@@ -67,20 +32,6 @@ std::string at(const nlohmann::json& panel, const std::string& widget) {
 // The panel of STEP as it first shows, in Chinese: where its widgets are before anything is typed.
 nlohmann::json layout(const std::string& step) { return runWindow("layout_" + step, step + " --seconds 3", "").panel; }
 
-std::string xwd(const std::string& name) { return (scratchDir("window_input") / (name + ".xwd")).string(); }
-
-// The scene's pixels (left of the panel) of two X screens: how many values differ.
-size_t sceneDifferences(const std::string& a, const std::string& b) {
-  const Image x = readXwd(a), y = readXwd(b);
-  EXPECT_EQ(x.width, y.width);
-  EXPECT_EQ(x.height, y.height);
-  if (x.width != y.width || x.height != y.height || x.width < 900) return ~size_t(0);
-  size_t n = 0;
-  for (int row = 0; row < x.height; ++row)
-    for (int col = 0; col < 900 * 3; ++col) n += x.pixels[size_t(row) * x.width * 3 + col] != y.pixels[size_t(row) * y.width * 3 + col];
-  return n;
-}
-
 // A file typed into a field with xdotool: a click in it, Ctrl+A, the text, Enter 20 ms after.
 std::string typeInto(const nlohmann::json& panel, const std::string& field, const std::string& text) {
   return "xdotool " + at(panel, field) + " click 1 sleep 0.3 key ctrl+a type '" + text + "'; xdotool sleep 0.02 key Return sleep 2";
@@ -90,13 +41,6 @@ std::string typeInto(const nlohmann::json& panel, const std::string& field, cons
 std::string typeNumber(const nlohmann::json& panel, const std::string& slider, const std::string& text) {
   return "xdotool " + at(panel, slider) + " keydown ctrl click 1 keyup ctrl sleep 0.3 type '" + text +
          "'; xdotool sleep 0.02 key Return sleep 0.3";
-}
-
-// The X screen into `file` once the window has stopped drawing: two shots half a second apart that are equal
-// (a slow build, the sanitizers', may still be drawing its first frames; at most 30 s).
-std::string stillScreen(const std::string& file) {
-  return "n=0; xwd -root -silent > " + file + "; while [ $n -lt 60 ]; do sleep 0.5; xwd -root -silent > " + file +
-         ".next; cmp -s " + file + " " + file + ".next && break; mv " + file + ".next " + file + "; n=$((n+1)); done";
 }
 
 // A file that is no image typed into normal_map, and a broken OBJ into mesh: the scene keeps every pixel, the

@@ -1,9 +1,9 @@
-// FrameRecord (common/app/step.h): a step's record of a frame, held in place; what Measured::drawn<T>() reads.
+// FrameRecord (common/lesson/step.h): a step's record of a frame, held in place; what Measured::drawn<T>() reads.
 #include <gtest/gtest.h>
 
 #include <memory>
 
-#include "common/app/step.h"
+#include "common/lesson/step.h"
 
 using namespace cglab;
 

@@ -7,7 +7,7 @@
 #include <csignal>
 #include <filesystem>
 
-#include "common/image/image_io.h"
+#include "common/commands/image_files.h"
 #include "common/os/atomic_file.h"
 #include "common/params/params.h"
 #include "tests/huge_png.h"

@@ -10,7 +10,7 @@
 
 #include <glm/gtc/constants.hpp>
 
-#include "common/app/normalmap_cmd.h"
+#include "common/commands/normalmap_cmd.h"
 #include "common/image/normalmap.h"
 #include "common/params/params.h"
 #include "tests/nan_max.h"

@@ -5,7 +5,7 @@
 #include <map>
 #include <tuple>
 
-#include "common/app/step.h"
+#include "common/lesson/step.h"
 #include "common/params/params.h"
 
 using namespace cglab;

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "common/app/headless.h"
+#include "common/commands/headless.h"
 #include "common/gl/program.h"
 
 using namespace cglab;

@@ -1,4 +1,4 @@
-// The filmstrip and MP4 of a rendered sequence (common/app/sequence.h): the strip's layout, crop and zoom
+// The filmstrip and MP4 of a rendered sequence (common/commands/sequence.h): the strip's layout, crop and zoom
 // pixel for pixel, its bad inputs, and the MP4's atomic write through a stand-in ffmpeg (a shell script on
 // PATH that records its arguments), so that the test needs no ffmpeg installed.
 #include <gtest/gtest.h>
@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "common/app/sequence.h"
+#include "common/commands/sequence.h"
 #include "common/image/image_io.h"
 #include "common/params/params.h"
 

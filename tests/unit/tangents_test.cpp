@@ -11,7 +11,7 @@
 #include <glm/gtc/constants.hpp>
 #include <nlohmann/json.hpp>
 
-#include "common/app/tangents_cmd.h"
+#include "common/commands/tangents_cmd.h"
 #include "common/params/params.h"
 #include "common/scene/obj.h"
 #include "common/scene/tangents.h"

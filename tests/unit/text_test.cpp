@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <optional>
 
-#include "common/app/step.h"
+#include "common/lesson/step.h"
 #include "common/i18n/text.h"
 
 using namespace cglab;

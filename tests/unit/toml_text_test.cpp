@@ -1,4 +1,4 @@
-// TOML text checked before toml++ parses it (common/app/toml_text.h): the inputs the fuzz targets found,
+// TOML text checked before toml++ parses it (common/lesson/toml_text.h): the inputs the fuzz targets found,
 // which made Debian's toml++ 3.3.0 reach __builtin_unreachable, are bad input with a line; our own files,
 // with non-ASCII text in strings and comments, still load.
 #include <gtest/gtest.h>
@@ -6,8 +6,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "common/app/figure.h"
-#include "common/app/toml_text.h"
+#include "common/commands/figure.h"
+#include "common/lesson/toml_text.h"
 #include "common/grade/assignment.h"
 #include "common/params/params.h"
 

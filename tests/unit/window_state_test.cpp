@@ -1,11 +1,11 @@
-// The window's state file (common/app/window_state.h): values kept across runs, and a file gone bad never
+// The window's state file (common/lesson/window_state.h): values kept across runs, and a file gone bad never
 // stops the window.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include "common/app/window_state.h"
+#include "common/lesson/window_state.h"
 #include "tests/support.h"
 
 using namespace cglab;

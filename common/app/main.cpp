@@ -1,3 +1,0 @@
-#include "common/app/cli.h"
-
-int main(int argc, char** argv) { return cglab::runCli(std::vector<std::string>(argv + 1, argv + argc)); }
