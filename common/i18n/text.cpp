@@ -184,6 +184,12 @@ std::string shownChoiceMeaning(const std::string& step, const ParamDecl& d, size
 
 const std::set<std::string>& untranslated() { return missing(); }
 
+std::vector<std::string> catalogueNames() {
+  std::vector<std::string> names;
+  for (const auto& r : registered()) names.push_back(r.first);
+  return names;
+}
+
 std::vector<std::string> catalogueTexts() {
   std::vector<std::string> v;
   const Catalogue& c = catalogue();

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <optional>
+#include <set>
 
 #include "common/lesson/step.h"
 #include "common/i18n/text.h"
@@ -26,12 +28,6 @@ class ScopedEnv {
   std::optional<std::string> old_;
 };
 
-struct ScopedLanguage {
-  explicit ScopedLanguage(Lang l) : old(language()) { setLanguage(l); }
-  ~ScopedLanguage() { setLanguage(old); }
-  Lang old;
-};
-
 }  // namespace
 
 TEST(Text, CataloguesParseAndKeepTheirPrintfSpecifiers) {
@@ -39,6 +35,19 @@ TEST(Text, CataloguesParseAndKeepTheirPrintfSpecifiers) {
   for (const auto& p : catalogueProblems()) all += p + "\n";
   EXPECT_TRUE(all.empty()) << all;
   EXPECT_GT(catalogueTexts().size(), 400u) << "the catalogues were not compiled in";
+}
+
+// Every text.toml of the tree is compiled into the program (CMakeLists.txt embeds each library's folders' own):
+// a catalogue left out would leave its messages in English under zh with no other sign.
+TEST(Text, EveryCatalogueOfTheTreeIsCompiledIn) {
+  std::set<std::string> inTree;
+  for (const char* root : {"common", "chapters"})
+    for (const auto& e : std::filesystem::recursive_directory_iterator(std::filesystem::path(CGLAB_SOURCE_DIR) / root))
+      if (e.path().filename() == "text.toml")
+        inTree.insert(e.path().parent_path().lexically_relative(CGLAB_SOURCE_DIR).generic_string());
+  const std::vector<std::string> names = catalogueNames();
+  EXPECT_GE(inTree.size(), 10u);
+  EXPECT_EQ(std::set<std::string>(names.begin(), names.end()), inTree);
 }
 
 TEST(Text, EveryParameterAndChoiceOfEveryStepHasBothLanguages) {
