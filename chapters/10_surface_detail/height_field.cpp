@@ -1,6 +1,7 @@
 #include "height_field.h"
 
 #include "common/assets/dem.h"
+#include "common/i18n/text.h"
 
 #include <algorithm>
 #include <cmath>
@@ -175,8 +176,8 @@ const HeightField& HeightMapCache::field(const gl::Texture& t, const std::string
   if (label_ && value_ == value && moon_ == moon) return field_;
   HeightField f = readHeightField(t, moon);
   if (f.width() < 2 || f.height() < 2)
-    throw InputError(param + "=" + value + ": a " + std::to_string(f.width()) + "x" + std::to_string(f.height()) +
-                     " map has no relief between texels; give an image of at least 2x2 texels");
+    throw InputError(trf("%s=%s: a %dx%d map has no relief between texels; give an image of at least 2x2 texels",
+                         param.c_str(), value.c_str(), f.width(), f.height()));
   value_ = value, moon_ = moon, field_ = std::move(f), table_.reset(), viewKey_.clear();
   const Metadata meta = readMetadata(resolveImage(param, value));
   Label label{{t.width, t.height}, {}};
@@ -204,7 +205,8 @@ MeshPlan moonMesh(int prec, const HeightField& hf) {
 
 MeshPlan HeightMapCache::terrainMesh(const ParamSet& p, const HeightField& hf, glm::dvec3 eye, double focalPx, bool tess) {
   int grid = p.i("grid");
-  if (grid == 1) throw InputError("grid=1: a grid needs 2 vertices a side at least; give 2 or more, or 0 to derive it");
+  if (grid == 1)
+    throw InputError(tr("grid=1: a grid needs 2 vertices a side at least; give 2 or more, or 0 to derive it"));
   const bool derived = grid == 0;
   if (derived && tess) grid = patchGrid(hf, p.i("max_tess_level"));
   const double s = p.f("height_scale"), pixelError = p.f("pixel_error");

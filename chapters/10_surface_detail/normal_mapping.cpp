@@ -6,12 +6,12 @@
 // space: try wall vs floor), `view` (the map, T, B, N, the tangent error: against the sphere's exact frame,
 // or a file's stored tangents against generated ones), `normal_map`, `mesh` (an OBJ or glTF file).
 #include <cmath>
-#include <cstdio>
 
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "common/lesson/step.h"
 #include "common/assets/assets.h"
+#include "common/i18n/text.h"
 #include "common/scene/lighting.h"
 #include "common/scene/mesh_file.h"
 #include "tangent_frames.h"
@@ -92,8 +92,8 @@ class NormalMapping : public Step {
     const std::string fallback = trf("%u of %u fragments", m.events("fallback"), m.events("fragments"));
     if (!p.str("mesh").empty() && p.choice("tangents") == "stored")
       return {{"max stored vs generated tangent, on screen", all, !(m.max("max_error") <= 0.5)},
-              fileInfo(p.str("mesh")).stored, {"zero-length tangent fallback", fallback}};
-    if (!p.str("mesh").empty()) return {fileInfo(p.str("mesh")).stored, {"zero-length tangent fallback", fallback}};
+              fileInfo(p.str("mesh")).stored(), {"zero-length tangent fallback", fallback}};
+    if (!p.str("mesh").empty()) return {fileInfo(p.str("mesh")).stored(), {"zero-length tangent fallback", fallback}};
     if (p.choice("object") != "sphere")
       return {{"tangent error", tr("exact frame known for the sphere only")}, {"zero-length tangent fallback", fallback}};
     return {{"max tangent error", all, !(m.max("max_error") <= 1)},
@@ -114,21 +114,23 @@ class NormalMapping : public Step {
   }
 
   // What a mesh file brings besides its triangles: its normal map, and its stored tangents against those we
-  // generate, over its corners. Read once per file.
+  // generate, over its corners. Read once per file; the note is written in the language shown when asked for.
   struct FileInfo {
-    Note stored;
+    StoredTangentError error;
+    size_t storedTangents;  // corners with a stored tangent: 0 where the file stores none
     std::string normalTexture;
+    Note stored() const {
+      const std::string text = storedTangents == 0
+                                   ? tr("the file stores no tangents")
+                                   : trf("max %.3g°, w differs at %zu of %zu corners", error.maxDeg, error.wMismatches,
+                                         storedTangents);
+      return {"stored vs generated tangents", text, !(error.maxDeg <= 0.5) || error.wMismatches > 0};
+    }
   };
   const FileInfo& fileInfo(const std::string& mesh) const {
     if (fileInfoOf_.first != mesh) {
       const FileMesh m = loadMeshFile(resolveInput("mesh", mesh), Position | Normal | UV | Tangent);
-      const StoredTangentError e = storedTangentError(m);
-      char text[96] = "the file stores no tangents";
-      if (!m.storedTangents.empty())
-        std::snprintf(text, sizeof text, "max %.3g°, w differs at %zu of %zu corners", e.maxDeg, e.wMismatches,
-                      m.storedTangents.size());
-      fileInfoOf_ = {mesh, {{"stored vs generated tangents", text, !(e.maxDeg <= 0.5) || e.wMismatches > 0},
-                            m.normalTexture}};
+      fileInfoOf_ = {mesh, {storedTangentError(m), m.storedTangents.size(), m.normalTexture}};
     }
     return fileInfoOf_.second;
   }

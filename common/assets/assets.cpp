@@ -79,7 +79,7 @@ std::string generatedFile(const std::string& param, const GeneratedAsset& g) {
       fs::create_directories(assetCache());
       g.make(file);
     } catch (const InputError& e) {
-      throw InputError(param + "=" + g.name + ": " + e.what());
+      throw InputError(trf("%s=%s: %s", param.c_str(), g.name.c_str(), e.what()));
     }
   }
   current[file] = true;
@@ -104,10 +104,12 @@ std::string resolveInput(const std::string& param, const std::string& value) {
     static std::map<std::string, bool> verified;  // each cache file is hashed once per process
     const std::string file = a->file();
     if (!fs::exists(file))
-      throw InputError(param + "=" + value + ": asset not in the cache " + assetCache() + "; run assets/fetch " +
-                       value + " (./cglab does it at set-up)");
+      throw InputError(trf("%s=%s: asset not in the cache %s; run assets/fetch %s (./cglab does it at set-up)",
+                           param.c_str(), value.c_str(), assetCache().c_str(), value.c_str()));
     if (!verified[file] && sha256File(file) != a->sha256)
-      throw InputError(param + "=" + value + ": cached file " + file + " does not match its SHA-256 in assets/manifest; run assets/fetch " + value + " to fetch it again");
+      throw InputError(trf("%s=%s: cached file %s does not match its SHA-256 in assets/manifest; run assets/fetch %s to "
+                           "fetch it again",
+                           param.c_str(), value.c_str(), file.c_str(), value.c_str()));
     verified[file] = true;
     return file;
   }
@@ -116,7 +118,8 @@ std::string resolveInput(const std::string& param, const std::string& value) {
     std::string names;
     for (const auto& a : assetManifest()) names += (names.empty() ? "" : ", ") + a.name;
     for (const auto& g : generatedAssets()) names += ", " + g.name;
-    throw InputError(param + "=" + value + ": no such file or asset; give a file path or one of: " + names);
+    throw InputError(trf("%s=%s: no such file or asset; give a file path or one of: %s", param.c_str(), value.c_str(),
+                         names.c_str()));
   }
   return value;
 }

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 
+#include "common/i18n/text.h"
 #include "common/image/image_io.h"
 #include "common/image/npz.h"
 #include "common/params/params.h"
@@ -24,10 +25,12 @@ void convert(const Asset& dem, const std::string& npz, const std::string& png) {
   const auto arrays = readNpz(npz);
   const auto e = arrays.find("elevation");
   if (e == arrays.end() || e->second.shape.size() != 2)
-    throw InputError("asset " + dem.name + ": " + npz + " has no 2-D 'elevation' array; run assets/fetch " + dem.name);
+    throw InputError(trf("asset %s: %s has no 2-D 'elevation' array; run assets/fetch %s", dem.name.c_str(), npz.c_str(),
+                         dem.name.c_str()));
   const NpyArray& elevation = e->second;
   for (double v : elevation.values)
-    if (!std::isfinite(v)) throw InputError("asset " + dem.name + ": elevation holds NaN or infinity; fill the gaps first");
+    if (!std::isfinite(v))
+      throw InputError(trf("asset %s: elevation holds NaN or infinity; fill the gaps first", dem.name.c_str()));
   const auto [lo, hi] = std::minmax_element(elevation.values.begin(), elevation.values.end());
   const double min = *lo, range = *hi - *lo;
   // 16 bits resolve range / 65535: 0.013 m for the 840 m of terrain_dem, far below its 1 m steps
@@ -52,7 +55,8 @@ std::string demHeightmap(const Asset& dem, const std::string& npz) {
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {  // OpenImageIO cannot write there
-    throw InputError("asset " + dem.name + ": cannot write " + png + " (" + e.what() + "); set CGLAB_ASSETS to a writable folder");
+    throw InputError(trf("asset %s: cannot write %s (%s); set CGLAB_ASSETS to a writable folder", dem.name.c_str(),
+                         png.c_str(), e.what()));
   }
   return png;
 }

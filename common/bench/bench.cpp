@@ -11,6 +11,7 @@
 
 #include "common/commands/cli.h"
 #include "common/commands/headless.h"
+#include "common/i18n/text.h"
 #include "common/os/atomic_file.h"
 #include "common/os/process.h"
 
@@ -46,7 +47,7 @@ double timeFreshRender(const std::string& step, bool shaderCache) {
                                      .stdoutFile = "/dev/null"});
   const double ms = msSince(t0);
   std::filesystem::remove(out + ".png");
-  if (!child.succeeded()) throw std::runtime_error("bench: the child `cglab render " + step + "` failed");
+  if (!child.succeeded()) throw std::runtime_error(trf("bench: the child `cglab render %s` failed", step.c_str()));
   return ms;
 }
 
@@ -94,7 +95,7 @@ class TablesHidden {
     std::fflush(stdout);
     tables_ = dup(STDOUT_FILENO);
     const int null = open("/dev/null", O_WRONLY);
-    if (tables_ < 0 || null < 0 || dup2(null, STDOUT_FILENO) < 0) throw std::runtime_error("bench --json: cannot set the tables aside");
+    if (tables_ < 0 || null < 0 || dup2(null, STDOUT_FILENO) < 0) throw std::runtime_error(tr("bench --json: cannot set the tables aside"));
     close(null);
   }
   ~TablesHidden() {
@@ -116,7 +117,7 @@ int runBench(const std::vector<std::string>& names, const std::string& seriesPat
   std::vector<std::string> ids;  // every name is checked before any GL work
   if (!seriesPath.empty() && std::filesystem::path(seriesPath).has_parent_path() &&
       !std::filesystem::is_directory(std::filesystem::path(seriesPath).parent_path()))
-    throw InputError("-o " + seriesPath + ": its folder does not exist; create it");
+    throw InputError(trf("-o %s: its folder does not exist; create it", seriesPath.c_str()));
   if (names.empty())
     for (const auto& [id, fn] : registry()) ids.push_back(id);
   for (const auto& name : names) {
@@ -124,7 +125,7 @@ int runBench(const std::vector<std::string>& names, const std::string& seriesPat
     if (!registry().count(id)) {
       std::string known;
       for (const auto& [k, fn] : registry()) known += (known.empty() ? "" : ", ") + k;
-      throw InputError("bench: " + id + " has no benchmark; benchmarks: " + known);
+      throw InputError(trf("bench: %s has no benchmark; benchmarks: %s", id.c_str(), known.c_str()));
     }
     ids.push_back(id);
   }
@@ -145,7 +146,7 @@ int runBench(const std::vector<std::string>& names, const std::string& seriesPat
   if (json) std::printf("%s\n", records().dump(1).c_str());
   if (!seriesPath.empty()) {
     writeTextAtomically(seriesPath, records().dump(1) + "\n");
-    std::fprintf(json ? stderr : stdout, "\nwrote %s\n", seriesPath.c_str());
+    std::fprintf(json ? stderr : stdout, "\n%s\n", trf("wrote %s", seriesPath.c_str()).c_str());
   }
   return 0;
 }

@@ -6,6 +6,7 @@
 
 #include "common/grade/grader.h"
 #include "common/bench/bench.h"
+#include "common/i18n/text.h"
 #include "common/params/params.h"
 #include "common/os/process.h"
 
@@ -47,7 +48,7 @@ void benchGrade(double) {
     try {
       a = grade::loadAssignment(id);
     } catch (const InputError& e) {
-      std::printf("%-12s cannot be loaded: %s\n", id.c_str(), e.what());
+      std::printf("%-12s %s\n", id.c_str(), trf("cannot be loaded: %s", e.what()).c_str());
       continue;
     }
     size_t sets = 0;

@@ -14,6 +14,7 @@
 
 #include "common/commands/headless.h"
 #include "common/bench/bench.h"
+#include "common/i18n/text.h"
 #include "common/os/process.h"
 
 namespace cglab {
@@ -51,14 +52,14 @@ Row bareLoop(const std::string& mode) {
   const std::vector<std::string> nativeGl = {"MESA_GL_VERSION_OVERRIDE", "MESA_GLSL_VERSION_OVERRIDE",
                                              "MESA_EXTENSION_OVERRIDE", "MESA_GLES_VERSION_OVERRIDE"};
   if (!runProcess({.argv = argv, .env = nativeGl, .stdoutFile = out}).succeeded())
-    throw std::runtime_error("bench speed: cglab-bare-loop " + mode + " failed");
+    throw std::runtime_error(trf("bench speed: cglab-bare-loop %s failed", mode.c_str()));
   Row r{"bare loop (" + mode + ")"};
   std::ifstream in(out);
   std::string line;
   std::getline(in, line);
   fs::remove(out);
   if (std::sscanf(line.c_str(), "ms/frame median p90: %lf %lf", &r.median, &r.p90) != 2)
-    throw std::runtime_error("bench speed: cglab-bare-loop printed '" + line + "'");
+    throw std::runtime_error(trf("bench speed: cglab-bare-loop printed '%s'", line.c_str()));
   return r;
 }
 
@@ -76,12 +77,13 @@ Row window(const StepInfo& info) {
   const std::string times = tempPath("frames.json");
   argv.insert(argv.end(), {CGLAB_BUILD_DIR "/cglab", "run", info.id, "--frames", std::to_string(kWindowFrames),
                            "--frame-log", times});
-  if (!runProcess({.argv = argv, .stdoutFile = "/dev/null"}).succeeded()) throw std::runtime_error("bench speed: `cglab run " + info.id + "` failed");
+  if (!runProcess({.argv = argv, .stdoutFile = "/dev/null"}).succeeded())
+    throw std::runtime_error(trf("bench speed: `cglab run %s` failed", info.id.c_str()));
   std::vector<double> ms;
   for (const auto& frame : nlohmann::json::parse(std::ifstream(times)))
     if (frame["ms"].is_number()) ms.push_back(frame["ms"].get<double>());
   fs::remove(times);
-  if (ms.size() <= size_t(kWindowSkip)) throw std::runtime_error("bench speed: the window drew too few frames");
+  if (ms.size() <= size_t(kWindowSkip)) throw std::runtime_error(tr("bench speed: the window drew too few frames"));
   ms.erase(ms.begin(), ms.begin() + kWindowSkip);
   return {info.id, quantile(ms, 0.5), quantile(ms, 0.9)};
 }

@@ -30,7 +30,8 @@ namespace {
 double positiveSeconds(const std::string& option, const std::string& v, const std::string& fix) {
   char* end = nullptr;
   const double x = std::strtod(v.c_str(), &end);
-  if (v.empty() || *end || !(x > 0) || !std::isfinite(x)) throw InputError(option + " '" + v + "': give " + fix);
+  if (v.empty() || *end || !(x > 0) || !std::isfinite(x))
+    throw InputError(trf("%s '%s': give %s", option.c_str(), v.c_str(), tr(fix).c_str()));
   return x;
 }
 
@@ -38,13 +39,13 @@ int frameCount(const std::string& v) {
   char* end = nullptr;
   const long n = std::strtol(v.c_str(), &end, 10);
   if (v.empty() || *end || n < 1 || n > 1000000)
-    throw InputError("--frames '" + v + "': give a whole number of frames, 1..1000000");
+    throw InputError(trf("--frames '%s': give a whole number of frames, 1..1000000", v.c_str()));
   return int(n);
 }
 
 const std::string& oneStep(const std::vector<std::string>& steps, const char* cmd) {
   if (steps.size() != 1)
-    throw InputError(std::string(cmd) + " takes one step (an id like 10.1 or a slug); see cglab list");
+    throw InputError(trf("%s takes one step (an id like 10.1 or a slug); see cglab list", cmd));
   return steps[0];
 }
 
@@ -131,7 +132,7 @@ int runCmd(const std::vector<std::string>& args) {
   if (!seconds.empty()) w.seconds = positiveSeconds("--seconds", seconds, "how long the window stays open, e.g. --seconds 5");
   if (debug) setEnvironment("CGLAB_GL_DEBUG", "1");  // read where the GL context is made
   if (w.frames > 0 && !w.screenshot.empty() && w.screenshot.size() < 5)
-    throw InputError("--screenshot '" + w.screenshot + "': give a file name ending in .png");
+    throw InputError(trf("--screenshot '%s': give a file name ending in .png", w.screenshot.c_str()));
   w.step = oneStep(stepArgs, "run");
   return runWindow(w);
 }
@@ -158,12 +159,12 @@ int renderCmd(const std::vector<std::string>& args) {
 
   RenderJob job;
   if (!from.empty()) {
-    if (!stepArgs.empty()) throw InputError("render --from takes no step: the figure's metadata names it");
-    if (out.empty()) throw InputError("render: no output given; add -o PATH (writes PATH.png)");
+    if (!stepArgs.empty()) throw InputError(tr("render --from takes no step: the figure's metadata names it"));
+    if (out.empty()) throw InputError(tr("render: no output given; add -o PATH (writes PATH.png)"));
     const Metadata m = readMetadata(from);
     if (m.count("cglab.figure") && sets.empty() && size.empty()) {  // an exported figure, as it was made
       renderFigure(FigureSpec::fromJsonText(m.at("cglab.figure"), from), out);
-      return std::printf("wrote %s.png\n", out.c_str()), 0;
+      return std::printf("%s\n", trf("wrote %s", (out + ".png").c_str()).c_str()), 0;
     }
     job = jobFromMetadata(m);
     job.sets.insert(job.sets.end(), sets.begin(), sets.end());  // explicit --set wins
@@ -183,8 +184,8 @@ int renderCmd(const std::vector<std::string>& args) {
   job.frames = frames.empty() ? 0 : frameCount(frames);
   job.dt = dt.empty() ? 1.0 / 30 : positiveSeconds("--dt", dt, "a positive time step in seconds, e.g. --dt 0.04");
   if ((filmstrip || mp4) && job.frames < 2)
-    throw InputError("--filmstrip and --mp4 need a sequence: add --frames N (N >= 2)");
-  if (mp4 && !haveFfmpeg()) throw InputError("--mp4 needs ffmpeg: apt-get install ffmpeg (or drop --mp4)");
+    throw InputError(tr("--filmstrip and --mp4 need a sequence: add --frames N (N >= 2)"));
+  if (mp4 && !haveFfmpeg()) throw InputError(tr("--mp4 needs ffmpeg: apt-get install ffmpeg (or drop --mp4)"));
   if (filmstrip) checkFilmstrip(job.frames, job.width, job.height, FilmstripSpec{});  // before any frame exists
   std::vector<std::string> written = render(job);
   if (job.frames > 0) {
@@ -201,15 +202,16 @@ int renderCmd(const std::vector<std::string>& args) {
       removeFiles(written);
       throw;
     }
-    std::printf("wrote %s.0000.png ... %s.%04d.png\n", job.out.c_str(), job.out.c_str(), job.frames - 1);
-    if (filmstrip) std::printf("wrote %s.filmstrip.png\n", job.out.c_str());
-    if (mp4) std::printf("wrote %s.mp4\n", job.out.c_str());
+    const std::string wrote = trf("wrote %s.0000.png ... %s.%04d.png", job.out.c_str(), job.out.c_str(), job.frames - 1);
+    std::printf("%s\n", wrote.c_str());
+    if (filmstrip) std::printf("%s\n", trf("wrote %s", (job.out + ".filmstrip.png").c_str()).c_str());
+    if (mp4) std::printf("%s\n", trf("wrote %s", (job.out + ".mp4").c_str()).c_str());
     return 0;
   }
-  std::printf("wrote %s.png", job.out.c_str());
-  for (const auto& v : job.aovs) std::printf(" %s.%s.exr", job.out.c_str(), v.c_str());
-  if (job.counters) std::printf(" %s.counters.json", job.out.c_str());
-  std::printf("\n");
+  std::string files = job.out + ".png";
+  for (const auto& v : job.aovs) files += " " + job.out + "." + v + ".exr";
+  if (job.counters) files += " " + job.out + ".counters.json";
+  std::printf("%s\n", trf("wrote %s", files.c_str()).c_str());
   return 0;
 }
 
@@ -221,7 +223,7 @@ int exportCmd(const std::vector<std::string>& args) {
   app.add_option("manifest", manifests, "the figure manifest, e.g. slides/figures.toml")->type_name("MANIFEST");
   app.add_option("-o,--output", out, "the folder the figures go into (default: figures)")->type_name("DIR");
   if (!parseCommand(app, args)) return 0;
-  if (manifests.size() != 1) throw InputError("export takes one manifest, e.g. cglab export slides/figures.toml -o figures");
+  if (manifests.size() != 1) throw InputError(tr("export takes one manifest, e.g. cglab export slides/figures.toml -o figures"));
   return runExport(manifests[0], out);
 }
 
@@ -256,7 +258,8 @@ int testCmd(const std::vector<std::string>& args) {
   std::fflush(stdout);
   const Finished ctest = runProcess({.argv = {"ctest", "--test-dir", CGLAB_BUILD_DIR, "--output-on-failure", "-j2"}});
   if (ctest.ending == Finished::Exited) return ctest.code;
-  std::fprintf(stderr, "cglab test: %s\n", ctest.ending == Finished::NotStarted ? "cannot run ctest" : "ctest was killed");
+  std::fprintf(stderr, "cglab test: %s\n",
+               tr(ctest.ending == Finished::NotStarted ? "cannot run ctest" : "ctest was killed").c_str());
   return 1;
 }
 
@@ -308,35 +311,40 @@ void parseSize(const std::string& text, int& w, int& h) {
   int a = 0, b = 0;
   char tail = 0;
   if (std::sscanf(text.c_str(), "%dx%d%c", &a, &b, &tail) != 2 || a < 1 || b < 1 || a > 16384 || b > 16384)
-    throw InputError("--size '" + text + "': give WIDTHxHEIGHT, each 1..16384, e.g. --size 640x480");
+    throw InputError(trf("--size '%s': give WIDTHxHEIGHT, each 1..16384, e.g. --size 640x480", text.c_str()));
   w = a, h = b;
 }
 
 int runCli(const std::vector<std::string>& args) {
   try {
-    // --lang zh|en, anywhere: the language of the panel, the notes and the messages (else the locale's);
-    // --gl auto|4.5|4.1|es3.0, anywhere: the GL tier everything draws with (else the best the machine has)
-    std::vector<std::string> argv;
+    // --lang zh|en, anywhere: the language of the panel, the notes and the messages (else the locale's), taken
+    // first so that every message after it, --gl's too, is in that language
+    std::vector<std::string> rest, argv;
     for (size_t k = 0; k < args.size(); ++k) {
-      if (args[k] != "--lang" && args[k] != "--gl") {
-        argv.push_back(args[k]);
+      if (args[k] != "--lang") {
+        rest.push_back(args[k]);
         continue;
       }
-      if (args[k] == "--gl") {
-        if (k + 1 == args.size()) throw InputError("--gl needs a value: auto, 4.5, 4.1 or es3.0");
-        const std::string tier = args[++k];
-        if (tier != "auto" && !gl::tierOfOption(tier))
-          throw InputError("--gl " + tier + ": give auto, 4.5 (GL 4.5 core), 4.1 (GL 4.1 core, macOS) or es3.0 (OpenGL ES 3.0, WebGL2)");
-        gl::requestTier(gl::tierOfOption(tier));
-        continue;
-      }
-      if (k + 1 == args.size()) throw InputError("--lang needs a value: zh (中文) or en (English)");
+      if (k + 1 == args.size()) throw InputError(tr("--lang needs a value: zh (中文) or en (English)"));
       setLanguage(parseLanguage(args[++k]));
       setEnvironment("CGLAB_LANG", args[k]);  // chosen: for languageChosen(), and for the children it starts
     }
+    // --gl auto|4.5|4.1|es3.0, anywhere: the GL tier everything draws with (else the best the machine has)
+    for (size_t k = 0; k < rest.size(); ++k) {
+      if (rest[k] != "--gl") {
+        argv.push_back(rest[k]);
+        continue;
+      }
+      if (k + 1 == rest.size()) throw InputError(tr("--gl needs a value: auto, 4.5, 4.1 or es3.0"));
+      const std::string tier = rest[++k];
+      if (tier != "auto" && !gl::tierOfOption(tier))
+        throw InputError(trf("--gl %s: give auto, 4.5 (GL 4.5 core), 4.1 (GL 4.1 core, macOS) or es3.0 (OpenGL ES 3.0, WebGL2)",
+                            tier.c_str()));
+      gl::requestTier(gl::tierOfOption(tier));
+    }
     if (argv.empty()) {
       if (haveDisplay()) return runWindow({});
-      std::printf("no display: exporting the chapter's figures headless into ./figures\n");
+      std::printf("%s\n", tr("no display: exporting the chapter's figures headless into ./figures").c_str());
       return runCli({"export", CGLAB_SOURCE_DIR "/slides/figures.toml", "-o", "figures"});
     }
     const std::string& cmd = argv[0];
@@ -346,12 +354,12 @@ int runCli(const std::vector<std::string>& args) {
       if (cmd == c.name) return c.run({argv.begin() + 1, argv.end()});
       names += (names.empty() ? "" : ", ") + std::string(c.name);
     }
-    throw InputError("unknown command '" + cmd + "'; commands: " + names + " (cglab --help)");
+    throw InputError(trf("unknown command '%s'; commands: %s (cglab --help)", cmd.c_str(), names.c_str()));
   } catch (const InputError& e) {
     std::fprintf(stderr, "cglab: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "cglab: internal error: %s\n", e.what());
+    std::fprintf(stderr, "cglab: %s\n", trf("internal error: %s", e.what()).c_str());
     return 1;
   }
 }

@@ -7,17 +7,19 @@
 #include "common/commands/headless_context.h"
 #include "common/gl/gl.h"
 #include "common/gl/tier.h"
+#include "common/i18n/text.h"
 #include "common/os/process.h"
 
 namespace cglab::gl {
 
 namespace {
-// EGL itself missing: the fix where it applies (Debian, CI), elsewhere what is missing.
+// EGL itself missing: the fix where it applies (Debian, CI), elsewhere what is missing. `what` is translated.
 [[noreturn]] void fail(const std::string& what) {
   const bool apt = !findExecutable("apt-get").empty();
-  throw std::runtime_error("headless OpenGL: " + what +
-                           (apt ? "; install Mesa's EGL and llvmpipe (apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri)"
-                                : "; CG Lab draws headless through EGL's surfaceless platform (Mesa)"));
+  throw std::runtime_error(
+      apt ? trf("headless OpenGL: %s; install Mesa's EGL and llvmpipe (apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri)",
+                what.c_str())
+          : trf("headless OpenGL: %s; CG Lab draws headless through EGL's surfaceless platform (Mesa)", what.c_str()));
 }
 
 // The context of `tier` on the display, or EGL_NO_CONTEXT.
@@ -51,7 +53,7 @@ std::string offered(EGLDisplay dpy) {
     eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(dpy, ctx);
   }
-  return what.empty() ? "it makes no OpenGL context at all" : "it offers " + what;
+  return what.empty() ? tr("it makes no OpenGL context at all") : trf("it offers %s", what.c_str());
 }
 }  // namespace
 
@@ -70,15 +72,15 @@ class EglContext final : public HeadlessContext::Backend {
 };
 
 EglContext::EglContext(bool debug) {
-  if (!gladLoaderLoadEGL(EGL_NO_DISPLAY)) fail("libEGL could not be loaded");
+  if (!gladLoaderLoadEGL(EGL_NO_DISPLAY)) fail(tr("libEGL could not be loaded"));
   EGLDisplay dpy = EGL_NO_DISPLAY;
   if (GLAD_EGL_MESA_platform_surfaceless && GLAD_EGL_EXT_platform_base)  // client extensions, before any display
     dpy = eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-  if (dpy == EGL_NO_DISPLAY) fail("EGL_MESA_platform_surfaceless is not available");
+  if (dpy == EGL_NO_DISPLAY) fail(tr("EGL_MESA_platform_surfaceless is not available"));
   EGLint major = 0, minor = 0;
-  if (!eglInitialize(dpy, &major, &minor)) fail("eglInitialize failed");
+  if (!eglInitialize(dpy, &major, &minor)) fail(tr("eglInitialize failed"));
   gladLoaderLoadEGL(dpy);  // now the display's extensions are known
-  if (!GLAD_EGL_KHR_surfaceless_context) fail("EGL_KHR_surfaceless_context is missing");
+  if (!GLAD_EGL_KHR_surfaceless_context) fail(tr("EGL_KHR_surfaceless_context is missing"));
   std::string tried;
   for (Tier tier : tiersToTry()) {  // the best first
     EGLContext ctx = createContext(dpy, tier, debug);
@@ -89,14 +91,15 @@ EglContext::EglContext(bool debug) {
     display_ = dpy, context_ = ctx;
     makeCurrent();
     if (!loadContext(tier, reinterpret_cast<GetProc>(eglGetProcAddress)))
-      fail(std::string(tierName(tier)) + " entry points did not load");
+      fail(trf("%s entry points did not load", tierName(tier)));
     if (debug) installDebugOutput();
     return;
   }
   const std::string has = offered(dpy);
   eglTerminate(dpy);
-  throw std::runtime_error("headless OpenGL: no " + tried + " context here (" + has +
-                           "); CG Lab needs GL 4.5 core, GL 4.1 core or OpenGL ES 3.0 (--gl auto takes the best there is)");
+  throw std::runtime_error(trf("headless OpenGL: no %s context here (%s); CG Lab needs GL 4.5 core, GL 4.1 core or OpenGL ES "
+                               "3.0 (--gl auto takes the best there is)",
+                               tried.c_str(), has.c_str()));
 }
 
 EglContext::~EglContext() {
@@ -106,7 +109,7 @@ EglContext::~EglContext() {
 }
 
 void EglContext::makeCurrent() {
-  if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) fail("eglMakeCurrent failed");
+  if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) fail(tr("eglMakeCurrent failed"));
 }
 
 }  // namespace

@@ -26,6 +26,7 @@
 #include "common/commands/cli.h"
 #include "common/commands/figure.h"
 #include "common/commands/headless.h"
+#include "common/i18n/text.h"
 #include "common/lesson/toml_text.h"
 
 namespace cglab {
@@ -51,7 +52,7 @@ std::string valueText(const toml::node& v, const std::string& at) {
     for (const auto& e : *a) s += (s.empty() ? "" : ",") + valueText(e, at);
     return s;
   }
-  throw InputError(at + ": a parameter value must be a number, string, boolean or array");
+  throw InputError(trf("%s: a parameter value must be a number, string, boolean or array", at.c_str()));
 }
 
 // A key's value when it has type T, nothing when the key is absent; any other type is an error naming its line
@@ -61,7 +62,7 @@ std::optional<T> typed(const toml::table& t, const char* key, const char* give, 
   const toml::node* n = t.get(key);
   if (!n) return std::nullopt;
   const std::optional<T> v = std::is_same_v<T, double> ? n->value<T>() : n->value_exact<T>();
-  if (!v) throw InputError(lineOf(manifest, *n) + ": " + key + " must be " + give);
+  if (!v) throw InputError(trf("%s: %s must be %s", lineOf(manifest, *n).c_str(), key, tr(give).c_str()));
   return v;
 }
 
@@ -71,7 +72,8 @@ void onlyKeys(const toml::table& t, const std::vector<std::string>& known, const
     if (std::find(known.begin(), known.end(), std::string(k.str())) == known.end()) {
       std::string list;
       for (const auto& name : known) list += (list.empty() ? "" : ", ") + name;
-      throw InputError(lineOf(manifest, v) + ": unknown key '" + std::string(k.str()) + "' in " + where + "; keys: " + list);
+      throw InputError(trf("%s: unknown key '%s' in %s; keys: %s", lineOf(manifest, v).c_str(), std::string(k.str()).c_str(),
+                           where, list.c_str()));
     }
 }
 
@@ -81,7 +83,7 @@ std::vector<std::string> setsOf(const toml::table& t, const std::string& step, c
   const toml::node* node = t.get("set");
   if (!node) return sets;
   const toml::table* set = node->as_table();
-  if (!set) throw InputError(lineOf(manifest, *node) + ": set must be a table, e.g. set = { a = 0.5 }");
+  if (!set) throw InputError(trf("%s: set must be a table, e.g. set = { a = 0.5 }", lineOf(manifest, *node).c_str()));
   const PreparedStep s = prepare(step, {});
   ParamSet check = s.params;
   for (const auto& [k, v] : *set) {
@@ -102,9 +104,9 @@ FigureSpec figureOf(const toml::table& t, const std::string& manifest) {
   const std::string at = lineOf(manifest, t);
   onlyKeys(t, {"id", "step", "size", "supersample", "set", "aov", "frames", "dt", "layout", "panel"}, "[[figure]]", manifest);
   f.id = typed<std::string>(t, "id", "a string, e.g. id = \"bump_torus\"", manifest).value_or("");
-  if (f.id.empty()) throw InputError(at + ": figure has no id; add id = \"name\"");
+  if (f.id.empty()) throw InputError(trf("%s: figure has no id; add id = \"name\"", at.c_str()));
   const auto step = typed<std::string>(t, "step", "a string, e.g. step = \"10.1\"", manifest);
-  if (!step) throw InputError(at + ": figure '" + f.id + "' has no step; add step = \"10.1\"");
+  if (!step) throw InputError(trf("%s: figure '%s' has no step; add step = \"10.1\"", at.c_str(), f.id.c_str()));
   try {
     f.step = makeStep(*step)->info().id;
   } catch (const InputError& e) {
@@ -125,17 +127,18 @@ FigureSpec figureOf(const toml::table& t, const std::string& manifest) {
   f.layout = typed<std::string>(t, "layout", "a string: side_by_side or split", manifest).value_or("side_by_side");
   f.sets = setsOf(t, f.step, manifest);
   if (const toml::node* aov = t.get("aov")) {
-    if (!aov->as_array()) throw InputError(lineOf(manifest, *aov) + ": aov must be an array of names, e.g. aov = [\"normal\"]");
+    if (!aov->as_array())
+      throw InputError(trf("%s: aov must be an array of names, e.g. aov = [\"normal\"]", lineOf(manifest, *aov).c_str()));
     for (const auto& a : *aov->as_array()) {
-      if (!a.as_string()) throw InputError(lineOf(manifest, a) + ": an aov is a name in quotes, e.g. \"normal\"");
+      if (!a.as_string()) throw InputError(trf("%s: an aov is a name in quotes, e.g. \"normal\"", lineOf(manifest, a).c_str()));
       f.aovs.push_back(a.as_string()->get());
     }
   }
   if (const toml::node* panels = t.get("panel")) {
-    if (!panels->as_array()) throw InputError(lineOf(manifest, *panels) + ": panels are [[figure.panel]] tables");
+    if (!panels->as_array()) throw InputError(trf("%s: panels are [[figure.panel]] tables", lineOf(manifest, *panels).c_str()));
     for (const auto& node : *panels->as_array()) {
       const toml::table* p = node.as_table();
-      if (!p) throw InputError(lineOf(manifest, node) + ": [[figure.panel]] must be a table");
+      if (!p) throw InputError(trf("%s: [[figure.panel]] must be a table", lineOf(manifest, node).c_str()));
       onlyKeys(*p, {"caption", "set"}, "[[figure.panel]]", manifest);
       f.panels.push_back({typed<std::string>(*p, "caption", "a string", manifest).value_or(""), setsOf(*p, f.step, manifest)});
     }
@@ -152,7 +155,7 @@ FigureSpec figureOf(const toml::table& t, const std::string& manifest) {
 
 std::vector<FigureSpec> readManifest(const std::string& manifest, std::vector<std::string>* errors) {
   std::ifstream in(manifest, std::ios::binary);
-  if (!in) throw InputError("manifest '" + manifest + "' cannot be read; check the path");
+  if (!in) throw InputError(trf("manifest '%s' cannot be read; check the path", manifest.c_str()));
   return readManifestText(std::string(std::istreambuf_iterator<char>(in), {}), manifest, errors);
 }
 
@@ -160,17 +163,17 @@ std::vector<FigureSpec> readManifestText(const std::string& text, const std::str
                                          std::vector<std::string>* errors) {
   const toml::table doc = parseTomlText(text, manifest);
   const toml::array* figures = doc["figure"].as_array();
-  if (!figures || figures->empty()) throw InputError(manifest + ": no [[figure]] entries");
+  if (!figures || figures->empty()) throw InputError(trf("%s: no [[figure]] entries", manifest.c_str()));
   std::vector<FigureSpec> specs;
   std::map<std::string, std::string> firstLine;  // id -> where it was first defined
   for (const auto& node : *figures) {
     try {
-      if (!node.as_table()) throw InputError(lineOf(manifest, node) + ": [[figure]] must be a table");
+      if (!node.as_table()) throw InputError(trf("%s: [[figure]] must be a table", lineOf(manifest, node).c_str()));
       FigureSpec f = figureOf(*node.as_table(), manifest);
       const auto [it, fresh] = firstLine.emplace(f.id, lineOf(manifest, node));
       if (!fresh)
-        throw InputError(lineOf(manifest, node) + ": duplicate id '" + f.id + "' (first at " + it->second +
-                         "): each figure writes DIR/ID.png, so give each its own id");
+        throw InputError(trf("%s: duplicate id '%s' (first at %s): each figure writes DIR/ID.png, so give each its own id",
+                             lineOf(manifest, node).c_str(), f.id.c_str(), it->second.c_str()));
       specs.push_back(std::move(f));
     } catch (const InputError& e) {
       if (!errors) throw;
@@ -193,17 +196,19 @@ int runExport(const std::string& manifest, const std::string& dir) {
     std::fflush(stdout);
     try {
       renderFigure(f, (std::filesystem::path(dir) / f.id).string());
-      std::printf("ok  %.2f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::printf("%s\n", trf("ok  %.2f s", seconds).c_str());
     } catch (const std::exception& e) {
       ++failed;
-      std::printf("FAILED\n");
-      std::fprintf(stderr, "cglab: figure '%s': %s\n", f.id.c_str(), e.what());
+      std::printf("%s\n", tr("FAILED").c_str());
+      std::fprintf(stderr, "cglab: %s\n", trf("figure '%s': %s", f.id.c_str(), e.what()).c_str());
     }
     std::fflush(stdout);
   }
-  std::printf("%d of %zu figures written to %s in %.1f s\n", int(figures.size() + errors.size()) - failed,
-              figures.size() + errors.size(), dir.c_str(),
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  std::printf("%s\n", trf("%d of %zu figures written to %s in %.1f s", int(figures.size() + errors.size()) - failed,
+                           figures.size() + errors.size(), dir.c_str(),
+                           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count())
+                           .c_str());
   return failed ? 2 : 0;
 }
 

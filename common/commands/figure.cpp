@@ -11,6 +11,7 @@
 #include "common/commands/headless.h"
 #include "common/assets/assets.h"
 #include "common/gl/errors.h"
+#include "common/i18n/text.h"
 
 namespace cglab {
 
@@ -28,7 +29,8 @@ FigureSpec FigureSpec::fromJson(const nlohmann::json& j, const std::string& sour
     const nlohmann::json& v = j.at(key);
     const bool fits = v.is_number_unsigned() ? v.get<std::uint64_t>() <= 1u << 30
                                              : v.is_number_integer() && std::abs(v.get<std::int64_t>()) <= 1 << 30;
-    if (!fits) throw InputError(source + ": metadata cglab.figure: " + key + " is not an integer; re-export the figure");
+    if (!fits)
+      throw InputError(trf("%s: metadata cglab.figure: %s is not an integer; re-export the figure", source.c_str(), key));
     return int(v.get<std::int64_t>());
   };
   try {
@@ -38,8 +40,9 @@ FigureSpec FigureSpec::fromJson(const nlohmann::json& j, const std::string& sour
     f.frames = integer("frames"), f.dt = j.at("dt").get<double>();
     for (const auto& p : j.at("panels")) f.panels.push_back({p.at("caption"), p.at("set").get<std::vector<std::string>>()});
   } catch (const nlohmann::json::exception& e) {
-    throw InputError(source + ": metadata cglab.figure is not a figure (" + std::string(e.what()) +
-                     "); re-export it, or render it with --set or --size to use its parameters only");
+    throw InputError(trf("%s: metadata cglab.figure is not a figure (%s); re-export it, or render it with --set or --size "
+                         "to use its parameters only",
+                         source.c_str(), e.what()));
   }
   return f;
 }
@@ -49,8 +52,9 @@ FigureSpec FigureSpec::fromJsonText(const std::string& text, const std::string& 
   try {
     j = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
-    throw InputError(source + ": metadata cglab.figure is corrupt JSON (" + std::string(e.what()) +
-                     "); re-export it, or render it with --set or --size to use its parameters only");
+    throw InputError(trf("%s: metadata cglab.figure is corrupt JSON (%s); re-export it, or render it with --set or --size "
+                         "to use its parameters only",
+                         source.c_str(), e.what()));
   }
   return fromJson(j, source);
 }
@@ -72,7 +76,7 @@ std::vector<float> renderPanel(const FigureSpec& f, const std::vector<std::strin
   gl::Framebuffer fb(w, h, gl::ColorFormat::Float);  // the samples are averaged before rounding
   headless.draw(*s.step, s.params, fb);
   const std::vector<float> big = fb.readColorFloat();
-  gl::throwOnGlError("reading back figure '" + f.id + "'");
+  gl::throwOnGlError(trf("reading back figure '%s'", f.id.c_str()));
   std::vector<float> out(size_t(f.width) * f.height * 4, 0.0f);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
@@ -92,34 +96,38 @@ constexpr int kCaptionHeight = 36;
 }  // namespace
 
 void validateFigure(const FigureSpec& f) {
-  const std::string at = "figure '" + f.id + "'";
-  if (f.id.empty()) throw InputError("a figure has no id; add id = \"name\"");
+  const char* id = f.id.c_str();  // each message begins "figure 'ID': "
+  if (f.id.empty()) throw InputError(tr("a figure has no id; add id = \"name\""));
   // the id names the file DIR/ID.png: a plain name, so that no figure writes outside DIR
   const bool plain = f.id.size() <= 128 && f.id[0] != '.' && std::all_of(f.id.begin(), f.id.end(), [](char c) {
     return std::isalnum((unsigned char)c) || c == '.' || c == '_' || c == '-';
   });
   if (!plain)
-    throw InputError(at + ": id must be a plain file name (letters, digits, . _ -, not starting with a dot, at most 128); "
-                     "it names DIR/ID.png");
+    throw InputError(trf("figure '%s': id must be a plain file name (letters, digits, . _ -, not starting with a dot, at "
+                         "most 128); it names DIR/ID.png",
+                         id));
   if (f.width < 1 || f.height < 1 || f.width > 8192 || f.height > 8192)
-    throw InputError(at + ": size " + std::to_string(f.width) + "x" + std::to_string(f.height) + ": each side 1..8192");
-  if (f.supersample < 1 || f.supersample > 8) throw InputError(at + ": supersample must be 1..8");
+    throw InputError(trf("figure '%s': size %dx%d: each side 1..8192", id, f.width, f.height));
+  if (f.supersample < 1 || f.supersample > 8) throw InputError(trf("figure '%s': supersample must be 1..8", id));
   if (f.frames < 0 || f.frames > kMaxFigureFrames)
-    throw InputError(at + ": frames must be 0.." + std::to_string(kMaxFigureFrames) + " (0: a single render)");
-  if (!(f.dt > 0) || !std::isfinite(f.dt) || f.dt > 3600) throw InputError(at + ": dt must be a number of seconds in (0, 3600]");
+    throw InputError(trf("figure '%s': frames must be 0..%d (0: a single render)", id, int(kMaxFigureFrames)));
+  if (!(f.dt > 0) || !std::isfinite(f.dt) || f.dt > 3600)
+    throw InputError(trf("figure '%s': dt must be a number of seconds in (0, 3600]", id));
   if (f.layout != "side_by_side" && f.layout != "split")
-    throw InputError(at + ": layout '" + f.layout + "': give side_by_side or split");
-  if (f.layout == "split" && f.panels.size() != 2) throw InputError(at + ": a split figure needs exactly 2 panels");
+    throw InputError(trf("figure '%s': layout '%s': give side_by_side or split", id, f.layout.c_str()));
+  if (f.layout == "split" && f.panels.size() != 2)
+    throw InputError(trf("figure '%s': a split figure needs exactly 2 panels", id));
   if (!f.panels.empty() && (!f.aovs.empty() || f.frames > 0))
-    throw InputError(at + ": AOVs and frame sequences are for single renders, not panels");
+    throw InputError(trf("figure '%s': AOVs and frame sequences are for single renders, not panels", id));
   const PreparedStep s = prepare(f.step, f.sets);
   checkAovs(*s.step, f.aovs);
   for (const auto& p : f.panels) {
     prepare(f.step, panelSets(f, p));
     // OpenImageIO 2.4's render_text decodes UTF-8 wrongly (its issue #3933): CJK would come out garbled
     if (std::any_of(p.caption.begin(), p.caption.end(), [](char c) { return (unsigned char)c >= 0x80; }))
-      throw InputError(at + ": caption '" + p.caption + "' has non-ASCII text, which OpenImageIO 2.4 cannot draw; "
-                       "put Chinese captions in the slide, keep the figure's ASCII");
+      throw InputError(trf("figure '%s': caption '%s' has non-ASCII text, which OpenImageIO 2.4 cannot draw; put Chinese "
+                           "captions in the slide, keep the figure's ASCII",
+                           id, p.caption.c_str()));
   }
 }
 
@@ -145,7 +153,7 @@ void renderFigure(const FigureSpec& f, const std::string& out) {
   const int W = f.layout == "split" ? f.width : f.width * n, H = f.height + (captions ? kCaptionHeight : 0);
   OIIO::ImageBuf canvas(OIIO::ImageSpec(W, H, 4, OIIO::TypeDesc::FLOAT));
   OIIO::ImageBufAlgo::fill(canvas, {0.0f, 0.0f, 0.0f, 1.0f});
-  const std::string font = resolveInput("caption font", "cjk_font");
+  const std::string font = resolveInput(tr("caption font"), "cjk_font");
   for (int k = 0; k < n; ++k) {
     const OIIO::ImageBuf panel = asImage(renderPanel(f, panelSets(f, f.panels[size_t(k)])), f.width, f.height);
     if (f.layout == "split") {  // panel k fills its half of the one frame

@@ -10,6 +10,7 @@
 
 #include "common/commands/image_files.h"
 #include "common/gl/errors.h"
+#include "common/i18n/text.h"
 #include "common/os/atomic_file.h"
 #include "common/gl/tier.h"
 
@@ -38,11 +39,11 @@ Metadata renderMetadata(const Step& step, const ParamSet& p, int w, int h) {
 RenderJob jobFromMetadata(const Metadata& m) {
   auto step = m.find("cglab.step"), size = m.find("cglab.size");
   if (step == m.end() || size == m.end())
-    throw InputError("the image carries no CG Lab metadata (cglab.step, cglab.size); use a PNG written by cglab render");
+    throw InputError(tr("the image carries no CG Lab metadata (cglab.step, cglab.size); use a PNG written by cglab render"));
   RenderJob job;
   job.step = step->second;
   if (std::sscanf(size->second.c_str(), "%dx%d", &job.width, &job.height) != 2)
-    throw InputError("metadata cglab.size '" + size->second + "' is not WxH");
+    throw InputError(trf("metadata cglab.size '%s' is not WxH", size->second.c_str()));
   const std::string prefix = "cglab.param.";
   for (const auto& [k, v] : m)
     if (k.rfind(prefix, 0) == 0) job.sets.push_back(k.substr(prefix.size()) + "=" + v);
@@ -60,10 +61,9 @@ FrameStats Headless::draw(Step& step, const ParamSet& p, gl::Framebuffer& fb, Me
   FrameStats s = renderer_->drawFrame(step, p, fb, m);
   if (!s.errors.empty()) {
     std::string first = s.errors.front().substr(0, s.errors.front().find('\n'));
-    throw InputError("shader does not compile: " + first + "; fix the shader (cglab run shows the whole log)");
+    throw InputError(trf("shader does not compile: %s; fix the shader (cglab run shows the whole log)", first.c_str()));
   }
-  gl::throwOnGlError("the colour pass of step " + step.info().id + " at " + std::to_string(fb.width()) + "x" +
-                     std::to_string(fb.height()));
+  gl::throwOnGlError(trf("the colour pass of step %s at %dx%d", step.info().id.c_str(), fb.width(), fb.height()));
   return s;
 }
 
@@ -112,17 +112,17 @@ std::vector<std::string> render(const RenderJob& job, const Metadata& extra) {
   // everything that can be wrong with the input is checked before anything is drawn or written
   PreparedStep s = prepare(job.step, job.sets);
   checkAovs(*s.step, job.aovs);
-  if (job.out.empty()) throw InputError("render: no output given; add -o PATH (writes PATH.png)");
+  if (job.out.empty()) throw InputError(tr("render: no output given; add -o PATH (writes PATH.png)"));
   const fs::path base(job.out);
   if (base.has_parent_path() && !fs::is_directory(base.parent_path()))
-    throw InputError("-o " + job.out + ": folder '" + base.parent_path().string() + "' does not exist; create it");
+    throw InputError(trf("-o %s: folder '%s' does not exist; create it", job.out.c_str(), base.parent_path().c_str()));
   if (job.width < 1 || job.height < 1 || job.width > 16384 || job.height > 16384)
-    throw InputError("--size " + std::to_string(job.width) + "x" + std::to_string(job.height) +
-                     ": each side must be 1..16384");
+    throw InputError(trf("--size %dx%d: each side must be 1..16384", job.width, job.height));
   if (job.frames > 0 && !s.params.has("time"))
-    throw InputError("--frames: step " + s.step->info().id + " has no time parameter, so every frame would be the same; drop --frames");
-  if (!(job.dt > 0) || !std::isfinite(job.dt)) throw InputError("--dt must be a positive number of seconds");
-  if (job.counters && job.frames > 0) throw InputError("--counters measures one frame: drop --frames, or --counters");
+    throw InputError(trf("--frames: step %s has no time parameter, so every frame would be the same; drop --frames",
+                         s.step->info().id.c_str()));
+  if (!(job.dt > 0) || !std::isfinite(job.dt)) throw InputError(tr("--dt must be a positive number of seconds"));
+  if (job.counters && job.frames > 0) throw InputError(tr("--counters measures one frame: drop --frames, or --counters"));
   const double t0 = job.frames > 0 ? s.params.f("time") : 0;
   auto timeOf = [&](int frame) { return t0 + frame * job.dt; };
   if (job.frames > 0) {  // times grow with the frame: the last frame's is the one that can leave the range
@@ -131,10 +131,9 @@ std::vector<std::string> render(const RenderJob& job, const Metadata& extra) {
       last.setValue("time", {timeOf(job.frames - 1), 0, 0});
     } catch (const InputError& e) {
       const ParamDecl& d = s.params.decl("time");
-      char what[160];
-      std::snprintf(what, sizeof what, "--frames %d --dt %g: the last frame's time %g s is outside time ", job.frames,
-                    job.dt, timeOf(job.frames - 1));
-      throw InputError(what + d.rangeText() + "; render fewer frames, a smaller --dt or an earlier time");
+      throw InputError(trf("--frames %d --dt %g: the last frame's time %g s is outside time %s; render fewer frames, a "
+                           "smaller --dt or an earlier time",
+                           job.frames, job.dt, timeOf(job.frames - 1), d.rangeText().c_str()));
     }
   }
   Headless& h = Headless::get();
@@ -154,7 +153,7 @@ std::vector<std::string> render(const RenderJob& job, const Metadata& extra) {
       const auto rgb = fb.readColor();
       std::vector<std::pair<std::string, std::vector<float>>> aovs;
       for (const auto& a : job.aovs) aovs.emplace_back(a, h.renderer().renderAov(*s.step, s.params, fb, a));
-      gl::throwOnGlError("the AOV passes and read-backs of step " + s.step->info().id);
+      gl::throwOnGlError(trf("the AOV passes and read-backs of step %s", s.step->info().id.c_str()));
       for (const auto& [name, data] : aovs) {
         written.push_back(out + "." + name + ".exr");
         writeExr(written.back(), job.width, job.height, data);

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "common/gl/glfw_context.h"
+#include "common/i18n/text.h"
 
 namespace cglab::gl {
 
@@ -17,13 +18,14 @@ class GlfwContext final : public HeadlessContext::Backend {
  public:
   explicit GlfwContext(bool debug) {
     if (!glfwInit())
-      throw std::runtime_error("headless OpenGL (GLFW): GLFW found no display; set DISPLAY or run under xvfb-run "
-                               "(on Linux, the EGL build draws without one)");
+      throw std::runtime_error(tr("headless OpenGL (GLFW): GLFW found no display; set DISPLAY or run under xvfb-run "
+                                  "(on Linux, the EGL build draws without one)"));
     std::string tried;
     window_ = openContextWindow(1, 1, "CG Lab (headless)", false, debug, tried);
     if (!window_)
-      throw std::runtime_error("headless OpenGL (GLFW): no " + tried +
-                               " context here; CG Lab needs GL 4.5 core, GL 4.1 core or OpenGL ES 3.0");
+      throw std::runtime_error(trf("headless OpenGL (GLFW): no %s context here; CG Lab needs GL 4.5 core, GL 4.1 core or "
+                                   "OpenGL ES 3.0",
+                                   tried.c_str()));
     if (debug) installDebugOutput();
   }
   ~GlfwContext() override { glfwDestroyWindow(window_); }  // GLFW itself stays: a window may still use it

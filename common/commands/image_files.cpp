@@ -18,22 +18,22 @@ namespace {
 
 void writeWith(const std::string& path, const ImageSpec& spec, const void* data) {
   auto out = ImageOutput::create(path);
-  if (!out) throw std::runtime_error("OpenImageIO cannot write " + path + ": " + geterror());
+  if (!out) throw std::runtime_error(trf("OpenImageIO cannot write %s: %s", path.c_str(), geterror().c_str()));
   if (!out->open(path, spec) || !out->write_image(spec.format, data) || !out->close())
-    throw std::runtime_error("OpenImageIO failed writing " + path + ": " + out->geterror());
+    throw std::runtime_error(trf("OpenImageIO failed writing %s: %s", path.c_str(), out->geterror().c_str()));
 }
 
 }  // namespace
 
 void writeAnimatedGif(const std::string& path, const std::vector<Image>& frames, int fps) {
-  if (frames.empty()) throw InputError("animation " + path + ": no frames; export the sequence first");
+  if (frames.empty()) throw InputError(trf("animation %s: no frames; export the sequence first", path.c_str()));
   const Image& first = frames.front();
   for (const Image& f : frames)
     if (f.width != first.width || f.height != first.height || f.channels != first.channels)
-      throw InputError("animation " + path + ": the frames differ in size or channels; export them again");
+      throw InputError(trf("animation %s: the frames differ in size or channels; export them again", path.c_str()));
   writeAtomically(path, [&](const std::string& tmp) {
     auto out = ImageOutput::create(tmp);
-    if (!out || !out->supports("multiimage")) throw std::runtime_error("OpenImageIO cannot write animated " + path);
+    if (!out || !out->supports("multiimage")) throw std::runtime_error(trf("OpenImageIO cannot write animated %s", path.c_str()));
     ImageSpec spec(first.width, first.height, first.channels, TypeDesc::UINT8);
     spec.attribute("FramesPerSecond", TypeRational, std::array<int, 2>{fps, 1}.data());
     spec.attribute("oiio:LoopCount", 0);  // forever
@@ -43,7 +43,8 @@ void writeAnimatedGif(const std::string& path, const std::vector<Image>& frames,
       if (i > 0 && !out->open(tmp, spec, ImageOutput::AppendSubimage)) throw std::runtime_error("OpenImageIO: " + out->geterror());
       if (!out->write_image(TypeDesc::FLOAT, frames[i].pixels.data())) throw std::runtime_error("OpenImageIO: " + out->geterror());
     }
-    if (!out->close()) throw std::runtime_error("OpenImageIO failed writing " + path + ": " + out->geterror());
+    if (!out->close())
+      throw std::runtime_error(trf("OpenImageIO failed writing %s: %s", path.c_str(), out->geterror().c_str()));
   });
 }
 

@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "common/commands/command_line.h"
+#include "common/i18n/text.h"
 #include "common/image/image_io.h"
 #include "common/image/normalmap.h"
 #include "common/params/params.h"
@@ -37,8 +38,9 @@ double parseScale(const std::string& text) {
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
   if (text.empty() || ec != std::errc() || end != text.data() + text.size() || !std::isfinite(v) ||
       std::abs(v) > kMaxScale)
-    throw InputError("--scale '" + text + "': give the height of full white in texel widths, a number with |S| <= " +
-                     shortest(kMaxScale) + ", e.g. --scale 4");
+    throw InputError(trf("--scale '%s': give the height of full white in texel widths, a number with |S| <= %s, e.g. "
+                         "--scale 4",
+                         text.c_str(), shortest(kMaxScale).c_str()));
   return v;
 }
 
@@ -60,21 +62,22 @@ bool parse(const std::vector<std::string>& args, Options& o) {
   if (!scale.empty()) o.recipe.scale = parseScale(scale);
   if (method == "sobel") o.recipe.method = SlopeMethod::Sobel;
   else if (method == "forward") o.recipe.method = SlopeMethod::Forward;
-  else if (!method.empty() && method != "central") throw InputError("--method '" + method + "': give central, sobel or forward");
-  if (!bits.empty() && bits != "8" && bits != "16") throw InputError("--bits '" + bits + "': give 8 or 16");
+  else if (!method.empty() && method != "central")
+    throw InputError(trf("--method '%s': give central, sobel or forward", method.c_str()));
+  if (!bits.empty() && bits != "8" && bits != "16") throw InputError(trf("--bits '%s': give 8 or 16", bits.c_str()));
   if (!bits.empty()) o.recipe.bits = std::stoi(bits);
   if (convention == "dx") o.recipe.convention = NormalConvention::DirectX;
   else if (!convention.empty() && convention != "gl")
-    throw InputError("--convention '" + convention + "': give gl (green = +v) or dx (green = -v)");
-  if (o.height.empty()) throw InputError("normalmap needs --from-height H.png, the grey height map to convert");
-  if (o.out.empty()) throw InputError("normalmap needs -o N.png, the normal map to write");
-  if (fs::path(o.out).extension() != ".png") throw InputError("-o '" + o.out + "': give a file name ending in .png");
+    throw InputError(trf("--convention '%s': give gl (green = +v) or dx (green = -v)", convention.c_str()));
+  if (o.height.empty()) throw InputError(tr("normalmap needs --from-height H.png, the grey height map to convert"));
+  if (o.out.empty()) throw InputError(tr("normalmap needs -o N.png, the normal map to write"));
+  if (fs::path(o.out).extension() != ".png") throw InputError(trf("-o '%s': give a file name ending in .png", o.out.c_str()));
   const fs::path folder = fs::path(o.out).parent_path();
   if (!folder.empty() && !fs::is_directory(folder))
-    throw InputError("-o '" + o.out + "': folder '" + folder.string() + "' does not exist; create it first");
+    throw InputError(trf("-o '%s': folder '%s' does not exist; create it first", o.out.c_str(), folder.c_str()));
   std::error_code ec;
   if (fs::equivalent(o.height, o.out, ec))
-    throw InputError("-o '" + o.out + "' is the height map itself; give another file name");
+    throw InputError(trf("-o '%s' is the height map itself; give another file name", o.out.c_str()));
   return true;
 }
 
@@ -85,9 +88,10 @@ int runNormalmapCmd(const std::vector<std::string>& args) {
   if (!parse(args, o)) return 0;
   const glm::ivec2 size = writeNormalMapFromHeight(o.height, o.out, o.recipe);
   const char* methods[] = {"central", "sobel", "forward"};
-  std::printf("wrote %s (%dx%d, RGB%d, %s, scale %s, %s convention)\n", o.out.c_str(), size.x, size.y,
-              o.recipe.bits, methods[int(o.recipe.method)], shortest(o.recipe.scale).c_str(),
-              o.recipe.convention == NormalConvention::OpenGL ? "gl" : "dx");
+  std::printf("%s\n", trf("wrote %s (%dx%d, RGB%d, %s, scale %s, %s convention)", o.out.c_str(), size.x, size.y,
+                           o.recipe.bits, methods[int(o.recipe.method)], shortest(o.recipe.scale).c_str(),
+                           o.recipe.convention == NormalConvention::OpenGL ? "gl" : "dx")
+                           .c_str());
   return 0;
 }
 

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <vector>
 
+#include "common/i18n/text.h"
 #include "common/image/image_io.h"
 #include "common/os/atomic_file.h"
 #include "common/os/process.h"
@@ -29,7 +30,7 @@ namespace {
 // The frames a strip shows, after checking the spec's own numbers.
 int shownFrames(int frames, const FilmstripSpec& spec) {
   if (spec.count < 1 || spec.every < 1 || spec.zoom < 1 || spec.zoom > 64 || spec.gap < 0)
-    throw InputError("filmstrip: count, every and zoom (1..64) must be at least 1 and gap at least 0");
+    throw InputError(tr("filmstrip: count, every and zoom (1..64) must be at least 1 and gap at least 0"));
   return std::min(spec.count, (frames + spec.every - 1) / spec.every);
 }
 
@@ -37,26 +38,26 @@ int shownFrames(int frames, const FilmstripSpec& spec) {
 
 void checkFilmstrip(int frames, int fw, int fh, const FilmstripSpec& spec) {
   const int shown = shownFrames(frames, spec);
-  if (shown < 1) throw InputError("filmstrip: no frames; render with --frames N first");
+  if (shown < 1) throw InputError(tr("filmstrip: no frames; render with --frames N first"));
   const int cw = spec.w > 0 ? spec.w : fw - spec.x, ch = spec.h > 0 ? spec.h : fh - spec.y;
   if (spec.x < 0 || spec.y < 0 || cw < 1 || ch < 1 || spec.x + cw > fw || spec.y + ch > fh)
-    throw InputError("filmstrip: crop " + std::to_string(spec.x) + "," + std::to_string(spec.y) + " " +
-                     std::to_string(cw) + "x" + std::to_string(ch) + " lies outside the " + std::to_string(fw) + "x" +
-                     std::to_string(fh) + " frames; give one inside them");
+    throw InputError(trf("filmstrip: crop %d,%d %dx%d lies outside the %dx%d frames; give one inside them", spec.x, spec.y,
+                         cw, ch, fw, fh));
   const long long w = shown * (long long)cw * spec.zoom + (shown - 1LL) * spec.gap, h = (long long)ch * spec.zoom;
   if (w > 16384 || h > 16384)
-    throw InputError("filmstrip: " + std::to_string(w) + "x" + std::to_string(h) +
-                     " px is too large (16384 a side); show fewer frames, crop or zoom less, or render smaller");
+    throw InputError(trf("filmstrip: %lldx%lld px is too large (16384 a side); show fewer frames, crop or zoom less, or "
+                         "render smaller",
+                         w, h));
 }
 
 void writeFilmstrip(const std::string& base, int frames, const FilmstripSpec& spec, const std::string& out) {
   const int shown = shownFrames(frames, spec);
-  if (shown < 1) throw InputError("filmstrip: no frames; render with --frames N first");
+  if (shown < 1) throw InputError(tr("filmstrip: no frames; render with --frames N first"));
   std::vector<Image> images;
   for (int k = 0; k < shown; ++k) {
     images.push_back(readImage(sequenceFrame(base, k * spec.every)));  // InputError naming a missing frame
     if (images.back().width != images[0].width || images.back().height != images[0].height)
-      throw InputError("filmstrip: " + sequenceFrame(base, k * spec.every) + " differs in size from frame 0");
+      throw InputError(trf("filmstrip: %s differs in size from frame 0", sequenceFrame(base, k * spec.every).c_str()));
   }
   const int fw = images[0].width, fh = images[0].height;
   checkFilmstrip(frames, fw, fh, spec);
@@ -84,9 +85,10 @@ void writeFilmstrip(const std::string& base, int frames, const FilmstripSpec& sp
 bool haveFfmpeg() { return !findExecutable("ffmpeg").empty(); }
 
 void writeMp4(const std::string& base, int frames, double fps, const std::string& out) {
-  if (!haveFfmpeg()) throw InputError("mp4: ffmpeg is not installed; apt-get install ffmpeg, or drop the MP4");
-  if (frames < 1 || !(fps > 0) || !std::isfinite(fps)) throw InputError("mp4: needs at least one frame and fps > 0");
-  if (!fs::exists(sequenceFrame(base, 0))) throw InputError("mp4: no frame " + sequenceFrame(base, 0) + "; render it first");
+  if (!haveFfmpeg()) throw InputError(tr("mp4: ffmpeg is not installed; apt-get install ffmpeg, or drop the MP4"));
+  if (frames < 1 || !(fps > 0) || !std::isfinite(fps)) throw InputError(tr("mp4: needs at least one frame and fps > 0"));
+  if (!fs::exists(sequenceFrame(base, 0)))
+    throw InputError(trf("mp4: no frame %s; render it first", sequenceFrame(base, 0).c_str()));
   std::string pattern;  // ffmpeg's image-sequence pattern: a literal % is %%
   for (char c : base) pattern += c == '%' ? std::string("%%") : std::string(1, c);
   pattern += ".%04d.png";
@@ -107,7 +109,7 @@ void writeMp4(const std::string& base, int frames, double fps, const std::string
     std::error_code ec;
     fs::remove(log, ec);
     if (!ffmpeg.succeeded() || !fs::exists(tmp))
-      throw InputError("mp4: ffmpeg failed" + (last.empty() ? std::string() : ": " + last));
+      throw InputError(last.empty() ? tr("mp4: ffmpeg failed") : trf("mp4: ffmpeg failed: %s", last.c_str()));
   });
 }
 

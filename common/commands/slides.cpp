@@ -14,6 +14,7 @@
 #include "common/commands/cli.h"
 #include "common/commands/figure.h"
 #include "common/commands/image_files.h"
+#include "common/i18n/text.h"
 #include "common/os/atomic_file.h"
 #include "common/os/process.h"
 #include "common/bench/bench.h"
@@ -67,7 +68,8 @@ std::string codeBlock(const fs::path& file, const std::string& first, const std:
     body += line + "\n";
   }
   if (body.empty() || (!last.empty() && !done))
-    throw InputError(at + ": " + file.string() + " has no lines from \"" + first + "\" to \"" + last + "\"; fix the anchors");
+    throw InputError(trf("%s: %s has no lines from \"%s\" to \"%s\"; fix the anchors", at.c_str(), file.c_str(), first.c_str(),
+                         last.c_str()));
   const std::string lang = file.extension() == ".cpp" || file.extension() == ".h" ? "cpp" : "glsl";
   return "```" + lang + "\n" + body + "```\n";
 }
@@ -92,8 +94,10 @@ std::string measuredNumbers(const std::string& line, const nlohmann::json* measu
       out += m[0].str();
       continue;
     }
-    const std::string key = m[1], field = m[4], missing = at + ": " + m[0].str() +
-        " is not in what the benches recorded; name the bench that records '" + key + "' in the slide's notes (`cglab bench ID`)";
+    const std::string key = m[1], field = m[4],
+                      missing = trf("%s: %s is not in what the benches recorded; name the bench that records '%s' in the "
+                                    "slide's notes (`cglab bench ID`)",
+                                    at.c_str(), m[0].str().c_str(), key.c_str());
     if (!measured->contains(key)) throw InputError(missing);
     const nlohmann::json* row = &(*measured)[key];
     if (m[2].matched) {  // the row of a series whose field m[2] is m[3]
@@ -115,7 +119,8 @@ std::string measuredNumbers(const std::string& line, const nlohmann::json* measu
   size_t opened = 0;
   for (size_t k = line.find("{{"); k != std::string::npos; k = line.find("{{", k + 2)) ++opened;
   if (opened != placeholders)
-    throw InputError(at + ": a {{...}} that is not a measured number {{KEY[name=value].field*scale:%.Nf}}; fix it");
+    throw InputError(trf("%s: a {{...}} that is not a measured number %s; fix it", at.c_str(),  // the form has a %: a value
+                         "{{KEY[name=value].field*scale:%.Nf}}"));
   return out + std::string(begin, line.cend());
 }
 
@@ -126,7 +131,7 @@ std::string resolveDeck(const std::string& deckPath, const std::string& figureDi
   static const std::regex code(R"re(^<!--\s*code:\s*(\S+)(?:\s+"([^"]*)"\s+"([^"]*)")?\s*-->\s*$)re");
   static const std::regex figure(R"(!\[([^\]]*)\]\((figure|plot|animation):([^)\s]+)\))");
   const std::string plotScript = readText(CGLAB_SOURCE_DIR "/slides/plots.py");
-  if (!fs::exists(deckPath)) throw InputError("deck '" + deckPath + "' does not exist");
+  if (!fs::exists(deckPath)) throw InputError(trf("deck '%s' does not exist", deckPath.c_str()));
   std::istringstream in(readText(deckPath));
   std::string line, out;
   int n = 0;
@@ -135,7 +140,7 @@ std::string resolveDeck(const std::string& deckPath, const std::string& figureDi
     std::smatch m;
     if (std::regex_match(line, m, code)) {
       const fs::path file = fs::path(CGLAB_SOURCE_DIR) / m[1].str();
-      if (!fs::is_regular_file(file)) throw InputError(at + ": code file " + m[1].str() + " does not exist");
+      if (!fs::is_regular_file(file)) throw InputError(trf("%s: code file %s does not exist", at.c_str(), m[1].str().c_str()));
       out += codeBlock(file, m[2].str(), m[3].str(), at);
       continue;
     }
@@ -145,13 +150,15 @@ std::string resolveDeck(const std::string& deckPath, const std::string& figureDi
       const bool isPlot = (*it)[2] == "plot";
       const std::string id = (*it)[3];
       if (!isPlot && std::find(figureIds.begin(), figureIds.end(), id) == figureIds.end())
-        throw InputError(at + ": figure '" + id + "' is not in slides/figures.toml; add it there or fix the id");
+        throw InputError(trf("%s: figure '%s' is not in slides/figures.toml; add it there or fix the id", at.c_str(), id.c_str()));
       if (isPlot && plotScript.find("\"" + id + "\"") == std::string::npos)
-        throw InputError(at + ": plot '" + id + "' is not one slides/plots.py draws; add it to PLOTS or fix the key");
+        throw InputError(trf("%s: plot '%s' is not one slides/plots.py draws; add it to PLOTS or fix the key", at.c_str(),
+                             id.c_str()));
       const bool isAnimation = (*it)[2] == "animation";  // a figure's sequence as an animated GIF
       const fs::path png = fs::path(isPlot ? plotDir : figureDir) / (id + (isAnimation ? ".gif" : ".png"));
       if (inlineFigures && !fs::exists(png))
-        throw InputError(at + ": " + (isPlot ? "plot '" : "figure '") + id + "' was not made in " + png.parent_path().string());
+        throw InputError(trf(isPlot ? "%s: plot '%s' was not made in %s" : "%s: figure '%s' was not made in %s", at.c_str(),
+                             id.c_str(), png.parent_path().c_str()));
       const std::string mime = isAnimation ? "image/gif" : "image/png";
       const std::string src = inlineFigures ? "data:" + mime + ";base64," + base64(readText(png)) : png.string();
       resolved += std::string(begin, (*it)[0].first) + "![" + (*it)[1].str() + "](" + src + ")";
@@ -173,7 +180,8 @@ std::string marpCli() {
       !runProcess({.argv = {"npm", "install", "--silent", "--no-audit", "--no-fund", "--prefix", tools, "@marp-team/marp-cli@4.5.1"},
                    .stdoutToStderr = true})
            .succeeded())
-    throw InputError("Marp CLI could not be installed with npm (@marp-team/marp-cli@4.5.1); install npm (apt-get install npm) and check access to its registry");
+    throw InputError(tr("Marp CLI could not be installed with npm (@marp-team/marp-cli@4.5.1); install npm (apt-get install "
+                        "npm) and check access to its registry"));
   return marp;
 }
 
@@ -185,7 +193,7 @@ void runMarp(const std::string& marp, const std::vector<std::string>& args, cons
     if (!runProcess({.argv = argv, .env = {"CHROME_PATH=" + std::string(kChromium)}, .stdoutFile = "/dev/null",
                      .stderrFile = out + ".log"})
              .succeeded())
-      throw std::runtime_error("marp failed building " + out + "; see " + out + ".log");
+      throw std::runtime_error(trf("marp failed building %s; see %s.log", out.c_str(), out.c_str()));
   });
   fs::remove(out + ".log");
 }
@@ -239,7 +247,7 @@ Layout layOut(const std::string& marp, const std::string& md, const fs::path& wo
   runMarp(marp, {"--html", "--template", "bare"}, md, html);
   std::string page = readText(html);
   const size_t body = page.rfind("</body>");
-  if (body == std::string::npos) throw std::runtime_error("marp wrote " + html + " without </body>");
+  if (body == std::string::npos) throw std::runtime_error(trf("marp wrote %s without </body>", html.c_str()));
   page.insert(body, std::string("<script>") + kFitScript + "</script>");
   std::ofstream(html, std::ios::binary) << page;
   const Finished chromium = runProcess({.argv = {kChromium, "--headless", "--no-sandbox", "--disable-gpu", "--hide-scrollbars",
@@ -252,7 +260,7 @@ Layout layOut(const std::string& marp, const std::string& md, const fs::path& wo
   std::smatch m;
   fs::remove(html);
   if (!chromium.succeeded() || !std::regex_search(dom, m, result))
-    throw std::runtime_error("Chromium could not lay out " + md + " to check that every slide fits");
+    throw std::runtime_error(trf("Chromium could not lay out %s to check that every slide fits", md.c_str()));
   std::string text = m[1].str();
   for (auto [from, to] : {std::pair<std::string, std::string>{"&quot;", "\""}, {"&lt;", "<"}, {"&gt;", ">"}, {"&amp;", "&"}})
     for (size_t at; (at = text.find(from)) != std::string::npos;) text.replace(at, from.size(), to);
@@ -260,8 +268,9 @@ Layout layOut(const std::string& marp, const std::string& md, const fs::path& wo
   Layout layout;
   layout.cjkBoxes = j["boxes"].get<bool>();
   for (const auto& s : j["slides"])
-    layout.overflowing.push_back("slide " + std::to_string(s["slide"].get<int>()) + " (" + s["heading"].get<std::string>() +
-                                 ") by " + std::to_string(s["px"].get<int>()) + " px (" + s["element"].get<std::string>() + ")");
+    layout.overflowing.push_back(trf("slide %d (%s) by %d px (%s)", s["slide"].get<int>(),
+                                     s["heading"].get<std::string>().c_str(), s["px"].get<int>(),
+                                     s["element"].get<std::string>().c_str()));
   return layout;
 }
 
@@ -270,29 +279,34 @@ Layout layOut(const std::string& marp, const std::string& md, const fs::path& wo
 void requireDeckTools() {
   if (runProcess({.argv = {"fc-list", ":lang=zh", "family"}, .stderrFile = "/dev/null", .captureStdout = true})
           .out.find_first_not_of(" \n") == std::string::npos)
-    throw InputError("no font with Chinese glyphs is installed, so the deck's Chinese would be boxes; install one (apt-get install fonts-noto-cjk)");
+    throw InputError(tr("no font with Chinese glyphs is installed, so the deck's Chinese would be boxes; install one "
+                        "(apt-get install fonts-noto-cjk)"));
   if (!fs::exists(kChromium))
-    throw InputError("the deck needs Chromium to check that every slide fits and to print the PDF; install it (apt-get install chromium)");
+    throw InputError(tr("the deck needs Chromium to check that every slide fits and to print the PDF; install it (apt-get "
+                        "install chromium)"));
 }
 
 void buildDeck(const std::string& md, const std::string& html, const std::string& pdf) {
   if (!fs::exists(kChromium))
-    throw InputError("the deck needs Chromium to check that every slide fits and to print the PDF; install it (apt-get install chromium)");
+    throw InputError(tr("the deck needs Chromium to check that every slide fits and to print the PDF; install it (apt-get "
+                        "install chromium)"));
   const std::string marp = marpCli();
   // the same Chromium lays out the check and prints the PDF: what fits here fits there
   const Layout layout = layOut(marp, md, fs::path(html).parent_path());
   if (layout.cjkBoxes)
-    throw InputError(md + ": Chromium draws its Chinese as boxes (no font with CJK glyphs that it can use); install one (apt-get install fonts-noto-cjk)");
+    throw InputError(trf("%s: Chromium draws its Chinese as boxes (no font with CJK glyphs that it can use); install one "
+                         "(apt-get install fonts-noto-cjk)",
+                         md.c_str()));
   if (!layout.overflowing.empty()) {
     std::string list;
     for (const auto& b : layout.overflowing) list += (list.empty() ? "" : "; ") + b;
-    throw InputError(md + ": " + std::to_string(layout.overflowing.size()) + " slides run past the slide: " + list +
-                     "; split, shorten or shrink them in slides/chapter10.md");
+    throw InputError(trf("%s: %zu slides run past the slide: %s; split, shorten or shrink them in slides/chapter10.md",
+                         md.c_str(), layout.overflowing.size(), list.c_str()));
   }
   runMarp(marp, {"--html"}, md, html);
-  std::printf("wrote %s (every slide fits)\n", html.c_str());
+  std::printf("%s\n", trf("wrote %s (every slide fits)", html.c_str()).c_str());
   runMarp(marp, {"--pdf", "--pdf-notes"}, md, pdf);
-  std::printf("wrote %s (speaker notes as PDF notes)\n", pdf.c_str());
+  std::printf("%s\n", trf("wrote %s (speaker notes as PDF notes)", pdf.c_str()).c_str());
 }
 
 int runSlides(const std::string& outDir) {
@@ -313,7 +327,7 @@ int runSlides(const std::string& outDir) {
       frames.push_back(readImage(figures + "/" + f.id + name));
     }
     writeAnimatedGif(figures + "/" + f.id + ".gif", frames, int(std::lround(1.0 / f.dt)));
-    std::printf("wrote %s/%s.gif (%d frames)\n", figures.c_str(), f.id.c_str(), f.frames);
+    std::printf("%s\n", trf("wrote %s/%s.gif (%d frames)", figures.c_str(), f.id.c_str(), f.frames).c_str());
   }
   // The benchmarks: those that record the plots' series and every one the deck's notes name (`cglab bench
   // 10.3`), each in a child whose tables go to a log; here one line each. Their series merged into bench.json.
@@ -327,19 +341,19 @@ int runSlides(const std::string& outDir) {
   nlohmann::json series = nlohmann::json::object();
   for (size_t k = 0; k < benches.size(); ++k) {
     const std::string id = benches[k], log = outDir + "/bench/" + id + ".txt", part = outDir + "/bench/" + id + ".json";
-    std::printf("[bench %zu/%zu] cglab bench %-6s ", k + 1, benches.size(), id.c_str());
+    std::printf("%s", trf("[bench %zu/%zu] cglab bench %-6s ", k + 1, benches.size(), id.c_str()).c_str());
     std::fflush(stdout);
     const auto t0 = bench::Clock::now();
     if (!runProcess({.argv = {CGLAB_BUILD_DIR "/cglab", "bench", id, "-o", part}, .stdoutFile = log}).succeeded())
-      throw std::runtime_error("cglab bench " + id + " failed; its output is in " + log);
-    std::printf("ok  %.0f s, tables in %s\n", bench::msSince(t0) / 1000, log.c_str());
+      throw std::runtime_error(trf("cglab bench %s failed; its output is in %s", id.c_str(), log.c_str()));
+    std::printf("%s\n", trf("ok  %.0f s, tables in %s", bench::msSince(t0) / 1000, log.c_str()).c_str());
     std::fflush(stdout);  // before plots.py writes to the same output
     const nlohmann::json recorded = nlohmann::json::parse(readText(part));  // kept: items() only refers to it
     for (const auto& [key, value] : recorded.items()) series[key] = value;
   }
   writeTextAtomically(json, series.dump(1) + "\n");
   if (!runProcess({.argv = {"/usr/bin/python3", CGLAB_SOURCE_DIR "/slides/plots.py", json, plots}}).succeeded())
-    throw InputError("slides/plots.py failed; it needs Debian's python3-matplotlib (apt-get install python3-matplotlib)");
+    throw InputError(tr("slides/plots.py failed; it needs Debian's python3-matplotlib (apt-get install python3-matplotlib)"));
   const fs::path md = fs::path(outDir) / "chapter10.md";
   writeTextAtomically(md.string(), resolveDeck(deck, figures, plots, ids, true, &series));
   buildDeck(md.string(), (fs::path(outDir) / "chapter10.html").string(), (fs::path(outDir) / "chapter10.pdf").string());

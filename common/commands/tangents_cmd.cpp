@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/commands/command_line.h"
+#include "common/i18n/text.h"
 #include "common/params/params.h"
 #include "common/scene/mesh_file.h"
 
@@ -77,9 +78,10 @@ int runTangentsCmd(const std::vector<std::string>& args) {
   app.add_option("file", files, "the mesh: .obj, .gltf or .glb")->type_name("FILE");
   addJsonFlag(app, json);
   if (!parseCommand(app, args)) return 0;
-  if (files.empty()) throw InputError("tangents needs a mesh file; see cglab tangents --help");
+  if (files.empty()) throw InputError(tr("tangents needs a mesh file; see cglab tangents --help"));
   if (files.size() > 1)
-    throw InputError("tangents takes one mesh file, got '" + files[0] + "' and '" + files[1] + "'; see cglab tangents --help");
+    throw InputError(trf("tangents takes one mesh file, got '%s' and '%s'; see cglab tangents --help", files[0].c_str(),
+                         files[1].c_str()));
   const FileMesh obj = loadMeshFile(files[0], Position | Normal | UV | Tangent);
   if (json) printJson(obj);
   else printTable(obj);

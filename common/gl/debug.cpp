@@ -5,6 +5,7 @@
 #include "common/gl/context.h"
 #include "common/gl/gl.h"
 #include "common/gl/tier.h"
+#include "common/i18n/text.h"
 
 namespace cglab::gl {
 
@@ -18,7 +19,7 @@ void GLAPIENTRY onMessage(GLenum source, GLenum type, GLuint, GLenum severity, G
   if (type != GL_DEBUG_TYPE_ERROR && severity != GL_DEBUG_SEVERITY_HIGH) return;
   ++g_errors;
   g_last = msg;
-  std::fprintf(stderr, "GL error: %s\n", msg);
+  std::fprintf(stderr, "%s\n", trf("GL error: %s", msg).c_str());
 }
 }  // namespace
 

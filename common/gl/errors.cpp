@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "common/gl/gl.h"
+#include "common/i18n/text.h"
 
 namespace cglab::gl {
 
@@ -36,8 +37,8 @@ void throwOnGlError(const std::string& what) {
     names += (names.empty() ? "" : ", ") + std::string(errorName(e));
   }
   if (names.empty()) return;
-  throw std::runtime_error(names + " in " + what + "; nothing was written" +
-                           (oom ? " (the GL ran out of memory: render smaller)" : ""));
+  throw std::runtime_error(trf("%s in %s; nothing was written%s", names.c_str(), what.c_str(),
+                               oom ? tr(" (the GL ran out of memory: render smaller)").c_str() : ""));
 }
 
 void clearGlErrors() {

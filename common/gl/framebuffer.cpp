@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "common/gl/tier.h"
+#include "common/i18n/text.h"
 
 namespace cglab::gl {
 
@@ -22,15 +23,14 @@ void Framebuffer::create() {
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
   if (w_ < 1 || h_ < 1 || w_ > maxSize || h_ > maxSize)
-    throw std::invalid_argument("framebuffer size " + std::to_string(w_) + "x" + std::to_string(h_) +
-                                " outside 1.." + std::to_string(maxSize));
+    throw std::invalid_argument(trf("framebuffer size %dx%d outside 1..%d", w_, h_, int(maxSize)));
   glGenFramebuffers(1, &fbo_);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
   color_ = attach(GL_COLOR_ATTACHMENT0, format_ == ColorFormat::Float ? GL_RGBA32F : GL_RGBA8);
   depth_ = attach(GL_DEPTH_ATTACHMENT, GL_DEPTH_COMPONENT24);
   bind(false);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw std::runtime_error("framebuffer incomplete");
+    throw std::runtime_error(tr("framebuffer incomplete"));
 }
 
 GLuint Framebuffer::attach(GLenum attachment, GLenum format) const {

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "common/gl/tier.h"
+#include "common/i18n/text.h"
 
 namespace cglab::gl {
 
@@ -22,7 +23,7 @@ GLFWwindow* openContextWindow(int width, int height, const char* title, bool vis
     if (GLFWwindow* win = glfwCreateWindow(width, height, title, nullptr, nullptr)) {
       glfwMakeContextCurrent(win);
       if (!loadContext(t, reinterpret_cast<GetProc>(glfwGetProcAddress)))
-        throw std::runtime_error(std::string("the ") + tierName(t) + " GLFW context's entry points did not load");
+        throw std::runtime_error(trf("the %s GLFW context's entry points did not load", tierName(t)));
       return win;
     }
     tried += (tried.empty() ? "" : ", ") + std::string(tierName(t));

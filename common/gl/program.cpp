@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "common/gl/tier.h"
+#include "common/i18n/text.h"
 
 namespace cglab::gl {
 
@@ -31,7 +32,7 @@ std::string infoLog(GLuint object, GetIv getiv, GetLog getLog) {
 
 std::string readFile(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
-  if (!in) throw std::runtime_error(p.string() + ": cannot read shader file");
+  if (!in) throw std::runtime_error(trf("%s: cannot read shader file", p.string().c_str()));
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
@@ -40,17 +41,19 @@ std::string readFile(const fs::path& p) {
 GLenum stageOf(const std::string& path) {
   const std::string ext = fs::path(path).extension().string();
   const Capabilities& c = capabilities();
-  auto lacks = [&](const char* what) {
-    return std::runtime_error(path + ": " + tierName(c.tier) + " has no " + what + " (docs/architecture.md, \"GL tiers\")");
+  auto lacks = [&](const char* format) {  // "%s: %s has no ... shaders (...)": the file, the tier
+    return std::runtime_error(trf(format, path.c_str(), tierName(c.tier)));
   };
   if (ext == ".vert") return GL_VERTEX_SHADER;
   if (ext == ".frag") return GL_FRAGMENT_SHADER;
-  if (ext == ".geom" && !c.geometryShaders) throw lacks("geometry shaders");
+  if (ext == ".geom" && !c.geometryShaders)
+    throw lacks("%s: %s has no geometry shaders (docs/architecture.md, \"GL tiers\")");
   if (ext == ".geom") return GL_GEOMETRY_SHADER;
-  if ((ext == ".tesc" || ext == ".tese") && !c.tessellation) throw lacks("tessellation shaders");
+  if ((ext == ".tesc" || ext == ".tese") && !c.tessellation)
+    throw lacks("%s: %s has no tessellation shaders (docs/architecture.md, \"GL tiers\")");
   if (ext == ".tesc") return GL_TESS_CONTROL_SHADER;
   if (ext == ".tese") return GL_TESS_EVALUATION_SHADER;
-  throw std::runtime_error(path + ": unknown shader stage (use .vert .frag .geom .tesc .tese)");
+  throw std::runtime_error(trf("%s: unknown shader stage (use .vert .frag .geom .tesc .tese)", path.c_str()));
 }
 
 // Appends `file`, its includes expanded in place, to `out`, and for every line written where it came from.
@@ -59,7 +62,7 @@ GLenum stageOf(const std::string& path) {
 // lines names the right file and line for both.
 void expand(const fs::path& file, std::vector<fs::path>& files, std::vector<SourceLine>& lines, std::ostringstream& out,
             const std::string& preamble, std::vector<SamplerBinding>& samplers, int depth) {
-  if (depth > 16) throw std::runtime_error(file.string() + ": #include nested too deep (a cycle?)");
+  if (depth > 16) throw std::runtime_error(trf("%s: #include nested too deep (a cycle?)", file.string().c_str()));
   const int id = int(files.size());
   files.push_back(file);
   std::istringstream in(readFile(file));
@@ -72,8 +75,8 @@ void expand(const fs::path& file, std::vector<fs::path>& files, std::vector<Sour
   auto include = [&](const std::string& name) {
     const fs::path target = shaderRoot() / name;
     if (!fs::exists(target))
-      throw std::runtime_error(file.string() + ":" + std::to_string(n) + ": #include \"" + name + "\" not found under " +
-                               shaderRoot().string());
+      throw std::runtime_error(trf("%s:%d: #include \"%s\" not found under %s", file.string().c_str(), n, name.c_str(),
+                                   shaderRoot().string().c_str()));
     expand(target, files, lines, out, "", samplers, depth + 1);
   };
   while (std::getline(in, line)) {
@@ -123,7 +126,7 @@ std::string mapLog(const std::string& log, const std::vector<fs::path>& files, c
         line = m.prefix().str() + files[size_t(lines[at].file)].string() + ":" + std::to_string(lines[at].line) +
                m.suffix().str();
       else if (at < lines.size())
-        line = m.prefix().str() + "(the generated #defines)" + m.suffix().str();
+        line = m.prefix().str() + tr("(the generated #defines)") + m.suffix().str();
     }
     out += line + "\n";
   }
@@ -189,7 +192,7 @@ bool Program::build() {
       glDeleteProgram(prog);
       std::string names;
       for (const auto& s : stages_) names += (names.empty() ? "" : " + ") + s;
-      throw std::runtime_error(names + ": link error: " + std::string(log.c_str()));
+      throw std::runtime_error(trf("%s: link error: %s", names.c_str(), log.c_str()));
     }
     cleanup();
     glUseProgram(prog);

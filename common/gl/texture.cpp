@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "common/gl/tier.h"
+#include "common/i18n/text.h"
 
 namespace cglab::gl {
 
@@ -31,12 +32,12 @@ Texture::Texture(const Image& img, const TextureOptions& opt) : width(img.width)
   GLint maxSize = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
   if (img.width > maxSize || img.height > maxSize)
-    throw std::invalid_argument("image of " + std::to_string(img.width) + "x" + std::to_string(img.height) +
-                                " exceeds GL_MAX_TEXTURE_SIZE " + std::to_string(maxSize) + "; give a smaller image");
+    throw std::invalid_argument(trf("image of %dx%d exceeds GL_MAX_TEXTURE_SIZE %d; give a smaller image", img.width,
+                                    img.height, int(maxSize)));
   const size_t w = size_t(img.width), h = size_t(img.height), c = size_t(img.channels);
   if (opt.normalMap && c == 1)
-    throw std::invalid_argument("a one-channel image is not a normal map (one number a texel is a height); give an "
-                                "RGB or RG normal map, or make one: cglab normalmap --from-height H.png -o N.png");
+    throw std::invalid_argument(tr("a one-channel image is not a normal map (one number a texel is a height); give an "
+                                   "RGB or RG normal map, or make one: cglab normalmap --from-height H.png -o N.png"));
   // RGBA, rows flipped so that image row 0 lands at v = 1; grey images fill RGB, A = 1
   std::vector<float> rgba(w * h * 4);
   double lengths = 0;

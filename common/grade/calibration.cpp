@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "common/i18n/text.h"
 #include "common/os/temp_dir.h"
 
 namespace cglab::grade {
@@ -20,7 +21,9 @@ std::vector<CheckRow> checkAssignment(Grader& grader) {
   rows.push_back(sol);
   // the starter kit as handed out: it must compile (students run it first) and must not pass
   CheckRow kit{"starter", "(kit)", grader.grade(tmp / "kit"), false, ""};
-  const bool compiles = kit.result.output.find("does not compile") == std::string::npos;
+  // the summary's line, in the report's language (tr: the grader wrote it so)
+  const bool compiles =
+      kit.result.output.find(tr("Your shader does not compile, so every test it runs in scores 0:")) == std::string::npos;
   kit.ok = compiles && !kit.result.internalError && kit.result.score < kit.result.maxScore;
   kit.verdict = kit.ok ? "compiles, not full marks" : compiles ? "must not score full marks" : "must compile";
   rows.push_back(kit);

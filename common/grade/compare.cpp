@@ -6,6 +6,8 @@
 
 #include <glm/glm.hpp>
 
+#include "common/i18n/text.h"
+
 namespace cglab::grade {
 
 namespace {
@@ -47,7 +49,7 @@ Pixel judge(const Render& ref, const Render& sub, size_t k, const Thresholds& t)
 }
 
 void sameSize(const Image& a, const Image& b) {
-  if (a.width != b.width || a.height != b.height) throw std::runtime_error("grade: reference and submission sizes differ");
+  if (a.width != b.width || a.height != b.height) throw std::runtime_error(tr("grade: reference and submission sizes differ"));
 }
 
 // Credit falling linearly from 1 at `full` to 0 at `zero` (either order).

@@ -27,7 +27,7 @@ double timeLimit(const std::string& v) {
   char* end = nullptr;
   const double s = std::strtod(v.c_str(), &end);
   if (*end || !(s > 0 && s <= 600))
-    throw InputError("--time-limit '" + v + "': give seconds per render, 0 < S <= 600, e.g. --time-limit 10");
+    throw InputError(trf("--time-limit '%s': give seconds per render, 0 < S <= 600, e.g. --time-limit 10", v.c_str()));
   return s;
 }
 
@@ -35,7 +35,7 @@ double timeLimit(const std::string& v) {
 std::string selfBinary() {
   std::error_code ec;
   const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-  if (ec) throw std::runtime_error("cannot find the running cglab binary (/proc/self/exe): " + ec.message());
+  if (ec) throw std::runtime_error(trf("cannot find the running cglab binary (/proc/self/exe): %s", ec.message().c_str()));
   return self.string();
 }
 
@@ -62,12 +62,13 @@ int runGradeCmd(const std::vector<std::string>& args) {
     addTimeLimit(app, limit);
     if (!parseCommand(app, args)) return 0;
     const double limitS = timeLimit(limit);
-    if (out.empty()) throw InputError("grade: no output given; add -o results.json");
+    if (out.empty()) throw InputError(tr("grade: no output given; add -o results.json"));
     failed.assignment = positional.empty() ? "" : positional[0];
     if (positional.size() != 2)
-      throw InputError("grade takes an assignment and a submission folder: cglab grade bump submission/ -o results.json");
+      throw InputError(tr("grade takes an assignment and a submission folder: cglab grade bump submission/ -o results.json"));
     if (!fs::is_directory(positional[1]))
-      throw InputError("submission folder '" + positional[1] + "' does not exist; give the folder holding the student's files");
+      throw InputError(trf("submission folder '%s' does not exist; give the folder holding the student's files",
+                           positional[1].c_str()));
     Assignment assignment = loadAssignment(positional[0]);
     if (!languageChosen() && !assignment.language.empty()) setLanguage(parseLanguage(assignment.language));
     Grader grader(std::move(assignment), {.binary = selfBinary(), .timeLimitS = limitS});
@@ -105,7 +106,7 @@ int runAssignmentCmd(const std::vector<std::string>& args) {
   addTimeLimit(*check, limit);
   const auto action = [&](const CLI::App* s) { return s->get_name() == args[0]; };
   if (!args.empty() && args[0][0] != '-' && std::none_of(std::begin(actions), std::end(actions), action))
-    throw InputError("assignment: unknown action '" + args[0] + "'; give list, make, solution, variant or check");
+    throw InputError(trf("assignment: unknown action '%s'; give list, make, solution, variant or check", args[0].c_str()));
   if (!parseCommand(app, args)) return 0;
   if (app.get_subcommands().empty()) return std::printf("%s", app.help().c_str()), 2;
   const std::string what = app.get_subcommands().front()->get_name();
@@ -118,32 +119,38 @@ int runAssignmentCmd(const std::vector<std::string>& args) {
                     as.maxScore(), as.title.c_str());
       } catch (const InputError& e) {
         allLoad = false;
-        std::printf("%-14s cannot be loaded: %s\n", id.c_str(), e.what());
+        std::printf("%-14s %s\n", id.c_str(), trf("cannot be loaded: %s", e.what()).c_str());
       }
     }
     return allLoad ? 0 : 2;
   }
   if (variant->parsed()) {
-    if (ids.size() != 2) throw InputError("assignment variant takes an assignment id and a variant name: cglab assignment variant bump cosine -o DIR");
-    if (out.empty()) throw InputError("assignment variant: no output folder given; add -o DIR");
+    if (ids.size() != 2)
+      throw InputError(tr("assignment variant takes an assignment id and a variant name: cglab assignment variant bump cosine -o DIR"));
+    if (out.empty()) throw InputError(tr("assignment variant: no output folder given; add -o DIR"));
     const Assignment as = loadAssignment(ids[0]);
     const Variant& v = findVariant(as, ids[1]);
     writeVariant(as, v, out);
-    return std::printf("wrote the %s %s into %s\n", v.mutant ? "mutant" : "rewrite", v.id.c_str(), out.c_str()), 0;
+    const std::string wrote = v.mutant ? trf("wrote the mutant %s into %s", v.id.c_str(), out.c_str())
+                                       : trf("wrote the rewrite %s into %s", v.id.c_str(), out.c_str());
+    return std::printf("%s\n", wrote.c_str()), 0;
   }
-  if (ids.size() != 1) throw InputError("assignment " + what + " takes one assignment id; see cglab assignment list");
+  if (ids.size() != 1) throw InputError(trf("assignment %s takes one assignment id; see cglab assignment list", what.c_str()));
   const double limitS = timeLimit(limit);
   const Assignment as = loadAssignment(ids[0]);
   if (make->parsed() || solution->parsed()) {
-    if (out.empty()) throw InputError("assignment " + what + ": no output folder given; add -o DIR");
+    if (out.empty()) throw InputError(trf("assignment %s: no output folder given; add -o DIR", what.c_str()));
     (make->parsed() ? writeKit : writeSolution)(as, out);
-    return std::printf("wrote %s %s\n", make->parsed() ? "the starter kit into" : "the reference submission into", out.c_str()), 0;
+    const std::string wrote = make->parsed() ? trf("wrote the starter kit into %s", out.c_str())
+                                             : trf("wrote the reference submission into %s", out.c_str());
+    return std::printf("%s\n", wrote.c_str()), 0;
   }
   if (!as.missingChinese.empty()) {
     std::string missing;
     for (const auto& m : as.missingChinese) missing += (missing.empty() ? "" : ", ") + m;
-    throw InputError(trf("assignment %s lacks its Chinese (%s); add them to its assignment.toml: the course's students "
-                         "read the report in Chinese", as.id.c_str(), missing.c_str()));
+    throw InputError(trf("assignment %s lacks its Chinese (%s); add them (name_zh and hint_zh in its assignment.toml, "
+                         "README.zh.md beside it): the course's students read the report and the kit in Chinese",
+                         as.id.c_str(), missing.c_str()));
   }
   Grader grader(as, {.binary = selfBinary(), .timeLimitS = limitS});
   const auto rows = checkAssignment(grader);

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "common/i18n/text.h"
 #include "common/params/params.h"
 
 namespace cglab {
@@ -15,7 +16,7 @@ namespace {
 
 // h of every texel, image row order.
 std::vector<double> heightValues(const Image& img) {
-  if (img.width < 1 || img.height < 1 || img.channels < 1) throw InputError("the height map is empty; give a grey image");
+  if (img.width < 1 || img.height < 1 || img.channels < 1) throw InputError(tr("the height map is empty; give a grey image"));
   const size_t texels = size_t(img.width) * img.height;
   std::vector<double> h(texels);
   for (size_t t = 0; t < texels; ++t) {
@@ -86,14 +87,13 @@ Image readHeight(const std::string& path) {
   try {
     img = readImage(path);
   } catch (const InputError& e) {
-    throw InputError(std::string("--from-height: ") + e.what());
+    throw InputError(trf("--from-height: %s", e.what()));
   }
   for (size_t k = 0; k < img.pixels.size(); ++k)
     if (!std::isfinite(img.pixels[k])) {
       const size_t texel = k / img.channels;
-      throw InputError("--from-height '" + path + "' holds NaN or infinity at pixel (" +
-                       std::to_string(texel % img.width) + ", " + std::to_string(texel / img.width) +
-                       "); give finite heights");
+      throw InputError(trf("--from-height '%s' holds NaN or infinity at pixel (%zu, %zu); give finite heights",
+                           path.c_str(), texel % size_t(img.width), texel / size_t(img.width)));
     }
   return img;
 }
@@ -156,7 +156,7 @@ std::vector<unsigned char> encodeNormalMap(const std::vector<glm::vec3>& normals
 
 std::vector<glm::vec3> decodeNormalMap(const Image& map, NormalConvention convention) {
   if (map.channels < 3)
-    throw InputError("the normal map has " + std::to_string(map.channels) + " channel(s); give an RGB image");
+    throw InputError(trf("the normal map has %d channel(s); give an RGB image", map.channels));
   const double green = convention == NormalConvention::DirectX ? -1 : 1;
   std::vector<glm::vec3> normals(size_t(map.width) * map.height);
   for (size_t t = 0; t < normals.size(); ++t) {

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/i18n/text.h"
 #include "common/params/params.h"
 
 namespace cglab {
@@ -33,7 +34,7 @@ double element(const char* p, char kind, size_t size) {
 // The text after `'key':` in the header dict, up to the next comma outside parentheses.
 std::string field(const std::string& header, const std::string& key, const std::string& what) {
   const size_t k = header.find("'" + key + "'");
-  if (k == std::string::npos) throw InputError(what + ": .npy header has no '" + key + "'; re-save it with numpy.save");
+  if (k == std::string::npos) throw InputError(trf("%s: .npy header has no '%s'; re-save it with numpy.save", what.c_str(), key.c_str()));
   size_t a = header.find(':', k) + 1, b = a;
   for (int depth = 0; b < header.size() && !(depth == 0 && (header[b] == ',' || header[b] == '}')); ++b)
     depth += header[b] == '(' ? 1 : header[b] == ')' ? -1 : 0;
@@ -49,17 +50,17 @@ constexpr uint32_t kMaxEntryBytes = 512u << 20;
 // One entry's bytes: stored as they are (method 0) or raw deflate (method 8), checked against its CRC-32.
 std::string entryData(const std::string& zip, size_t local, uint32_t method, uint32_t packed, uint32_t size,
                       uint32_t crc, const std::string& what) {
-  if (local + 30 > zip.size() || le(zip, local, 4) != 0x04034b50) throw InputError(what + ": bad local header; the zip is corrupt");
+  if (local + 30 > zip.size() || le(zip, local, 4) != 0x04034b50) throw InputError(trf("%s: bad local header; the zip is corrupt", what.c_str()));
   const size_t data = local + 30 + le(zip, local + 26, 2) + le(zip, local + 28, 2);
-  if (data + packed > zip.size()) throw InputError(what + ": entry runs past the end of the file; the zip is truncated");
+  if (data + packed > zip.size()) throw InputError(trf("%s: entry runs past the end of the file; the zip is truncated", what.c_str()));
   // deflate expands at most 1032:1, so a larger size is a lie; the bound also keeps a 100-byte file from
   // allocating 4 GiB before the data is looked at
   if (size > kMaxEntryBytes || (method == 8 && size > 1032ull * packed + 1024))
-    throw InputError(what + ": claims " + std::to_string(size) + " bytes from " + std::to_string(packed) +
-                     "; the zip is corrupt (or over " + std::to_string(kMaxEntryBytes >> 20) + " MiB)");
+    throw InputError(trf("%s: claims %u bytes from %u; the zip is corrupt (or over %u MiB)", what.c_str(), size, packed,
+                         kMaxEntryBytes >> 20));
   std::string out(size, '\0');
   if (method == 0) {
-    if (packed != size) throw InputError(what + ": stored entry with two sizes; the zip is corrupt");
+    if (packed != size) throw InputError(trf("%s: stored entry with two sizes; the zip is corrupt", what.c_str()));
     out = zip.substr(data, size);
   } else if (method == 8) {
     z_stream z{};
@@ -70,24 +71,26 @@ std::string entryData(const std::string& zip, size_t local, uint32_t method, uin
     z.avail_out = size;
     const int rc = inflate(&z, Z_FINISH);
     inflateEnd(&z);
-    if (rc != Z_STREAM_END || z.total_out != size) throw InputError(what + ": deflate data is corrupt");
+    if (rc != Z_STREAM_END || z.total_out != size) throw InputError(trf("%s: deflate data is corrupt", what.c_str()));
   } else {
-    throw InputError(what + ": compression method " + std::to_string(method) + "; only stored and deflated entries are read");
+    throw InputError(
+        trf("%s: compression method %u; only stored and deflated entries are read", what.c_str(), method));
   }
   if (crc32(0, reinterpret_cast<const Bytef*>(out.data()), uInt(out.size())) != crc)
-    throw InputError(what + ": CRC-32 mismatch; the file is corrupt, fetch it again");
+    throw InputError(trf("%s: CRC-32 mismatch; the file is corrupt, fetch it again", what.c_str()));
   return out;
 }
 
 }  // namespace
 
 NpyArray parseNpy(const std::string& b, const std::string& what) {
-  if (b.size() < 10 || b.compare(0, 6, "\x93NUMPY") != 0) throw InputError(what + ": not an .npy array (no \\x93NUMPY magic)");
+  if (b.size() < 10 || b.compare(0, 6, "\x93NUMPY") != 0)
+    throw InputError(trf("%s: not an .npy array (no \\x93NUMPY magic)", what.c_str()));
   const bool v1 = b[6] == 1;
   const size_t start = v1 ? 10 : 12;
-  if (b.size() < start) throw InputError(what + ": truncated .npy header");
+  if (b.size() < start) throw InputError(trf("%s: truncated .npy header", what.c_str()));
   const size_t headerLen = le(b, 8, v1 ? 2 : 4);
-  if (start + headerLen > b.size()) throw InputError(what + ": truncated .npy header");
+  if (start + headerLen > b.size()) throw InputError(trf("%s: truncated .npy header", what.c_str()));
   const std::string header = b.substr(start, headerLen);
 
   NpyArray a;
@@ -97,7 +100,8 @@ NpyArray parseNpy(const std::string& b, const std::string& what) {
   const bool known = (kind == 'f' && (size == 4 || size == 8)) ||
                      ((kind == 'i' || kind == 'u') && (size == 1 || size == 2 || size == 4 || size == 8));
   if (!known || order == '>' || (order != '<' && order != '|'))
-    throw InputError(what + ": dtype '" + a.dtype + "'; give little-endian integers or floats (e.g. <i2, <f4, <f8)");
+    throw InputError(trf("%s: dtype '%s'; give little-endian integers or floats (e.g. <i2, <f4, <f8)", what.c_str(),
+                         a.dtype.c_str()));
   std::istringstream dims(field(header, "shape", what));
   char c;
   dims >> c;  // '('
@@ -108,7 +112,8 @@ NpyArray parseNpy(const std::string& b, const std::string& what) {
     else count *= n;
   }
   if (count > b.size() || start + headerLen + count * size > b.size())
-    throw InputError(what + ": " + std::to_string(count) + " elements of " + a.dtype + " do not fit in the file; it is truncated");
+    throw InputError(trf("%s: %zu elements of %s do not fit in the file; it is truncated", what.c_str(), count,
+                         a.dtype.c_str()));
 
   // Fortran order stores the first index fastest; the values come out in C order either way.
   const bool fortran = field(header, "fortran_order", what) == "True";
@@ -130,7 +135,7 @@ NpyArray parseNpy(const std::string& b, const std::string& what) {
 
 std::map<std::string, NpyArray> readNpz(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("'" + path + "' cannot be opened; check the path");
+  if (!in) throw InputError(trf("'%s' cannot be opened; check the path", path.c_str()));
   return parseNpz(std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()), path);
 }
 
@@ -145,18 +150,21 @@ std::map<std::string, NpyArray> parseNpz(const std::string& zip, const std::stri
       }
       if (k == stop) break;
     }
-  if (end == std::string::npos) throw InputError("'" + path + "' is not a zip archive (.npz); give a numpy.savez file");
+  if (end == std::string::npos)
+    throw InputError(trf("'%s' is not a zip archive (.npz); give a numpy.savez file", path.c_str()));
   const uint32_t entries = le(zip, end + 10, 2);
   size_t at = le(zip, end + 16, 4);
   std::map<std::string, NpyArray> arrays;
   for (uint32_t e = 0; e < entries; ++e) {
-    if (at + 46 > zip.size() || le(zip, at, 4) != 0x02014b50) throw InputError("'" + path + "': bad central directory; the zip is corrupt");
+    if (at + 46 > zip.size() || le(zip, at, 4) != 0x02014b50)
+      throw InputError(trf("'%s': bad central directory; the zip is corrupt", path.c_str()));
     const uint32_t flags = le(zip, at + 8, 2), method = le(zip, at + 10, 2), crc = le(zip, at + 16, 4);
     const uint32_t packed = le(zip, at + 20, 4), size = le(zip, at + 24, 4), nameLen = le(zip, at + 28, 2);
     std::string name = zip.substr(at + 46, nameLen);
-    const std::string what = "'" + path + "' entry " + name;
-    if (flags & 1) throw InputError(what + " is encrypted; give an unencrypted archive");
-    if (packed == 0xffffffffu || size == 0xffffffffu) throw InputError(what + " is ZIP64; only archives under 4 GiB are read");
+    const std::string what = trf("'%s' entry %s", path.c_str(), name.c_str());
+    if (flags & 1) throw InputError(trf("%s is encrypted; give an unencrypted archive", what.c_str()));
+    if (packed == 0xffffffffu || size == 0xffffffffu)
+      throw InputError(trf("%s is ZIP64; only archives under 4 GiB are read", what.c_str()));
     const std::string bytes = entryData(zip, le(zip, at + 42, 4), method, packed, size, crc, what);
     if (name.size() > 4 && name.compare(name.size() - 4, 4, ".npy") == 0) name.resize(name.size() - 4);
     arrays[name] = parseNpy(bytes, what);

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "common/gl/tier.h"
+#include "common/i18n/text.h"
 
 namespace cglab {
 
@@ -90,9 +91,10 @@ FrameStats Renderer::drawFrame(Step& step, const ParamSet& p, gl::Framebuffer& f
   const bool measure = m != Measure::None;
   const Counting counting = countingOfThisGl();
   if (measure && !measuringPossible())
-    throw InputError(std::string("measuring a frame (the panel's notes, the counters) on ") +
-                     gl::tierName(gl::capabilities().tier) + " counts per pixel into float colour targets, which this "
-                     "GL lacks (EXT_color_buffer_float); measure on a GL that has them, or with --gl 4.5");
+    throw InputError(trf("measuring a frame (the panel's notes, the counters) on %s counts per pixel into float colour "
+                         "targets, which this GL lacks (EXT_color_buffer_float); measure on a GL that has them, or with "
+                         "--gl 4.5",
+                         gl::tierName(gl::capabilities().tier)));
   if (measure && pending_) collect();  // one measured frame in flight at a time: the older one is dropped
   if (measure) timer_.begin();
   const size_t builtBefore = res_.built();
@@ -131,7 +133,7 @@ Measurement Renderer::collect() {
   } else {  // mapped, not glGetBufferSubData: OpenGL ES has only the map
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, counterBuffer_);
     const void* mapped = glMapBufferRange(GL_SHADER_STORAGE_BUFFER, 0, sizeof raw, GL_MAP_READ_BIT);
-    if (!mapped) throw std::runtime_error("the frame's counters could not be read back (glMapBufferRange failed)");
+    if (!mapped) throw std::runtime_error(tr("the frame's counters could not be read back (glMapBufferRange failed)"));
     std::memcpy(raw.data(), mapped, sizeof raw);
     glUnmapBuffer(GL_SHADER_STORAGE_BUFFER);
   }
@@ -162,7 +164,8 @@ void checkAovs(const Step& step, const std::vector<std::string>& aovs) {
     if (std::find(have.begin(), have.end(), a) == have.end()) {
       std::string list;
       for (const auto& h : have) list += (list.empty() ? "" : ",") + h;
-      throw InputError("--aov " + a + ": step " + step.info().id + " does not write it; choose from " + list);
+      throw InputError(trf("--aov %s: step %s does not write it; choose from %s", a.c_str(), step.info().id.c_str(),
+                           list.c_str()));
     }
 }
 

@@ -146,7 +146,7 @@ const gl::Texture& Resources::texture(const ParamSet& p, const std::string& para
       it = textures_.emplace(key_, CachedTexture{std::make_unique<gl::Texture>(img, opt), param, value}).first;
       ++built_;
     } catch (const std::invalid_argument& e) {
-      throw InputError(param + "=" + value + ": " + e.what());
+      throw InputError(trf("%s=%s: %s", param.c_str(), value.c_str(), e.what()));
     }
   }
   it->second.used = true;
@@ -307,7 +307,7 @@ std::unique_ptr<Step> makeStep(const std::string& name) {
     if (i.id == name || i.slug == name) return s;
     known += (known.empty() ? "" : ", ") + i.id + " (" + i.slug + ")";
   }
-  throw InputError("unknown step '" + name + "'; steps: " + known + " (see `cglab list`)");
+  throw InputError(trf("unknown step '%s'; steps: %s (see `cglab list`)", name.c_str(), known.c_str()));
 }
 
 }  // namespace cglab

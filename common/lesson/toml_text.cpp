@@ -2,6 +2,7 @@
 
 #include <string_view>
 
+#include "common/i18n/text.h"
 #include "common/params/params.h"
 
 namespace cglab {
@@ -17,7 +18,7 @@ void checkTomlText(const std::string& text, const std::string& file) {
   // error) and toml++ reads it on, quotes and brackets included, up to whitespace, ']', '}', ',' or '#',
   // asking of every character whether it is whitespace: there non-ASCII is refused too (`id = 76.1spit"…`).
   char before = '\n', openedAt = '\n';  // openedAt: `before` where the current string opened
-  auto fail = [&](const std::string& why) { throw InputError(file + ":" + std::to_string(line) + ": " + why); };
+  auto fail = [&](const std::string& why) { throw InputError(trf("%s:%d: %s", file.c_str(), line, tr(why).c_str())); };
   const size_t start = text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : 0;
   for (size_t i = start; i < text.size(); ++i) {
     const unsigned char c = (unsigned char)text[i];
@@ -92,7 +93,7 @@ toml::table parseTomlText(const std::string& text, const std::string& file) {
   try {
     return toml::parse(text, file);
   } catch (const toml::parse_error& e) {
-    throw InputError(file + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
+    throw InputError(trf("%s:%d: %s", file.c_str(), int(e.source().begin.line), std::string(e.description()).c_str()));
   }
 }
 

@@ -218,7 +218,7 @@ struct FrameLogEntry {
 void writeFrameLog(const std::string& path, const std::vector<FrameLogEntry>& log) {
   writeAtomically(path, [&](const std::string& tmp) {
     std::FILE* f = std::fopen(tmp.c_str(), "w");
-    if (!f) throw std::runtime_error("cannot write " + tmp);
+    if (!f) throw std::runtime_error(trf("cannot write %s", tmp.c_str()));
     std::fprintf(f, "[");
     for (size_t k = 0; k < log.size(); ++k) {
       std::fprintf(f, "%s\n{\"t\": %.4f, \"ms\": ", k ? "," : "", log[k].at);
@@ -230,7 +230,7 @@ void writeFrameLog(const std::string& path, const std::vector<FrameLogEntry>& lo
       else std::fprintf(f, "null}");
     }
     std::fprintf(f, "\n]\n");
-    if (std::fclose(f) != 0) throw std::runtime_error("cannot write " + tmp);
+    if (std::fclose(f) != 0) throw std::runtime_error(trf("cannot write %s", tmp.c_str()));
   });
 }
 
@@ -278,12 +278,13 @@ int runWindow(const WindowOptions& opt) {
     for (const auto& a : opt.sets) s.params[size_t(current)].set(a);
   }
   if (!glfwInit())
-    throw InputError("no display for a window (set DISPLAY, or run under xvfb-run); headless: cglab render");
+    throw InputError(tr("no display for a window (set DISPLAY, or run under xvfb-run); headless: cglab render"));
   std::string tried;
   GLFWwindow* win = gl::openContextWindow(1280, 720, "CG Lab", true, gl::debugRequested(), tried);
   if (!win) {
     glfwTerminate();
-    throw std::runtime_error("GLFW could not open a window with " + tried + " (docs/architecture.md, \"GL tiers\")");
+    throw std::runtime_error(
+        trf("GLFW could not open a window with %s (docs/architecture.md, \"GL tiers\")", tried.c_str()));
   }
   const gl::Tier tier = gl::capabilities().tier;
   glfwSetWindowSizeLimits(win, kMinWidth, kMinHeight, GLFW_DONT_CARE, GLFW_DONT_CARE);
@@ -306,7 +307,7 @@ int runWindow(const WindowOptions& opt) {
   ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini litter in the user's folder
   UiFont font;
   if (const std::string why = font.load(panelTexts()); !why.empty())
-    std::fprintf(stderr, "cglab: %s; the panel shows Chinese as '?'\n", why.c_str());
+    std::fprintf(stderr, "cglab: %s\n", trf("%s; the panel shows Chinese as '?'", why.c_str()).c_str());
   ImGui_ImplGlfw_InitForOpenGL(win, false);  // its callbacks are called from the queue
   ImGui_ImplOpenGL3_Init(tier == gl::Tier::Es30 ? "#version 300 es" : "#version 410 core");
   {
@@ -461,7 +462,7 @@ int runWindow(const WindowOptions& opt) {
   ImGui::DestroyContext();
   glfwDestroyWindow(win);
   glfwTerminate();
-  if (!opt.screenshot.empty()) std::printf("wrote %s\n", opt.screenshot.c_str());
+  if (!opt.screenshot.empty()) std::printf("%s\n", trf("wrote %s", opt.screenshot.c_str()).c_str());
   return 0;
 }
 

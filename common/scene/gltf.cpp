@@ -13,6 +13,7 @@
 // Debian's libtinygltf-dev: the header, linked against its shared library (CMakeLists.txt).
 #include <tiny_gltf.h>
 
+#include "common/i18n/text.h"
 #include "common/params/params.h"
 #include "common/scene/gltf_schema.h"
 #include "common/scene/tangents.h"
@@ -23,12 +24,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Says what is wrong with which element of the file, and how to fix it.
+// Says what is wrong with which element of the file, and how to fix it: `what` in the language shown (trf),
+// `fix` in English (translated here).
 class GltfErrors {
  public:
   explicit GltfErrors(std::string path) : path_(std::move(path)) {}
   [[noreturn]] void fail(const std::string& what, const std::string& fix = "fix the file or re-export it") const {
-    throw InputError("mesh '" + path_ + "': " + what + "; " + fix);
+    throw InputError(trf("mesh '%s': %s; %s", path_.c_str(), what.c_str(), tr(fix).c_str()));
   }
   const std::string& path() const { return path_; }
 
@@ -45,7 +47,7 @@ bool keepImageUnread(tinygltf::Image*, const int, std::string*, std::string*, in
 std::string firstLine(const std::string& text) {
   std::string line = text.substr(0, text.find('\n'));
   while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back()))) line.pop_back();
-  return line.empty() ? "unknown error" : line;
+  return line.empty() ? tr("unknown error") : line;
 }
 
 // The JSON of a .gltf, or of a .glb's first chunk; "" where the file is too broken to find it (tinygltf
@@ -63,22 +65,24 @@ std::string jsonText(const std::string& path, bool binary) {
 
 tinygltf::Model parse(const GltfErrors& e, bool binary) {
   const std::string& path = e.path();
-  if (!fs::is_regular_file(path)) e.fail("cannot open the file", "check the path");
+  if (!fs::is_regular_file(path)) e.fail(tr("cannot open the file"), "check the path");
   const nlohmann::json doc = nlohmann::json::parse(jsonText(path, binary), nullptr, false);
   if (!doc.is_discarded())
-    if (const std::string type = gltfTypeError(doc); !type.empty()) e.fail("not valid glTF 2.0: " + type);
+    if (const std::string type = gltfTypeError(doc); !type.empty()) e.fail(trf("not valid glTF 2.0: %s", type.c_str()));
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(keepImageUnread, nullptr);
   tinygltf::Model model;
   std::string err, warn;
   const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
                          : loader.LoadASCIIFromFile(&model, &err, &warn, path);
-  if (!ok) e.fail("not a valid glTF 2.0 " + std::string(binary ? "binary (.glb)" : "(.gltf)") + " file (" + firstLine(err) + ")");
+  if (!ok)
+    e.fail(trf(binary ? "not a valid glTF 2.0 binary (.glb) file (%s)" : "not a valid glTF 2.0 (.gltf) file (%s)",
+               firstLine(err).c_str()));
   return model;
 }
 
 std::string accessorName(int index, const char* what) {
-  return "accessor " + std::to_string(index) + " (" + what + ")";
+  return trf("accessor %d (%s)", index, what);
 }
 
 // Where an accessor's elements lie: checked to be inside its buffer, whatever the file claims.
@@ -89,39 +93,35 @@ struct Span {
 
 Span locate(const tinygltf::Model& m, int index, const char* what, int components, const GltfErrors& e) {
   if (index < 0 || size_t(index) >= m.accessors.size())
-    e.fail(std::string(what) + " refers to accessor " + std::to_string(index) + ", but the file has " +
-           std::to_string(m.accessors.size()));
+    e.fail(trf("%s refers to accessor %d, but the file has %zu", what, index, m.accessors.size()));
   const tinygltf::Accessor& a = m.accessors[index];
   const std::string name = accessorName(index, what);
-  if (a.sparse.isSparse) e.fail(name + " is sparse, which is not supported", "re-export without sparse accessors");
+  if (a.sparse.isSparse) e.fail(trf("%s is sparse, which is not supported", name.c_str()), "re-export without sparse accessors");
   const int size = tinygltf::GetComponentSizeInBytes(uint32_t(a.componentType));
-  if (size <= 0) e.fail(name + " has the unknown component type " + std::to_string(a.componentType));
+  if (size <= 0) e.fail(trf("%s has the unknown component type %d", name.c_str(), a.componentType));
   if (tinygltf::GetNumComponentsInType(uint32_t(a.type)) != components)
-    e.fail(name + " has " + std::to_string(tinygltf::GetNumComponentsInType(uint32_t(a.type))) +
-           " components an element, " + what + " needs " + std::to_string(components));
+    e.fail(trf("%s has %d components an element, %s needs %d", name.c_str(),
+               int(tinygltf::GetNumComponentsInType(uint32_t(a.type))), what, components));
   if (a.bufferView < 0 || size_t(a.bufferView) >= m.bufferViews.size())
-    e.fail(name + " refers to buffer view " + std::to_string(a.bufferView) + ", but the file has " +
-           std::to_string(m.bufferViews.size()));
+    e.fail(trf("%s refers to buffer view %d, but the file has %zu", name.c_str(), a.bufferView, m.bufferViews.size()));
   const tinygltf::BufferView& v = m.bufferViews[a.bufferView];
   if (v.buffer < 0 || size_t(v.buffer) >= m.buffers.size())
-    e.fail("buffer view " + std::to_string(a.bufferView) + " refers to buffer " + std::to_string(v.buffer) +
-           ", but the file has " + std::to_string(m.buffers.size()));
+    e.fail(trf("buffer view %d refers to buffer %d, but the file has %zu", a.bufferView, v.buffer, m.buffers.size()));
   const size_t bufferBytes = m.buffers[v.buffer].data.size();
   if (v.byteOffset > bufferBytes || v.byteLength > bufferBytes - v.byteOffset)
-    e.fail("buffer view " + std::to_string(a.bufferView) + " (bytes " + std::to_string(v.byteOffset) + " + " +
-           std::to_string(v.byteLength) + ") lies outside buffer " + std::to_string(v.buffer) + " of " +
-           std::to_string(bufferBytes) + " bytes", "check that the .bin file is the one exported with it");
+    e.fail(trf("buffer view %d (bytes %zu + %zu) lies outside buffer %d of %zu bytes", a.bufferView, v.byteOffset,
+               v.byteLength, v.buffer, bufferBytes),
+           "check that the .bin file is the one exported with it");
   const size_t element = size_t(size) * size_t(components);
   const size_t stride = v.byteStride ? v.byteStride : element;
   if (stride < element || stride % size_t(size) != 0)
-    e.fail("buffer view " + std::to_string(a.bufferView) + " has the byte stride " + std::to_string(v.byteStride) +
-           ", which does not fit " + name);
+    e.fail(trf("buffer view %d has the byte stride %zu, which does not fit %s", a.bufferView, v.byteStride,
+               name.c_str()));
   // The last element must end inside the view: offset + stride·(count − 1) + element ≤ byteLength.
   const size_t room = v.byteLength >= a.byteOffset ? v.byteLength - a.byteOffset : 0;
   if (a.count > 0 && (room < element || (a.count - 1) > (room - element) / stride))
-    e.fail(name + " (" + std::to_string(a.count) + " elements from byte " + std::to_string(a.byteOffset) +
-           ") runs past the end of buffer view " + std::to_string(a.bufferView) + " (" +
-           std::to_string(v.byteLength) + " bytes)");
+    e.fail(trf("%s (%zu elements from byte %zu) runs past the end of buffer view %d (%zu bytes)", name.c_str(), a.count,
+               a.byteOffset, a.bufferView, v.byteLength));
   return {m.buffers[v.buffer].data.data() + v.byteOffset + a.byteOffset, stride, a.count};
 }
 
@@ -143,8 +143,9 @@ std::vector<glm::vec<N, float>> readFloats(const tinygltf::Model& m, int index, 
   const bool isUnorm = a.normalized && (a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
                                         a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
   if (!isFloat && !(normalizedOk && isUnorm))
-    e.fail(accessorName(index, what) + " has component type " + std::to_string(a.componentType) + (a.normalized ? " (normalized)" : "") +
-           ", " + what + " must be float" + (normalizedOk ? " or normalized unsigned byte/short" : ""));
+    e.fail(trf("%s has component type %d%s, %s must be float%s", accessorName(index, what).c_str(), a.componentType,
+               a.normalized ? tr(" (normalized)").c_str() : "", what,
+               normalizedOk ? tr(" or normalized unsigned byte/short").c_str() : ""));
   std::vector<glm::vec<N, float>> out(s.count);
   for (size_t i = 0; i < s.count; ++i)
     for (int k = 0; k < N; ++k) {
@@ -156,7 +157,7 @@ std::vector<glm::vec<N, float>> readFloats(const tinygltf::Model& m, int index, 
         default: x = float(load<uint16_t>(p + 2 * k)) / 65535.0f; break;
       }
       if (!std::isfinite(x))
-        e.fail(accessorName(index, what) + " element " + std::to_string(i) + " is not a finite number",
+        e.fail(trf("%s element %zu is not a finite number", accessorName(index, what).c_str(), i),
                "fix the exporter's output (infinite or NaN values)");
       out[i][k] = x;
     }
@@ -173,11 +174,14 @@ std::vector<uint32_t> readIndices(const tinygltf::Model& m, int index, size_t ve
       case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: out[i] = *p; break;
       case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: out[i] = load<uint16_t>(p); break;
       case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: out[i] = load<uint32_t>(p); break;
-      default: e.fail(accessorName(index, "indices") + " has component type " + std::to_string(type) + ", indices must be unsigned byte, short or int");
+      default:
+        e.fail(trf("%s has component type %d, indices must be unsigned byte, short or int",
+                   accessorName(index, "indices").c_str(), type));
     }
     if (out[i] >= vertices)
-      e.fail(accessorName(index, "indices") + " element " + std::to_string(i) + " is vertex " + std::to_string(out[i]) +
-             ", but the primitive has " + std::to_string(vertices) + " vertices", "fix the indices or re-export the mesh");
+      e.fail(trf("%s element %zu is vertex %u, but the primitive has %zu vertices", accessorName(index, "indices").c_str(),
+                 i, unsigned(out[i]), vertices),
+             "fix the indices or re-export the mesh");
   }
   return out;
 }
@@ -186,13 +190,13 @@ std::vector<uint32_t> readIndices(const tinygltf::Model& m, int index, size_t ve
 std::vector<uint32_t> triangles(int mode, std::vector<uint32_t> v, const std::string& primitive, const GltfErrors& e) {
   static const char* names[] = {"POINTS", "LINES", "LINE_LOOP", "LINE_STRIP"};
   if (mode >= 0 && mode <= 3)
-    e.fail(primitive + " draws " + names[mode] + ", not triangles", "give a mesh of triangles");
+    e.fail(trf("%s draws %s, not triangles", primitive.c_str(), names[mode]), "give a mesh of triangles");
   if (mode == TINYGLTF_MODE_TRIANGLES) {
-    if (v.size() % 3 != 0) e.fail(primitive + " has " + std::to_string(v.size()) + " indices, not a multiple of 3");
+    if (v.size() % 3 != 0) e.fail(trf("%s has %zu indices, not a multiple of 3", primitive.c_str(), v.size()));
     return v;
   }
   if (mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN)
-    e.fail(primitive + " has the unknown mode " + std::to_string(mode));
+    e.fail(trf("%s has the unknown mode %d", primitive.c_str(), mode));
   std::vector<uint32_t> out;
   for (size_t k = 2; k < v.size(); ++k) {
     if (mode == TINYGLTF_MODE_TRIANGLE_FAN) out.insert(out.end(), {v[0], v[k - 1], v[k]});
@@ -231,21 +235,21 @@ class Reader {
 
   Corners read() {
     const int scene = m_.defaultScene >= 0 ? m_.defaultScene : m_.scenes.empty() ? -1 : 0;
-    if (scene >= int(m_.scenes.size())) e_.fail("the default scene " + std::to_string(scene) + " does not exist");
+    if (scene >= int(m_.scenes.size())) e_.fail(trf("the default scene %d does not exist", scene));
     if (scene < 0)  // no scene: every mesh as it is
       for (size_t mesh = 0; mesh < m_.meshes.size(); ++mesh) addMesh(int(mesh), glm::dmat4(1.0));
     else
       for (int node : m_.scenes[scene].nodes) addNode(node, glm::dmat4(1.0));
-    if (c_.positions.empty()) e_.fail("has no triangles to draw", "give a file with a triangle mesh in its scene");
+    if (c_.positions.empty()) e_.fail(tr("has no triangles to draw"), "give a file with a triangle mesh in its scene");
     return std::move(c_);
   }
 
  private:
   void addNode(int index, const glm::dmat4& parent) {
     if (index < 0 || size_t(index) >= m_.nodes.size())
-      e_.fail("refers to node " + std::to_string(index) + ", but the file has " + std::to_string(m_.nodes.size()));
+      e_.fail(trf("refers to node %d, but the file has %zu", index, m_.nodes.size()));
     if (std::find(path_.begin(), path_.end(), index) != path_.end())
-      e_.fail("node " + std::to_string(index) + " is its own ancestor", "make the node hierarchy a tree");
+      e_.fail(trf("node %d is its own ancestor", index), "make the node hierarchy a tree");
     path_.push_back(index);
     const tinygltf::Node& n = m_.nodes[index];
     const glm::dmat4 world = parent * localTransform(n);
@@ -256,9 +260,9 @@ class Reader {
 
   void addMesh(int index, const glm::dmat4& world) {
     if (size_t(index) >= m_.meshes.size())
-      e_.fail("refers to mesh " + std::to_string(index) + ", but the file has " + std::to_string(m_.meshes.size()));
+      e_.fail(trf("refers to mesh %d, but the file has %zu", index, m_.meshes.size()));
     for (size_t p = 0; p < m_.meshes[index].primitives.size(); ++p)
-      addPrimitive(m_.meshes[index].primitives[p], "mesh " + std::to_string(index) + " primitive " + std::to_string(p), world);
+      addPrimitive(m_.meshes[index].primitives[p], trf("mesh %d primitive %zu", index, p), world);
   }
 
   int attribute(const tinygltf::Primitive& p, const char* name) const {
@@ -268,11 +272,11 @@ class Reader {
 
   void addPrimitive(const tinygltf::Primitive& p, const std::string& what, const glm::dmat4& world) {
     const int pos = attribute(p, "POSITION");
-    if (pos < 0) e_.fail(what + " has no POSITION");
+    if (pos < 0) e_.fail(trf("%s has no POSITION", what.c_str()));
     const std::vector<glm::vec3> positions = readFloats<3>(m_, pos, "POSITION", false, e_);
     const auto sameCount = [&](const auto& v, const char* name) {
       if (v.size() != positions.size())
-        e_.fail(what + ": " + name + " has " + std::to_string(v.size()) + " elements, POSITION " + std::to_string(positions.size()));
+        e_.fail(trf("%s: %s has %zu elements, POSITION %zu", what.c_str(), name, v.size(), positions.size()));
       return v;
     };
     const int nor = attribute(p, "NORMAL"), uv = attribute(p, "TEXCOORD_0"), tan = attribute(p, "TANGENT");
@@ -284,7 +288,7 @@ class Reader {
                                                      : std::vector<glm::vec4>();
     for (size_t i = 0; i < normals.size(); ++i)
       if (!(glm::length(normals[i]) > 0))
-        e_.fail(what + ": NORMAL " + std::to_string(i) + " has zero length", "give every vertex a normal direction");
+        e_.fail(trf("%s: NORMAL %zu has zero length", what.c_str(), i), "give every vertex a normal direction");
     std::vector<uint32_t> order(positions.size());
     for (uint32_t i = 0; i < order.size(); ++i) order[i] = i;
     if (p.indices >= 0) order = readIndices(m_, p.indices, positions.size(), e_);
@@ -344,9 +348,10 @@ FileMesh loadGltfMesh(const std::string& path, unsigned attrs, TangentSource sou
   Corners c = Reader(model, e).read();
   const bool tangents = attrs & Tangent;
   if ((attrs & (UV | Tangent)) && !c.allUvs)
-    e.fail("a primitive has no texture coordinates (TEXCOORD_0)", "export the mesh with uvs (tangents and textures need them)");
+    e.fail(tr("a primitive has no texture coordinates (TEXCOORD_0)"),
+           "export the mesh with uvs (tangents and textures need them)");
   if (tangents && source == TangentSource::Stored && !c.allTangents)
-    e.fail("a primitive has no stored tangents (TANGENT)", "use tangents=generated, or export the mesh with tangents");
+    e.fail(tr("a primitive has no stored tangents (TANGENT)"), "use tangents=generated, or export the mesh with tangents");
 
   FileMesh out;
   out.faceSizes.assign(c.positions.size() / 3, 3);

@@ -2,6 +2,8 @@
 
 #include <set>
 
+#include "common/i18n/text.h"
+
 namespace cglab {
 
 namespace {
@@ -75,7 +77,7 @@ const char* describe(Kind k) {
 constexpr int kMaxDepth = 32;
 
 std::string check(const json& v, const std::string& where, int depth) {
-  if (depth > kMaxDepth) return where + " nests deeper than " + std::to_string(kMaxDepth) + " levels";
+  if (depth > kMaxDepth) return trf("%s nests deeper than %d levels", where.c_str(), kMaxDepth);
   if (v.is_array()) {
     for (size_t i = 0; i < v.size(); ++i)
       if (std::string e = check(v[i], where + "[" + std::to_string(i) + "]", depth + 1); !e.empty()) return e;
@@ -88,7 +90,7 @@ std::string check(const json& v, const std::string& where, int depth) {
       if (known && !hasKind(value, kind)) {
         std::string text = value.dump();
         if (text.size() > 40) text = text.substr(0, 37) + "...";
-        return at + " must be " + describe(kind) + ", not " + text;
+        return trf("%s must be %s, not %s", at.c_str(), tr(describe(kind)).c_str(), text.c_str());
       }
       if (key == "extensions") continue;
       if (std::string e = check(value, at, depth + 1); !e.empty()) return e;
@@ -100,7 +102,7 @@ std::string check(const json& v, const std::string& where, int depth) {
 }  // namespace
 
 std::string gltfTypeError(const json& doc) {
-  if (!doc.is_object()) return "the document must be a JSON object";
+  if (!doc.is_object()) return tr("the document must be a JSON object");
   return check(doc, "", 0);
 }
 

@@ -35,8 +35,9 @@ FileMesh loadMeshFileOfFormat(const std::string& path, unsigned attrs, TangentSo
     throw InputError(trf("mesh '%s': unknown mesh format '%s'; give a Wavefront .obj or a glTF 2.0 .gltf or .glb file",
                          path.c_str(), ext.c_str()));
   if (tangents == TangentSource::Stored && (attrs & Tangent))
-    throw InputError("mesh '" + path + "': an OBJ stores no tangents; use tangents=generated, or a glTF file with "
-                     "a TANGENT attribute");
+    throw InputError(trf("mesh '%s': an OBJ stores no tangents; use tangents=generated, or a glTF file with a TANGENT "
+                         "attribute",
+                         path.c_str()));
   return loadObjMesh(path, attrs);
 }
 

@@ -34,7 +34,7 @@ struct ObjFile {
 
 std::string firstLine(const std::string& text) {
   const std::string line = text.substr(0, text.find('\n'));
-  return line.empty() ? "unknown error" : line;
+  return line.empty() ? tr("unknown error") : line;
 }
 
 template <class Vec>

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -37,13 +38,45 @@ fs::path testDir() {
   return fs::path(CGLAB_TEST_TMP) / "cli" / ::testing::UnitTest::GetInstance()->current_test_info()->name();
 }
 
-// Runs `cglab ARGS` (shell words) with optional environment assignments in front.
-Result runCglab(const std::string& args, const std::string& env = "") {
+Result runOnce(const std::string& args, const std::string& env) {
   fs::create_directories(testDir() / "log");
   const std::string cmd = env + " " CGLAB_BINARY " " + args + " > " + (testDir() / "log/stdout").string() + " 2> " +
                           (testDir() / "log/stderr").string();
   const int rc = std::system(cmd.c_str());
   return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, slurp(testDir() / "log/stdout"), slurp(testDir() / "log/stderr")};
+}
+
+// Why a line printed under --lang zh is not Chinese: it has no Chinese character, or three English words in a
+// row once what is not our wording is taken out (quoted values, what a third party said in parentheses, the
+// cglab commands it names); "" when it reads in Chinese.
+std::string notChinese(const std::string& line) {
+  const bool han = std::find_if(line.begin(), line.end(), [](char c) {  // U+4E00..U+9FFF: lead bytes E4..E9
+                    return (unsigned char)c >= 0xe4 && (unsigned char)c <= 0xe9;
+                  }) != line.end();
+  if (!han) return "no Chinese character";
+  const std::string ours = std::regex_replace(
+      line, std::regex("^cglab: |'[^']*'|\"[^\"]*\"|\\(.*?\\)|（.*?）|cglab( [a-z][a-z_]*)+"), " ");
+  std::smatch m;
+  if (std::regex_search(ours, m, std::regex("(^|[ ,;:])([A-Za-z]+ [A-Za-z]+ [A-Za-z]+)($|[ ,;:.])")))
+    return "English left: '" + m[2].str() + "'";
+  return "";
+}
+
+// Runs `cglab ARGS` (shell words) with optional environment assignments in front. Where it fails, it runs again
+// under --lang zh, and each `cglab:` line must then read in Chinese (#24): every message the CLI tests provoke.
+Result runCglab(const std::string& args, const std::string& env = "") {
+  const Result r = runOnce(args, env);
+  if (r.status == 0 || r.err.find("cglab: ") == std::string::npos || args.find("--lang") != std::string::npos ||
+      env.find("LANG") != std::string::npos)
+    return r;
+  const Result zh = runOnce("--lang zh " + args, env);
+  EXPECT_EQ(zh.status, r.status) << "under --lang zh: " << args;
+  std::istringstream lines(zh.err);
+  for (std::string line; std::getline(lines, line);)
+    if (line.rfind("cglab: ", 0) == 0)
+      if (const std::string why = notChinese(line); !why.empty())
+        ADD_FAILURE() << "cglab --lang zh " << args << "\n  " << line << "\n  " << why;
+  return r;
 }
 
 size_t lines(const std::string& s) { return size_t(std::count(s.begin(), s.end(), '\n')); }
