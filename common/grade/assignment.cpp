@@ -22,7 +22,7 @@ namespace {
 
 std::string readText(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
-  if (!in) throw InputError("cannot read '" + p.string() + "'; check that it exists");
+  if (!in) throw InputError(trf("cannot read '%s'; check that it exists", p.string().c_str()));
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
@@ -51,25 +51,25 @@ struct Reader {
   std::string str(const toml::table& t, const char* key, const std::string& fallback = {}, bool required = false) const {
     const toml::node* n = t.get(key);
     if (!n) {
-      if (required) throw InputError(at(t) + ": missing `" + key + "`; add " + key + " = \"...\"");
+      if (required) throw InputError(trf("%s: missing `%s`; add %s = \"...\"", at(t).c_str(), key, key));
       return fallback;
     }
-    if (!n->is_string()) throw InputError(at(*n) + ": `" + key + "` must be a string");
+    if (!n->is_string()) throw InputError(trf("%s: `%s` must be a string", at(*n).c_str(), key));
     return n->as_string()->get();
   }
   double num(const toml::table& t, const char* key, double fallback) const {
     const toml::node* n = t.get(key);
     if (!n) return fallback;
     if (auto v = n->value<double>()) return *v;
-    throw InputError(at(*n) + ": `" + key + "` must be a number");
+    throw InputError(trf("%s: `%s` must be a number", at(*n).c_str(), key));
   }
   std::vector<std::string> strings(const toml::table& t, const char* key) const {
     std::vector<std::string> v;
     const toml::node* n = t.get(key);
     if (!n) return v;
-    if (!n->is_array()) throw InputError(at(*n) + ": `" + key + "` must be an array of strings");
+    if (!n->is_array()) throw InputError(trf("%s: `%s` must be an array of strings", at(*n).c_str(), key));
     for (const auto& e : *n->as_array()) {
-      if (!e.is_string()) throw InputError(at(e) + ": `" + key + "` must hold strings only");
+      if (!e.is_string()) throw InputError(trf("%s: `%s` must hold strings only", at(e).c_str(), key));
       v.push_back(e.as_string()->get());
     }
     return v;
@@ -77,20 +77,20 @@ struct Reader {
   const toml::array& tables(const toml::table& t, const char* key) const {
     const toml::node* n = t.get(key);
     if (!n || !n->is_array_of_tables() || n->as_array()->empty())
-      throw InputError(file.string() + ": no [[" + key + "]] entries; add at least one");
+      throw InputError(trf("%s: no [[%s]] entries; add at least one", file.string().c_str(), key));
     return *n->as_array();
   }
   // A [thresholds] table on top of `base`; an unknown key is a typo, not something to ignore.
   Thresholds thresholds(const toml::node* n, Thresholds t) const {
     if (!n) return t;
-    if (!n->is_table()) throw InputError(at(*n) + ": `thresholds` must be a table");
+    if (!n->is_table()) throw InputError(trf("%s: `thresholds` must be a table", at(*n).c_str()));
     const toml::table& tab = *n->as_table();
     static const std::set<std::string> known = {"levels",     "max_angle_deg", "length_tol", "full_share",
                                                 "zero_share", "full_psnr",     "zero_psnr"};
     for (const auto& [k, v] : tab)
       if (!known.count(std::string(k.str())))
-        throw InputError(at(v) + ": unknown threshold `" + std::string(k.str()) +
-                         "`; known: levels, max_angle_deg, length_tol, full_share, zero_share, full_psnr, zero_psnr");
+        throw InputError(trf("%s: unknown threshold `%s`; known: levels, max_angle_deg, length_tol, full_share, "
+                             "zero_share, full_psnr, zero_psnr", at(v).c_str(), std::string(k.str()).c_str()));
     t.levels = int(num(tab, "levels", t.levels));
     t.maxAngleDeg = num(tab, "max_angle_deg", t.maxAngleDeg);
     t.lengthTol = num(tab, "length_tol", t.lengthTol);
@@ -100,8 +100,8 @@ struct Reader {
     t.zeroPsnr = num(tab, "zero_psnr", t.zeroPsnr);
     if (t.levels < 0 || t.levels > 254 || !(t.maxAngleDeg > 0) || !(t.lengthTol > 0) || !(t.fullShare >= 0) ||
         !(t.zeroShare > t.fullShare) || t.zeroShare > 1 || !(t.fullPsnr > t.zeroPsnr))
-      throw InputError(at(*n) + ": thresholds out of order; need levels 0..254, max_angle_deg > 0, length_tol > 0, "
-                       "0 <= full_share < zero_share <= 1, zero_psnr < full_psnr");
+      throw InputError(trf("%s: thresholds out of order; need levels 0..254, max_angle_deg > 0, length_tol > 0, "
+                           "0 <= full_share < zero_share <= 1, zero_psnr < full_psnr", at(*n).c_str()));
     return t;
   }
 };
@@ -119,15 +119,19 @@ GradeTest readTest(const Reader& r, const toml::table& t, const Assignment& a, c
   g.name = {r.str(t, "name", g.id), r.str(t, "name_zh")};
   g.hint = {r.str(t, "hint"), r.str(t, "hint_zh")};
   if (!std::regex_match(g.id, std::regex("[a-z0-9_]+")))
-    throw InputError(r.at(t) + ": test id '" + g.id + "' must be lower-case letters, digits and _ (it names files)");
+    throw InputError(trf("%s: test id '%s' must be lower-case letters, digits and _ (it names files)", r.at(t).c_str(),
+                         g.id.c_str()));
   g.points = r.num(t, "points", 0);
-  if (!(g.points > 0)) throw InputError(r.at(t) + ": test '" + g.id + "' needs points > 0");
+  if (!(g.points > 0)) throw InputError(trf("%s: test '%s' needs points > 0", r.at(t).c_str(), g.id.c_str()));
   for (const auto& c : r.strings(t, "compare")) {
     if (c == "color") g.color = true;
     else if (c == "normal") g.normal = true;
-    else throw InputError(r.at(t) + ": test '" + g.id + "': compare '" + c + "'; give \"color\" and/or \"normal\"");
+    else
+      throw InputError(trf("%s: test '%s': compare '%s'; give \"color\" and/or \"normal\"", r.at(t).c_str(), g.id.c_str(),
+                           c.c_str()));
   }
-  if (!g.color && !g.normal) throw InputError(r.at(t) + ": test '" + g.id + "' compares nothing; add compare = [\"normal\", \"color\"]");
+  if (!g.color && !g.normal)
+    throw InputError(trf("%s: test '%s' compares nothing; add compare = [\"normal\", \"color\"]", r.at(t).c_str(), g.id.c_str()));
   g.setTexts = r.strings(t, "sets");
   if (g.setTexts.empty()) g.setTexts = {""};  // the step's defaults
   for (const auto& text : g.setTexts) {
@@ -135,17 +139,30 @@ GradeTest readTest(const Reader& r, const toml::table& t, const Assignment& a, c
     try {
       prepare(a.step, g.sets.back());
     } catch (const InputError& e) {
-      throw InputError(r.at(t) + ": test '" + g.id + "', set \"" + text + "\": " + e.what());
+      throw InputError(trf("%s: test '%s', set \"%s\": %s", r.at(t).c_str(), g.id.c_str(), text.c_str(), e.what()));
     }
   }
   g.limits = r.thresholds(t.get("thresholds"), base);
   return g;
 }
 
-// The kit's scripts find cglab on PATH, else this build's binary; CGLAB=... overrides both.
-std::string scriptHeader(const std::string& what) {
-  return "#!/bin/sh\n# " + what + "\n# Set CGLAB=/path/to/cglab if cglab is not on your PATH.\nhere=$(cd \"$(dirname \"$0\")\" && pwd)\n"
-         "cglab=${CGLAB:-$(command -v cglab || echo '" CGLAB_BUILD_DIR "/cglab')}\n";
+// A text of ours in both languages, the Chinese from the catalogue (common/grade/text.toml).
+Bilingual bothLanguages(const std::string& en) { return {en, chinese(en).value_or(en)}; }
+
+// The kit's scripts find cglab on PATH, else this build's binary; CGLAB=... overrides both. Where there is
+// none, they say so in the student's language (the locale's, else the course's). `what`: their purpose.
+std::string scriptHeader(const Assignment& a, const Bilingual& what) {
+  const Bilingual pathHint = bothLanguages("Set CGLAB=/path/to/cglab if cglab is not on your PATH.");
+  const Bilingual missing = bothLanguages("cglab not found (tried $cglab): install CG Lab, or set CGLAB=/path/to/cglab");
+  const std::string zhCase = a.language == "zh" ? "zh*|\"\"" : "zh*";  // no locale: the course's language
+  return "#!/bin/sh\n# " + what.zh + "\n# " + what.en + "\n# " + pathHint.zh + "\n# " + pathHint.en +
+         "\nhere=$(cd \"$(dirname \"$0\")\" && pwd)\n"
+         "cglab=${CGLAB:-$(command -v cglab || echo '" CGLAB_BUILD_DIR "/cglab')}\n"
+         "if [ ! -x \"$cglab\" ]; then\n"
+         "  case \"${CGLAB_LANG:-${LC_ALL:-${LC_MESSAGES:-${LANG:-}}}}\" in\n"
+         "    " + zhCase + ") echo \"" + missing.zh + "\" >&2 ;;\n"
+         "    *) echo \"" + missing.en + "\" >&2 ;;\n"
+         "  esac\n  exit 2\nfi\n";
 }
 
 std::string percent(double share) {
@@ -154,41 +171,50 @@ std::string percent(double share) {
   return s.str();
 }
 
-// The README's last section, from the assignment itself, so it cannot drift from what is graded.
+
+std::string number(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+// The README's last section, from the assignment itself, so it cannot drift from what is graded; in the
+// current language.
 std::string gradingSection(const Assignment& a) {
   std::ostringstream s;
-  s << "\n## How it is graded\n\n"
-    << "`./grade` renders our reference and your shaders on this machine, " << a.width << "x" << a.height
-    << " pixels, for each\nparameter set below (your render may take " << a.timeLimitS
-    << " s, or five times as long as ours), and compares them pixel by pixel over the pixels\n"
-       "the object covers. A set earns full credit while at most the first share of those pixels fails, none\n"
-       "once the second share fails, and a linear part of the credit in between; where colour is compared, its\n"
-       "PSNR must also reach the first value (no credit at the second). A test scores its points times the mean\n"
-       "of its sets' credit. A shader that does not compile scores 0.\n\n"
-    << "| test | points | compares | parameter sets | a pixel fails when | full / no credit |\n"
+  s << "\n## " << tr("How it is graded") << "\n\n"
+    << trf("`./grade` renders our reference and your shaders on this machine, %dx%d pixels, for each\n"
+           "parameter set below (your render may take %s s, or five times as long as ours), and compares them pixel by pixel over the pixels\n"
+           "the object covers. A set earns full credit while at most the first share of those pixels fails, none\n"
+           "once the second share fails, and a linear part of the credit in between; where colour is compared, its\n"
+           "PSNR must also reach the first value (no credit at the second). A test scores its points times the mean\n"
+           "of its sets' credit. A shader that does not compile scores 0.\n\n",
+           a.width, a.height, number(a.timeLimitS).c_str())
+    << tr("| test | points | compares | parameter sets | a pixel fails when | full / no credit |") << "\n"
     << "|---|---|---|---|---|---|\n";
   for (const auto& t : a.tests) {
     std::string sets;
-    for (const auto& text : t.setTexts) sets += (sets.empty() ? "" : "<br>") + (text.empty() ? "defaults" : "`" + text + "`");
-    std::ostringstream f;
+    for (const auto& text : t.setTexts) sets += (sets.empty() ? "" : "<br>") + (text.empty() ? tr("defaults") : "`" + text + "`");
+    std::string f;
     if (t.normal)
-      f << "N is more than " << t.limits.maxAngleDeg << "° off, its length off by more than " << t.limits.lengthTol
-        << ", or one render only covers it";
-    if (t.color) f << (t.normal ? "; " : "") << "a colour channel off by more than " << t.limits.levels << ".5/255";
-    s << "| " << t.name.en << " | " << t.points << " | " << (t.normal ? t.color ? "normal, colour" : "normal" : "colour")
-      << " | " << sets << " | " << f.str() << " | " << percent(t.limits.fullShare) << " / " << percent(t.limits.zeroShare)
+      f = trf("N is more than %s° off, its length off by more than %s, or one render only covers it",
+              number(t.limits.maxAngleDeg).c_str(), number(t.limits.lengthTol).c_str());
+    if (t.color) f += (t.normal ? tr("; ") : "") + trf("a colour channel off by more than %d.5/255", t.limits.levels);
+    s << "| " << t.name.shown() << " | " << t.points << " | "
+      << (t.normal ? t.color ? tr("normal, colour") : tr("normal") : tr("colour")) << " | " << sets << " | " << f << " | "
+      << percent(t.limits.fullShare) << " / " << percent(t.limits.zeroShare)
       << (t.color ? "; PSNR " + std::to_string(int(t.limits.fullPsnr)) + " / " + std::to_string(int(t.limits.zeroPsnr)) + " dB" : "")
       << " |\n";
   }
-  s << "\nThe report names a diff image for every test that lost credit: reference | yours | difference\n"
-       "(black: equal, grey: within tolerance, red to yellow: over it, magenta: the silhouette differs,\n"
-       "cyan: NaN or infinity).\n";
+  s << "\n" << tr("The report names a diff image for every test that lost credit: reference | yours | difference\n"
+                  "(black: equal, grey: within tolerance, red to yellow: over it, magenta: the silhouette differs,\n"
+                  "cyan: NaN or infinity).") << "\n";
   return s.str();
 }
 
 void requireEmpty(const fs::path& dir) {
   if (fs::exists(dir) && !(fs::is_directory(dir) && fs::is_empty(dir)))
-    throw InputError("-o " + dir.string() + ": exists and is not empty; give a new folder (nothing is overwritten)");
+    throw InputError(trf("-o %s: exists and is not empty; give a new folder (nothing is overwritten)", dir.string().c_str()));
   fs::create_directories(dir);
 }
 
@@ -219,19 +245,22 @@ TodoSplit splitTodos(const std::string& source, const std::string& file) {
     }
     const std::string name = m[2], where = file + ":" + std::to_string(n);
     if (m[3] == "begin") {
-      if (!open.empty()) throw InputError(where + ": TODO(" + name + ") begins inside TODO(" + open + "); end that first");
-      if (split.regions.count(name)) throw InputError(where + ": a second TODO(" + name + ") region; names must be unique");
+      if (!open.empty())
+        throw InputError(trf("%s: TODO(%s) begins inside TODO(%s); end that first", where.c_str(), name.c_str(), open.c_str()));
+      if (split.regions.count(name))
+        throw InputError(trf("%s: a second TODO(%s) region; names must be unique", where.c_str(), name.c_str()));
       open = name, openedAt = n;
       split.regions[name];
     } else if (name != open) {
-      throw InputError(where + ": TODO(" + name + ") end without its begin");
+      throw InputError(trf("%s: TODO(%s) end without its begin", where.c_str(), name.c_str()));
     } else {
       open.clear();
     }
     split.outside.push_back(line);
   }
   if (!open.empty())
-    throw InputError(file + ":" + std::to_string(openedAt) + ": TODO(" + open + ") begin has no end; add // TODO(" + open + ") end");
+    throw InputError(trf("%s:%d: TODO(%s) begin has no end; add // TODO(%s) end", file.c_str(), openedAt, open.c_str(),
+                         open.c_str()));
   return split;
 }
 
@@ -252,7 +281,10 @@ std::string starterSource(const Assignment& a, const std::string& file) {
     open = m[2];
     const auto todo = std::find_if(a.todos.begin(), a.todos.end(), [&](const Todo& t) { return t.name == open && t.file == file; });
     if (todo == a.todos.end()) continue;  // loadAssignment rejects undeclared regions; starterSource stays total
-    for (const auto& h : lines(todo->hint)) out += m[1].str() + "// " + h + "\n";
+    // the hint in the course's language first, then in the other
+    const bool zhFirst = a.language == "zh";
+    for (const std::string* hint : {zhFirst ? &todo->hint.zh : &todo->hint.en, zhFirst ? &todo->hint.en : &todo->hint.zh})
+      for (const auto& h : lines(*hint)) out += m[1].str() + "// " + h + "\n";
     for (const auto& p : lines(todo->placeholder)) out += m[1].str() + p + "\n";
   }
   return out;
@@ -283,20 +315,22 @@ std::vector<Variant> readVariants(const Assignment& a) {
   for (const std::string kind : {"equivalent", "mutant"}) {
     const toml::node* list = doc.get(kind);
     if (!list) continue;
-    if (!list->is_array_of_tables()) throw InputError(r.at(*list) + ": `" + kind + "` must be [[" + kind + "]] tables");
+    if (!list->is_array_of_tables()) throw InputError(trf("%s: `%s` must be [[%s]] tables", r.at(*list).c_str(), kind.c_str(), kind.c_str()));
     for (const auto& node : *list->as_array()) {
       const toml::table& t = *node.as_table();
       Variant var{r.str(t, "id", "", true), kind == "mutant", {}};
-      if (!ids.insert(var.id).second) throw InputError(r.at(t) + ": a second variant with id '" + var.id + "'");
+      if (!ids.insert(var.id).second) throw InputError(trf("%s: a second variant with id '%s'", r.at(t).c_str(), var.id.c_str()));
       const toml::table* regions = t.get_as<toml::table>("regions");
       if (!regions || regions->empty())
-        throw InputError(r.at(t) + ": variant '" + var.id + "' replaces no region; add [" + kind +
-                         ".regions] with NAME = the lines in a multi-line string");
+        throw InputError(trf("%s: variant '%s' replaces no region; add [%s.regions] with NAME = the lines in a multi-line string",
+                             r.at(t).c_str(), var.id.c_str(), kind.c_str()));
       for (const auto& [name, text] : *regions) {
         const std::string key(name.str());
         if (std::none_of(a.todos.begin(), a.todos.end(), [&](const Todo& todo) { return todo.name == key; }))
-          throw InputError(r.at(text) + ": variant '" + var.id + "' replaces TODO(" + key + "), which " + a.id + " does not have");
-        if (!text.is_string()) throw InputError(r.at(text) + ": region `" + key + "` must be a string of lines");
+          throw InputError(trf("%s: variant '%s' replaces TODO(%s), which %s does not have", r.at(text).c_str(), var.id.c_str(),
+                               key.c_str(), a.id.c_str()));
+        if (!text.is_string())
+          throw InputError(trf("%s: region `%s` must be a string of lines", r.at(text).c_str(), key.c_str()));
         var.regions[key] = text.as_string()->get();
       }
       v.push_back(std::move(var));
@@ -316,7 +350,8 @@ Assignment loadAssignment(const std::string& idOrPath) {
   if (!fs::exists(file)) {
     std::string known;
     for (const auto& id : assignmentIds()) known += (known.empty() ? "" : ", ") + id;
-    throw InputError("unknown assignment '" + idOrPath + "'; give an id (" + known + ") or a folder with assignment.toml");
+    throw InputError(trf("unknown assignment '%s'; give an id (%s) or a folder with assignment.toml", idOrPath.c_str(),
+                         known.c_str()));
   }
   const toml::table doc = parseTomlFile(file);
   const Reader r{file};
@@ -331,36 +366,43 @@ Assignment loadAssignment(const std::string& idOrPath) {
     if (!a.language.empty()) parseLanguage(a.language);  // zh or en, else an InputError naming them
     const auto aovs = step->aovs();
     if (std::find(aovs.begin(), aovs.end(), "normal") == aovs.end())
-      throw InputError("step " + a.step + " writes no `normal` AOV, which grading compares");
+      throw InputError(trf("step %s writes no `normal` AOV, which grading compares", a.step.c_str()));
   } catch (const InputError& e) {
     throw InputError(r.at(doc) + ": " + e.what());
   }
   if (const std::string size = r.str(doc, "size"); !size.empty()) parseSize(size, a.width, a.height);
   a.timeLimitS = r.num(doc, "time_limit_s", a.timeLimitS);
-  if (!(a.timeLimitS > 0 && a.timeLimitS <= 600)) throw InputError(file.string() + ": time_limit_s must be in (0, 600] seconds");
+  if (!(a.timeLimitS > 0 && a.timeLimitS <= 600)) throw InputError(trf("%s: time_limit_s must be in (0, 600] seconds", file.string().c_str()));
   a.submissionLimitS = r.num(doc, "submission_limit_s", a.submissionLimitS);
   if (!(a.submissionLimitS >= a.timeLimitS && a.submissionLimitS <= 3600))
-    throw InputError(file.string() + ": submission_limit_s must be from time_limit_s to 3600 seconds");
+    throw InputError(trf("%s: submission_limit_s must be from time_limit_s to 3600 seconds", file.string().c_str()));
   a.shaders = r.strings(doc, "shaders");
   a.files = r.strings(doc, "files");
   if (a.shaders.empty() || a.files.empty())
-    throw InputError(file.string() + ": name the step's shaders = [...] and the student's files = [...]");
+    throw InputError(trf("%s: name the step's shaders = [...] and the student's files = [...]", file.string().c_str()));
   for (const auto& s : a.shaders)
-    if (!fs::exists(gl::shaderRoot() / s)) throw InputError(file.string() + ": shader '" + s + "' not found under " + gl::shaderRoot().string());
+    if (!fs::exists(gl::shaderRoot() / s))
+      throw InputError(trf("%s: shader '%s' not found under %s", file.string().c_str(), s.c_str(),
+                           gl::shaderRoot().string().c_str()));
   const auto kit = kitShaders(a);
   std::set<std::string> basenames;
   for (const auto& f : a.files) {
     if (std::find(kit.begin(), kit.end(), f) == kit.end())
-      throw InputError(file.string() + ": student file '" + f + "' is not among the step's shaders or their includes");
+      throw InputError(trf("%s: student file '%s' is not among the step's shaders or their includes", file.string().c_str(),
+                           f.c_str()));
     if (!basenames.insert(fs::path(f).filename().string()).second)
-      throw InputError(file.string() + ": two student files named " + fs::path(f).filename().string() + "; names must be unique");
+      throw InputError(trf("%s: two student files named %s; names must be unique", file.string().c_str(),
+                           fs::path(f).filename().string().c_str()));
   }
 
   for (const auto& node : r.tables(doc, "todo")) {
     const toml::table& t = *node.as_table();
-    Todo todo{r.str(t, "name", "", true), r.str(t, "file", "", true), r.str(t, "hint"), r.str(t, "placeholder")};
+    Todo todo{r.str(t, "name", "", true), r.str(t, "file", "", true), {r.str(t, "hint"), r.str(t, "hint_zh")},
+              r.str(t, "placeholder")};
+    if (!todo.hint.en.empty() && todo.hint.zh.empty()) a.missingChinese.push_back("TODO(" + todo.name + "): hint_zh");
     if (std::find(a.files.begin(), a.files.end(), todo.file) == a.files.end())
-      throw InputError(r.at(t) + ": TODO(" + todo.name + ") is in '" + todo.file + "', which is not in files = [...]");
+      throw InputError(trf("%s: TODO(%s) is in '%s', which is not in files = [...]", r.at(t).c_str(), todo.name.c_str(),
+                           todo.file.c_str()));
     a.todos.push_back(todo);
   }
   for (const auto& f : a.files) {  // every declared region is marked, every marked region declared
@@ -369,23 +411,27 @@ Assignment loadAssignment(const std::string& idOrPath) {
     for (const auto& region : split.regions) {  // (clang 14 cannot capture a structured binding)
       const std::string& name = region.first;
       if (std::none_of(a.todos.begin(), a.todos.end(), [&](const Todo& t) { return t.name == name && t.file == f; }))
-        throw InputError(path.string() + ": TODO(" + name + ") is not declared in " + file.string() + "; add a [[todo]]");
+        throw InputError(trf("%s: TODO(%s) is not declared in %s; add a [[todo]]", path.string().c_str(), name.c_str(),
+                             file.string().c_str()));
     }
     for (const auto& t : a.todos)
       if (t.file == f && !split.regions.count(t.name))
-        throw InputError(file.string() + ": TODO(" + t.name + ") markers are missing from " + path.string() +
-                         "; wrap the student's lines in // TODO(" + t.name + ") begin ... // TODO(" + t.name + ") end");
+        throw InputError(trf("%s: TODO(%s) markers are missing from %s; wrap the student's lines in // TODO(%s) begin ... "
+                             "// TODO(%s) end", file.string().c_str(), t.name.c_str(), path.string().c_str(),
+                             t.name.c_str(), t.name.c_str()));
   }
 
   const Thresholds base = r.thresholds(doc.get("thresholds"), Thresholds{});
   std::set<std::string> ids;
   for (const auto& node : r.tables(doc, "test")) {
     a.tests.push_back(readTest(r, *node.as_table(), a, base));
-    if (!ids.insert(a.tests.back().id).second) throw InputError(r.at(node) + ": a second test with id '" + a.tests.back().id + "'");
+    if (!ids.insert(a.tests.back().id).second)
+      throw InputError(trf("%s: a second test with id '%s'", r.at(node).c_str(), a.tests.back().id.c_str()));
     const GradeTest& t = a.tests.back();
     if (t.name.zh.empty()) a.missingChinese.push_back(t.id + ": name_zh");
     if (!t.hint.en.empty() && t.hint.zh.empty()) a.missingChinese.push_back(t.id + ": hint_zh");
   }
+  if (!fs::exists(a.dir / "README.zh.md")) a.missingChinese.push_back("README.zh.md");
   a.variants = readVariants(a);
   return a;
 }
@@ -409,10 +455,11 @@ std::string hideAnswers(const Assignment& a, const std::string& source, const st
     if (std::regex_match(line, m, kHiddenMarker)) {
       const std::string where = file + ":" + std::to_string(n);
       if (m[3] == "begin") {
-        if (!open.empty()) throw InputError(where + ": HIDDEN(" + m[2].str() + ") begins inside HIDDEN(" + open + ")");
+        if (!open.empty())
+          throw InputError(trf("%s: HIDDEN(%s) begins inside HIDDEN(%s)", where.c_str(), m[2].str().c_str(), open.c_str()));
         open = m[2], openedAt = n;
       } else if (m[2] != open) {
-        throw InputError(where + ": HIDDEN(" + m[2].str() + ") end without its begin");
+        throw InputError(trf("%s: HIDDEN(%s) end without its begin", where.c_str(), m[2].str().c_str()));
       } else {
         open.clear();
       }
@@ -425,7 +472,7 @@ std::string hideAnswers(const Assignment& a, const std::string& source, const st
       out += m[1].str() + m[2].str() + "\n";
     }
   }
-  if (!open.empty()) throw InputError(file + ":" + std::to_string(openedAt) + ": HIDDEN(" + open + ") begin has no end");
+  if (!open.empty()) throw InputError(trf("%s:%d: HIDDEN(%s) begin has no end", file.c_str(), openedAt, open.c_str()));
   return out;
 }
 
@@ -436,13 +483,20 @@ void writeKit(const Assignment& a, const fs::path& dir) {
     writeText(dir / "shaders" / f, hideAnswers(a, student ? starterSource(a, f) : readText(gl::shaderRoot() / f),
                                                (gl::shaderRoot() / f).string()));
   }
-  writeText(dir / "README.md", readText(a.dir / "README.md") + gradingSection(a));
+  // README.md in the course's language, the other language's beside it (README.en.md or README.zh.md)
+  for (const Lang l : {Lang::En, Lang::Zh}) {
+    const ScopedLanguage in(l);  // the kit's documents in one language, whatever the command's
+    const bool courses = std::string(languageCode(l)) == (a.language.empty() ? "en" : a.language);
+    const std::string name = courses ? "README.md" : std::string("README.") + languageCode(l) + ".md";
+    writeText(dir / name, readText(a.dir / (l == Lang::Zh ? "README.zh.md" : "README.md")) + gradingSection(a));
+  }
+  const char* runPurpose = "Step %s in a window with the shaders of this folder: ./run [--set name=value]...";
   writeText(dir / "run",
-            scriptHeader("Step " + a.step + " in a window with the shaders of this folder: ./run [--set name=value]...") +
+            scriptHeader(a, {formatText(runPurpose, a.step.c_str()), formatText(chinese(runPurpose).value_or(runPurpose).c_str(), a.step.c_str())}) +
                 "CGLAB_SHADER_DIR=\"$here/shaders\" exec \"$cglab\" run " + a.step + " \"$@\"\n",
             true);
   writeText(dir / "grade",
-            scriptHeader("Grades this folder as the course's grader will: ./grade (report and diff images in results/)") +
+            scriptHeader(a, bothLanguages("Grades this folder as the course's grader will: ./grade (report and diff images in results/)")) +
                 "mkdir -p \"$here/results\"\nexec env -u CGLAB_SHADER_DIR \"$cglab\" grade " + a.id +
                 " \"$here\" -o \"$here/results/results.json\"\n",
             true);
@@ -474,7 +528,7 @@ const Variant& findVariant(const Assignment& a, const std::string& id) {
     if (v.id == id) return v;
   std::string known;
   for (const auto& v : a.variants) known += (known.empty() ? "" : ", ") + v.id;
-  throw InputError("assignment " + a.id + " has no variant '" + id + "'; its variants: " + known);
+  throw InputError(trf("assignment %s has no variant '%s'; its variants: %s", a.id.c_str(), id.c_str(), known.c_str()));
 }
 
 std::map<std::string, fs::path> findSubmittedFiles(const Assignment& a, const fs::path& dir,

@@ -30,7 +30,8 @@ struct Thresholds {
 // One region a student writes: its marker name, the shader file holding it, and what the kit puts there.
 struct Todo {
   std::string name, file;          // file: relative to shaders/
-  std::string hint, placeholder;   // comment lines and code lines the starter kit shows instead
+  Bilingual hint;                  // comment lines the starter kit shows instead, in both languages
+  std::string placeholder;         // and the code lines
 };
 
 struct GradeTest {
@@ -57,8 +58,9 @@ struct Assignment {
   // The course's language, for a report made where no language was chosen (Gradescope grades without a
   // locale): "zh", "en", or "" (English)
   std::string language;
-  // What the Chinese report lacks: each test's name_zh, and hint_zh where it has a hint ("torus: name_zh");
-  // `cglab assignment check` refuses the assignment while any is missing
+  // What the Chinese report and kit lack: each test's name_zh, hint_zh where it has a hint ("torus: name_zh"),
+  // each TODO's hint_zh ("TODO(bump): hint_zh"), the kit's README.zh.md; `cglab assignment check` refuses the
+  // assignment while any is missing
   std::vector<std::string> missingChinese;
   int width = 128, height = 96;            // every render's size
   double timeLimitS = 10;                  // per render (a submission's: or 5x its reference's time, if longer)

@@ -16,6 +16,17 @@ struct ParamDecl;
 enum class Lang { En, Zh };
 Lang language();
 void setLanguage(Lang l);
+// The language `l` while this lives, then the one before (a document written in one language, a test).
+class ScopedLanguage {
+ public:
+  explicit ScopedLanguage(Lang l) : before_(language()) { setLanguage(l); }
+  ~ScopedLanguage() { setLanguage(before_); }
+  ScopedLanguage(const ScopedLanguage&) = delete;
+  ScopedLanguage& operator=(const ScopedLanguage&) = delete;
+
+ private:
+  Lang before_;
+};
 // $CGLAB_LANG (zh or en) where set; else zh where the locale says Chinese (LC_ALL, else LC_MESSAGES, else LANG,
 // else LANGUAGE begins with "zh"); else en.
 Lang languageFromEnvironment();
@@ -64,6 +75,8 @@ std::string padded(const std::string& utf8, size_t columns);
 
 // English texts asked for in Chinese that no catalogue has, since the program started.
 const std::set<std::string>& untranslated();
+// The folders whose catalogues this program holds ("common/grade", "chapters/10_surface_detail").
+std::vector<std::string> catalogueNames();
 // Every text of every catalogue, both languages: the glyphs the panel's font must have.
 std::vector<std::string> catalogueTexts();
 // The problems of the catalogues (a malformed entry, specifiers that differ); empty when sound.

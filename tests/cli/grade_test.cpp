@@ -146,7 +146,21 @@ TEST_P(AssignmentFiles, KitMutantsAndRewritesChangeOnlyTheTodoRegions) {
   writeKit(a, dir / "kit");
   for (const char* script : {"run", "grade"})
     EXPECT_NE(fs::status(dir / "kit" / script).permissions() & fs::perms::owner_exec, fs::perms::none) << script;
-  EXPECT_NE(slurp(dir / "kit/README.md").find("## How it is graded"), std::string::npos);
+  // README.md in the course's language (Chinese), the English beside it, each with its grading section
+  EXPECT_EQ(a.language, "zh");
+  EXPECT_NE(slurp(dir / "kit/README.md").find("\n## 评分方式\n"), std::string::npos);
+  EXPECT_NE(slurp(dir / "kit/README.md").find("## 你的任务"), std::string::npos);
+  EXPECT_NE(slurp(dir / "kit/README.en.md").find("\n## How it is graded\n"), std::string::npos);
+  EXPECT_EQ(slurp(dir / "kit/README.md").find("How it is graded"), std::string::npos);
+  // a script that finds no cglab says so in the locale's language, or the course's where there is none
+  for (const auto& [env, words] : {std::pair<std::string, std::string>{"CGLAB_LANG=zh", "找不到 cglab"},
+                                   {"LANG=en_US.UTF-8", "cglab not found"}, {"", "找不到 cglab"}}) {
+    const std::string err = (dir / "script.err").string();
+    const int rc = std::system(("env -u CGLAB_LANG -u LC_ALL -u LC_MESSAGES -u LANG CGLAB=/nonexistent/cglab " + env + " sh " +
+                                (dir / "kit/run").string() + " 2> " + err).c_str());
+    EXPECT_EQ(WEXITSTATUS(rc), 2) << env;
+    EXPECT_NE(slurp(err).find(words), std::string::npos) << env << ": " << slurp(err);
+  }
   std::vector<fs::path> folders = {dir / "kit"};  // the student's files keep their paths under shaders/
   size_t mutants = 0;
   for (const Variant& v : a.variants) {
@@ -592,16 +606,21 @@ TEST(Grade, ReportsReadInChineseFromTheFirstLineToTheLast) {
   }
 }
 
-// `cglab assignment check` refuses an assignment whose tests lack their Chinese name or hint.
+// `cglab assignment check` refuses an assignment whose tests lack their Chinese name or hint, whose TODO lacks
+// its Chinese hint, or whose kit lacks its Chinese README.
 TEST(Grade, AssignmentCheckRefusesAnAssignmentWithoutItsChinese) {
   const fs::path dir = testDir();
   fs::copy(fs::path(CGLAB_SOURCE_DIR) / "assignments/bump", dir / "bump");
   std::string toml = slurp(dir / "bump/assignment.toml");
-  toml = std::regex_replace(toml, std::regex("\nhint_zh = [^\n]*"), "", std::regex_constants::format_first_only);
+  const std::regex todoHint("\nhint_zh = \"\"\"[^\"]*\"\"\""), testHint("\nhint_zh = \"[^\"\n][^\n]*");
+  ASSERT_TRUE(std::regex_search(toml, todoHint)) << "the TODO's hint_zh, a multi-line string, is not where the test looks";
+  toml = std::regex_replace(std::regex_replace(toml, todoHint, ""), testHint, "", std::regex_constants::format_first_only);
   std::ofstream(dir / "bump/assignment.toml") << toml;
-  EXPECT_EQ(loadAssignment((dir / "bump").string()).missingChinese, std::vector<std::string>{"torus: hint_zh"});
+  fs::remove(dir / "bump/README.zh.md");
+  const std::vector<std::string> missing = {"TODO(bump): hint_zh", "torus: hint_zh", "README.zh.md"};
+  EXPECT_EQ(loadAssignment((dir / "bump").string()).missingChinese, missing);
   const std::string cmd = "'" CGLAB_BINARY "' assignment check '" + (dir / "bump").string() + "' 2> '" + (dir / "err").string() + "'";
   const int rc = std::system(cmd.c_str());
   EXPECT_EQ(WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, 2);
-  EXPECT_NE(slurp(dir / "err").find("torus: hint_zh"), std::string::npos) << slurp(dir / "err");
+  for (const auto& m : missing) EXPECT_NE(slurp(dir / "err").find(m), std::string::npos) << slurp(dir / "err");
 }
