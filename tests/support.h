@@ -14,7 +14,7 @@
 
 #include "common/commands/headless.h"
 #include "common/scene/camera.h"
-#include "tests/nan_max.h"
+#include "common/measure/statistics.h"
 
 namespace cglab::test {
 

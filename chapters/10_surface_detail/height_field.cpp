@@ -1,6 +1,7 @@
 #include "height_field.h"
 
 #include "common/assets/dem.h"
+#include "common/measure/statistics.h"
 #include "common/i18n/text.h"
 
 #include <algorithm>
@@ -104,7 +105,7 @@ GridError gridError(const HeightField& f, GridSize n, int stride) {
   GridError e;
   size_t count = 0;
   visitPostErrors(f, n, stride, [&](int, int, double d) {
-    e.max = std::max(e.max, d);
+    e.max = nanMax(e.max, d);  // a NaN height is an error the table must show
     e.rms += d * d;
     ++count;
     return true;
@@ -120,7 +121,7 @@ double gridScreenError(const HeightField& f, GridSize n, int stride, glm::dvec3 
     const glm::dvec2 uv(double(x) / (f.width() - 1), double(y) / (f.height() - 1));
     const glm::dvec3 ray = glm::dvec3(2 * uv.x - 1, s * f.post(x, y), 1 - 2 * uv.y) - eye;  // planeGrid(2)
     const double distance = std::max(glm::length(ray), 1e-6), across = std::sqrt(std::max(0.0, 1 - ray.y * ray.y / (distance * distance)));
-    worst = std::max(worst, d * std::abs(s) * across * focalPx / distance);
+    worst = nanMax(worst, d * std::abs(s) * across * focalPx / distance);
     return worst <= limit;
   });
   return worst;

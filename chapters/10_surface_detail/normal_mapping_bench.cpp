@@ -7,6 +7,7 @@
 #include "common/assets/assets.h"
 #include "common/image/normalmap.h"
 #include "common/bench/bench.h"
+#include "common/measure/statistics.h"
 
 namespace cglab {
 namespace {
@@ -46,7 +47,7 @@ ModeError modeError(const std::string& mode, int w, int h) {
     if (glm::length(exact) < 1e-6) continue;
     const glm::dvec3 t(tangent[4 * k], tangent[4 * k + 1], tangent[4 * k + 2]);
     const double deg = glm::degrees(std::atan2(glm::length(glm::cross(t, exact)), glm::dot(t, exact)));
-    e.mean += deg, e.max = std::max(e.max, deg), ++n;
+    e.mean += deg, e.max = nanMax(e.max, deg), ++n;
     if (std::abs(p.y) > capY) e.capMean += deg, e.capMax = std::max(e.capMax, deg), ++nCap;
   }
   e.mean /= double(std::max<size_t>(n, 1)), e.capMean /= double(std::max<size_t>(nCap, 1));

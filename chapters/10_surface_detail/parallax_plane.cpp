@@ -6,7 +6,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "common/measure/quantile.h"
+#include "common/measure/statistics.h"
 
 namespace cglab {
 

@@ -8,6 +8,7 @@
 #include "common/commands/headless.h"
 #include "common/bench/bench.h"
 #include "common/scene/lighting.h"
+#include "common/measure/statistics.h"
 
 namespace cglab {
 namespace {
@@ -36,8 +37,8 @@ FacetError facetError(const MeshData& m) {
     const glm::dvec3 centroid = (p0 + p1 + p2) / 3.0;
     glm::dvec3 n = glm::normalize(c);
     if (glm::dot(n, centroid) < 0) n = -n;  // outward: flatness is measured here, not winding
-    for (const glm::dvec3& q : {p0, p1, p2, centroid}) e.maxAngleDeg = std::max(e.maxAngleDeg, angleDeg(n, q));
-    e.maxGap = std::max(e.maxGap, 1 - glm::dot(n, p0));
+    for (const glm::dvec3& q : {p0, p1, p2, centroid}) e.maxAngleDeg = nanMax(e.maxAngleDeg, angleDeg(n, q));
+    e.maxGap = nanMax(e.maxGap, 1 - glm::dot(n, p0));
   }
   return e;
 }

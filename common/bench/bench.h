@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/measure/quantile.h"
+#include "common/measure/statistics.h"
 
 namespace cglab::bench {
 

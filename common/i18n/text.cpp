@@ -213,16 +213,23 @@ std::string formatText(const char* fmt, ...) {
   return s;
 }
 
-std::string shownTitle(const std::string& title) {
+namespace {
+// A title "English (中文)" as its two languages; nullopt for a title in one language.
+std::optional<Bilingual> titleLanguages(const std::string& title) {
   const size_t open = title.rfind(" (");
-  if (language() != Lang::Zh || open == std::string::npos || title.back() != ')') return title;
-  return title.substr(open + 2, title.size() - open - 3) + " (" + title.substr(0, open) + ")";
+  if (open == std::string::npos || title.back() != ')') return std::nullopt;
+  return Bilingual{title.substr(0, open), title.substr(open + 2, title.size() - open - 3)};
+}
+}  // namespace
+
+std::string shownTitle(const std::string& title) {
+  const auto t = titleLanguages(title);
+  return language() == Lang::Zh && t ? t->zh + " (" + t->en + ")" : title;
 }
 
 std::string chineseTitleOrWhole(const std::string& title) {
-  const size_t open = title.rfind(" (");
-  if (language() != Lang::Zh || open == std::string::npos || title.back() != ')') return title;
-  return title.substr(open + 2, title.size() - open - 3);
+  const auto t = titleLanguages(title);
+  return language() == Lang::Zh && t ? t->zh : title;
 }
 
 namespace {

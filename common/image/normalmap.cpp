@@ -9,6 +9,7 @@
 
 #include "common/i18n/text.h"
 #include "common/params/params.h"
+#include "common/measure/statistics.h"
 
 namespace cglab {
 
@@ -184,7 +185,7 @@ std::vector<EncodingError> measureEncodingErrors(const std::vector<glm::vec3>& n
       const glm::dvec3 n = glm::normalize(glm::dvec3(f));
       const double a = angleDeg(n, glm::normalize(roundTrip(n)));
       e.meanDeg += a;
-      e.maxDeg = std::max(e.maxDeg, a);
+      e.maxDeg = nanMax(e.maxDeg, a);
     }
     if (!normals.empty()) e.meanDeg /= double(normals.size());
     return e;

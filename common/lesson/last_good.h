@@ -25,7 +25,12 @@ class LastGood {
   const std::map<std::string, Refusal>& refused() const { return refused_; }
 
  private:
-  std::optional<ParamSet> good_;  // the values of the last frame drawn
+  void remember(const ParamSet& p);  // p's images and meshes as the last good ones
+  // The image and mesh values of the last frame drawn (before any frame: the defaults), and the revision of
+  // its parameters: a frame of the same revision changes nothing to remember (a camera drag copies nothing).
+  std::map<std::string, std::string> good_;
+  std::optional<unsigned long> goodRevision_;
+  bool started_ = false;
   std::map<std::string, Refusal> refused_;
   ParamSet shown_;                // p with the refusals applied (its capacity kept from frame to frame)
 };

@@ -131,7 +131,8 @@ std::string unavailableChoice(const ParamDecl& d, size_t k) {
   return "";
 }
 
-std::array<double, 3> ParamDecl::parse(const std::string& raw, bool nearest) const {
+std::array<double, 3> ParamDecl::parse(const std::string& raw, bool nearest, bool* clamped) const {
+  if (clamped) *clamped = false;
   const std::string text = trim(raw);
   auto fail = [&](const std::string& why) -> InputError {
     return InputError(trf("parameter '%s': %s '%s'; give %s %s", name.c_str(), tr(why).c_str(), raw.c_str(),
@@ -172,6 +173,7 @@ std::array<double, 3> ParamDecl::parse(const std::string& raw, bool nearest) con
     if (v[k] < min || v[k] > max) {
       if (!nearest) throw fail("out of range:");
       v[k] = std::clamp(v[k], min, max);
+      if (clamped) *clamped = true;
     }
   }
   return v;

@@ -64,8 +64,9 @@ struct ParamDecl {
   std::string defaultText() const { return isText() ? defText : format(def); }
   std::string format(const std::array<double, 3>& v) const;  // canonical text, parses back exactly
   // Parses and validates text for this parameter; throws InputError naming parameter, range and value.
-  // `nearest`: a number out of range becomes the nearest end of it instead (a value typed in the panel).
-  std::array<double, 3> parse(const std::string& text, bool nearest = false) const;
+  // `nearest`: a number out of range becomes the nearest end of it instead (a value typed in the panel), and
+  // `clamped`, where given, says whether one did.
+  std::array<double, 3> parse(const std::string& text, bool nearest = false, bool* clamped = nullptr) const;
   nlohmann::json json() const;
 };
 

@@ -9,6 +9,7 @@
 #include "common/params/params.h"
 #include "common/scene/gltf.h"
 #include "common/scene/obj.h"
+#include "common/measure/statistics.h"
 
 namespace cglab {
 
@@ -55,7 +56,7 @@ StoredTangentError storedTangentError(const FileMesh& generated) {
     const glm::dvec4 s = generated.storedTangents[c], g = generated.mesh.tangents[generated.cornerVertex[c]];
     const glm::dvec3 a(s), b(g);
     const double deg = glm::degrees(std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)));
-    e.maxDeg = std::isnan(deg) || std::isnan(e.maxDeg) ? NAN : std::max(e.maxDeg, deg);
+    e.maxDeg = nanMax(e.maxDeg, deg);
     e.wMismatches += (s.w < 0) != (g.w < 0);
   }
   return e;

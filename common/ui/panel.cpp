@@ -167,15 +167,10 @@ bool Panel::take(const ParamDecl& d, const std::string& text, ParamSet& p) {
       requireInput(d, text);
       p.set(d.name, text);
     } else {
-      const std::array<double, 3> v = d.parse(text, true);  // throws for text that is no value
-      bool inRange = true;
-      try {
-        d.parse(text);
-      } catch (const InputError&) {
-        inRange = false;
-      }
+      bool clamped = false;
+      const std::array<double, 3> v = d.parse(text, true, &clamped);  // throws for text that is no value
       p.setValue(d.name, v);
-      if (!inRange)
+      if (clamped)
         notice_ = trf("%s: %s → %s (range %s)", d.name.c_str(), text.c_str(), d.format(v).c_str(), d.rangeText().c_str());
     }
     refusedEntries_.erase(d.name);

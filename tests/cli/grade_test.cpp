@@ -574,9 +574,9 @@ std::vector<std::string> englishOfOurs(const Assignment& a) {
 
 }  // namespace
 
-// Graded under LANG=zh_CN.UTF-8, each assignment's solution, its first mutant and a copy that does not compile
-// get a report, and a results.json for Gradescope, with no English sentence of ours from the first line to the
-// last; with no locale at all (Gradescope's), the assignment's `language = "zh"` gives the same.
+// Graded under LANG=zh_CN.UTF-8, each assignment's solution, every one of its mutants and a copy that does not
+// compile get a report, and a results.json for Gradescope, with no English sentence of ours from the first line
+// to the last; with no locale at all (Gradescope's), the assignment's `language = "zh"` gives the same.
 TEST(Grade, ReportsReadInChineseFromTheFirstLineToTheLast) {
   const fs::path dir = testDir();
   for (const std::string& id : assignmentIds()) {
@@ -588,11 +588,12 @@ TEST(Grade, ReportsReadInChineseFromTheFirstLineToTheLast) {
     writeSolution(a, solution);
     writeSolution(a, broken);
     std::ofstream(broken / "shaders" / a.files[0], std::ios::app) << "\nthis line is no GLSL\n";
-    const auto mutant = std::find_if(a.variants.begin(), a.variants.end(), [](const Variant& v) { return v.mutant; });
-    ASSERT_NE(mutant, a.variants.end());
-    writeVariant(a, *mutant, dir / id / "mutant");
-    for (const auto& [name, env] : {std::pair<std::string, std::string>{"solution", "LANG=zh_CN.UTF-8"},
-                                    {"mutant", "LANG=zh_CN.UTF-8"}, {"broken", "LANG=zh_CN.UTF-8"}, {"mutant", ""}}) {
+    std::vector<std::pair<std::string, std::string>> graded = {{"solution", "LANG=zh_CN.UTF-8"}, {"broken", "LANG=zh_CN.UTF-8"}};
+    for (const Variant& v : a.variants)
+      if (v.mutant) writeVariant(a, v, dir / id / v.id), graded.push_back({v.id, "LANG=zh_CN.UTF-8"});
+    ASSERT_GT(graded.size(), 2u) << "no mutant";
+    graded.push_back({graded[2].first, ""});  // a mutant with no locale at all
+    for (const auto& [name, env] : graded) {
       SCOPED_TRACE(name + (env.empty() ? " (no locale)" : ""));
       const fs::path out = dir / id / (name + (env.empty() ? "-nolocale" : "") + ".json");
       ASSERT_EQ(gradeCmd({id, (dir / id / name).string(), "-o", out.string()},

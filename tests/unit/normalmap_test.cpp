@@ -13,10 +13,10 @@
 #include "common/commands/normalmap_cmd.h"
 #include "common/image/normalmap.h"
 #include "common/params/params.h"
-#include "tests/nan_max.h"
+#include "common/measure/statistics.h"
 
 using namespace cglab;
-using cglab::test::nanMax;
+using cglab::nanMax;
 namespace fs = std::filesystem;
 
 namespace {

@@ -201,6 +201,13 @@ TEST(Params, TypedValuesTakeTheNearestEndOfTheRange) {
   EXPECT_EQ(p.decl("prec").parse("2000", true), (V{1024, 0, 0}));
   EXPECT_EQ(p.decl("light_pos").parse("60, 0, -99", true), (V{50, 0, -50}));
   EXPECT_NE(errorOf([&] { p.decl("a").parse("5"); }).find("out of range"), std::string::npos);
+  bool clamped = false;  // and says whether it did
+  p.decl("a").parse("5", true, &clamped);
+  EXPECT_TRUE(clamped);
+  p.decl("a").parse("2", true, &clamped);
+  EXPECT_FALSE(clamped);
+  p.decl("light_pos").parse("1, 2, -51", true, &clamped);
+  EXPECT_TRUE(clamped);
   for (const char* bad : {"abc", "nan", "inf", "", "1,2"})
     EXPECT_NE(errorOf([&] { p.decl("a").parse(bad, true); }), "") << bad;
   EXPECT_NE(errorOf([&] { p.decl("prec").parse("7.5", true); }).find("not an integer"), std::string::npos);

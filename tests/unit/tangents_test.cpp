@@ -15,12 +15,12 @@
 #include "common/params/params.h"
 #include "common/scene/obj.h"
 #include "common/scene/tangents.h"
-#include "tests/nan_max.h"
+#include "common/measure/statistics.h"
 
 #include "tests/support.h"
 
 using namespace cglab;
-using cglab::test::nanMax;
+using cglab::nanMax;
 namespace fs = std::filesystem;
 
 namespace {

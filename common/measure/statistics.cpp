@@ -1,4 +1,4 @@
-#include "common/measure/quantile.h"
+#include "common/measure/statistics.h"
 
 #include <algorithm>
 
