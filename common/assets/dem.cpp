@@ -1,7 +1,6 @@
 #include "common/assets/dem.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -11,15 +10,12 @@
 #include "common/image/image_io.h"
 #include "common/image/npz.h"
 #include "common/params/params.h"
+#include "common/params/numbers.h"
 
 namespace cglab {
 
 namespace {
 
-std::string text(double x) {  // the shortest text that reads back as x
-  char buf[32];
-  return std::string(buf, std::to_chars(buf, buf + sizeof buf, x).ptr);
-}
 
 void convert(const Asset& dem, const std::string& npz, const std::string& png) {
   const auto arrays = readNpz(npz);
@@ -37,11 +33,11 @@ void convert(const Asset& dem, const std::string& npz, const std::string& png) {
   std::vector<std::uint16_t> pixels(elevation.values.size());
   for (size_t k = 0; k < pixels.size(); ++k)
     pixels[k] = std::uint16_t(std::lround(range > 0 ? (elevation.values[k] - min) / range * 65535 : 0));
-  Metadata meta = {{"cglab.height.min", text(min)},       {"cglab.height.max", text(*hi)},
+  Metadata meta = {{"cglab.height.min", shortestText(min)},       {"cglab.height.max", shortestText(*hi)},
                    {"cglab.height.unit", "m"},            {"cglab.source", dem.name + " " + dem.inside},
                    {"cglab.source.sha256", dem.sha256}};
   for (const auto& [name, a] : arrays)
-    if (a.values.size() == 1) meta["cglab.dem." + name] = text(a.values[0]);  // dx, dy, xmin, ... as given
+    if (a.values.size() == 1) meta["cglab.dem." + name] = shortestText(a.values[0]);  // dx, dy, xmin, ... as given
   writePng16(png, int(elevation.cols()), int(elevation.rows()), 1, pixels, meta);
 }
 

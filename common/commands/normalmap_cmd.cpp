@@ -1,6 +1,5 @@
 #include "common/commands/normalmap_cmd.h"
 
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -12,6 +11,7 @@
 #include "common/image/image_io.h"
 #include "common/image/normalmap.h"
 #include "common/params/params.h"
+#include "common/params/numbers.h"
 
 namespace cglab {
 
@@ -28,19 +28,13 @@ struct Options {
   NormalMapRecipe recipe;
 };
 
-std::string shortest(double v) {
-  char buf[32];
-  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
-}
 
 double parseScale(const std::string& text) {
-  double v = 0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (text.empty() || ec != std::errc() || end != text.data() + text.size() || !std::isfinite(v) ||
-      std::abs(v) > kMaxScale)
+  const double v = parseNumber(text).value_or(NAN);
+  if (!std::isfinite(v) || std::abs(v) > kMaxScale)
     throw InputError(trf("--scale '%s': give the height of full white in texel widths, a number with |S| <= %s, e.g. "
                          "--scale 4",
-                         text.c_str(), shortest(kMaxScale).c_str()));
+                         text.c_str(), shortestText(kMaxScale).c_str()));
   return v;
 }
 
@@ -89,7 +83,7 @@ int runNormalmapCmd(const std::vector<std::string>& args) {
   const glm::ivec2 size = writeNormalMapFromHeight(o.height, o.out, o.recipe);
   const char* methods[] = {"central", "sobel", "forward"};
   std::printf("%s\n", trf("wrote %s (%dx%d, RGB%d, %s, scale %s, %s convention)", o.out.c_str(), size.x, size.y,
-                           o.recipe.bits, methods[int(o.recipe.method)], shortest(o.recipe.scale).c_str(),
+                           o.recipe.bits, methods[int(o.recipe.method)], shortestText(o.recipe.scale).c_str(),
                            o.recipe.convention == NormalConvention::OpenGL ? "gl" : "dx")
                            .c_str());
   return 0;

@@ -1,7 +1,6 @@
 #include "common/image/normalmap.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -10,6 +9,7 @@
 #include "common/i18n/text.h"
 #include "common/params/params.h"
 #include "common/measure/statistics.h"
+#include "common/params/numbers.h"
 
 namespace cglab {
 
@@ -197,10 +197,9 @@ glm::ivec2 writeNormalMapFromHeight(const std::string& heightPath, const std::st
   const Image height = readHeight(heightPath);
   const std::vector<unsigned char> bytes =
       encodeNormalMap(heightToNormals(height, r.scale, r.method, r.wrapU), height.width, height.height, r.bits, r.convention);
-  char scale[32];
   const char* methods[] = {"central", "sobel", "forward"};
   const Metadata meta{{"cglab.normalmap.source", heightPath},
-                      {"cglab.normalmap.scale", std::string(scale, std::to_chars(scale, scale + sizeof scale, r.scale).ptr)},
+                      {"cglab.normalmap.scale", shortestText(r.scale)},
                       {"cglab.normalmap.method", methods[int(r.method)]},
                       {"cglab.normalmap.convention", r.convention == NormalConvention::OpenGL ? "gl" : "dx"},
                       {"cglab.normalmap.bits", std::to_string(r.bits)},

@@ -13,6 +13,7 @@
 #include "common/gl/framebuffer.h"
 #include "common/gl/tier.h"
 #include "common/i18n/text.h"
+#include "common/params/numbers.h"
 
 namespace cglab {
 
@@ -43,7 +44,7 @@ void appendDefine(std::string& out, std::initializer_list<std::string_view> name
 }
 void appendDefine(std::string& out, std::initializer_list<std::string_view> name, long long value) {
   char digits[24];
-  appendDefine(out, name, std::string_view(digits, std::to_chars(digits, digits + sizeof digits, value).ptr));
+  appendDefine(out, name, std::string_view(digits, size_t(std::to_chars(digits, digits + sizeof digits, value).ptr - digits)));
 }
 }  // namespace
 
@@ -135,8 +136,7 @@ const gl::Texture& Resources::texture(const ParamSet& p, const std::string& para
   const Asset* asset = findAsset(value);
   opt.flipGreen = opt.flipGreen || (asset && asset->convention == "dx");
   key_.assign(value) += '|';
-  char digits[32];
-  key_.append(digits, std::to_chars(digits, digits + sizeof digits, opt.anisotropy).ptr) += '|';
+  key_ += shortestText(opt.anisotropy) += '|';
   for (bool option : {opt.flipGreen, opt.repeatU, opt.repeatV, opt.unitNormals, opt.normalMap}) key_ += option ? '1' : '0';
   key_ += char('0' + int(opt.min));
   auto it = textures_.find(key_);

@@ -1,23 +1,18 @@
 #include "common/params/params.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <utility>
 
 #include <nlohmann/json.hpp>
 
 #include "common/i18n/text.h"
+#include "common/params/numbers.h"
 
 namespace cglab {
 
 namespace {
 
-std::string shortest(double x) {
-  char buf[64];
-  auto r = std::to_chars(buf, buf + sizeof buf, x);  // shortest text that parses back to the same double
-  return std::string(buf, r.ptr);
-}
 
 std::string trim(const std::string& s) {
   size_t a = s.find_first_not_of(" \t"), b = s.find_last_not_of(" \t");
@@ -102,7 +97,7 @@ std::string ParamDecl::rangeText() const {
   if (isText())
     return tr("an asset name or a file path") + (type == ParamType::Mesh ? " (.obj, .gltf, .glb)" : "") +
            (allowNone ? tr(", or empty for none") : "");
-  std::string r = "[" + shortest(min) + ", " + shortest(max) + "]";
+  std::string r = "[" + shortestText(min) + ", " + shortestText(max) + "]";
   return type == ParamType::Vec3 ? tr("x,y,z each in ") + r : r;
 }
 
@@ -111,10 +106,10 @@ std::string ParamDecl::format(const std::array<double, 3>& v) const {
     case ParamType::Bool: return v[0] != 0 ? "true" : "false";
     case ParamType::Enum: return choices.at(size_t(v[0]));
     case ParamType::Int: return std::to_string(long(v[0]));
-    case ParamType::Vec3: return shortest(v[0]) + "," + shortest(v[1]) + "," + shortest(v[2]);
+    case ParamType::Vec3: return shortestText(v[0]) + "," + shortestText(v[1]) + "," + shortestText(v[2]);
     case ParamType::Float: case ParamType::Image: case ParamType::Mesh: break;
   }
-  return shortest(v[0]);
+  return shortestText(v[0]);
 }
 
 namespace {
@@ -165,9 +160,9 @@ std::array<double, 3> ParamDecl::parse(const std::string& raw, bool nearest, boo
   std::array<double, 3> v{};
   for (size_t k = 0; k < n; ++k) {
     const std::string& p = parts[k];
-    const char* first = p.data() + (!p.empty() && p[0] == '+' ? 1 : 0);
-    auto r = std::from_chars(first, p.data() + p.size(), v[k]);
-    if (p.empty() || r.ec != std::errc() || r.ptr != p.data() + p.size()) throw fail("not a number:");
+    const std::optional<double> x = parseNumber(p);
+    if (!x) throw fail("not a number:");
+    v[k] = *x;
     if (!std::isfinite(v[k])) throw fail("not a finite number:");
     if (type == ParamType::Int && v[k] != std::floor(v[k])) throw fail("not an integer:");
     if (v[k] < min || v[k] > max) {

@@ -14,6 +14,7 @@
 #include "common/i18n/text.h"
 #include "common/params/params.h"
 #include "common/scene/tangents.h"
+#include "common/params/numbers.h"
 
 namespace cglab {
 
@@ -112,10 +113,9 @@ class ObjChecker {
   }
 
   float number(const std::string& word) const {
-    const char* begin = word.data() + (word.size() > 1 && word[0] == '+');
-    double d = 0;
-    const auto [end, err] = std::from_chars(begin, word.data() + word.size(), d);
-    if (err != std::errc() || end != word.data() + word.size() || !std::isfinite(d))
+    const std::optional<double> parsed = parseNumber(word);
+    const double d = parsed.value_or(NAN);
+    if (!std::isfinite(d))
       fail(trf("'%s' is not a finite number", word.c_str()), "write a decimal number such as 0.25");
     if (!std::isfinite(float(d)))
       fail(trf("'%s' is beyond the float range (about ±3.4e38)", word.c_str()), "scale the mesh down or fix the value");

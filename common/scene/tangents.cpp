@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <cfloat>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -32,7 +32,12 @@ struct BitsHash {
   }
 };
 
-uint32_t bits(float x) { return std::bit_cast<uint32_t>(x + 0.0f); }  // −0 + 0 = +0
+uint32_t bits(float x) {  // −0 + 0 = +0
+  const float positiveZero = x + 0.0f;
+  uint32_t b;
+  std::memcpy(&b, &positiveZero, sizeof b);  // std::bit_cast, which Emscripten 3.1.6's libc++ lacks
+  return b;
+}
 
 Bits<8> vertexBits(const MeshData& m, uint32_t v) {
   const glm::vec3 p = m.positions[v], n = m.normals[v];
