@@ -41,7 +41,9 @@ TEST(Numbers, ParseNumberIsFromCharsWithTheCLibrary) {
     SCOPED_TRACE(text);
     const std::optional<double> a = parseNumber(text), b = parseNumberC(text);
     ASSERT_EQ(a.has_value(), b.has_value());
-    if (a) EXPECT_TRUE(std::isnan(*a) ? std::isnan(*b) : *a == *b) << *a << " against " << *b;
+    if (a) {
+      EXPECT_TRUE(std::isnan(*a) ? std::isnan(*b) : *a == *b) << *a << " against " << *b;
+    }
   }
   EXPECT_EQ(parseNumber("+0.25"), 0.25);
   EXPECT_FALSE(parseNumber("1e400"));

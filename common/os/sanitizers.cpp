@@ -1,5 +1,6 @@
 // The sanitizers' settings, compiled into every binary of a -DCGLAB_SANITIZE=ON build (cglab, its child
-// renders, the test binaries, their discovery runs), so no environment has to carry them: every report is
+// renders, the test binaries, their discovery runs, the lesson runtime's window linked alone: it is the lesson
+// runtime's), so no environment has to carry them: every report is
 // fatal, and the leaks that are not ours (Mesa's and LLVM's JIT state, kept until exit) are suppressed by
 // library. Without the sanitizers this file defines nothing.
 #if defined(__has_feature)
