@@ -28,7 +28,9 @@ const char* __lsan_default_suppressions() {
          // llvmpipe's JIT-compiled code callocs two 56-byte blocks a process that are never freed; the fast
          // unwinder stops in the JIT frames (no module, no name), so only the allocator's own frame can be
          // matched. Our code allocates with new (it calls no calloc), so this hides no leak of ours.
-         "leak:^calloc$\n";
+         // (symbolized as calloc in cglab, as __interceptor_calloc in the lesson runtime's window linked alone)
+         "leak:^calloc$\n"
+         "leak:^__interceptor_calloc$\n";
 }
 }
 #endif
