@@ -24,37 +24,47 @@ if(CGLAB_FUZZ)  # coverage for the fuzzers in every object they link (the parser
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
-# Headless rendering: egl (EGL's surfaceless platform, Linux; the default) or glfw (a hidden GLFW window, where
-# there is no EGL: macOS, Windows). The glfw path is in every build (CGLAB_HEADLESS=glfw in the environment
-# picks it, as its tests do); -DCGLAB_HEADLESS=glfw builds without EGL and GLX (docs/architecture.md).
-set(CGLAB_HEADLESS egl CACHE STRING "headless rendering: egl (Linux) or glfw (macOS, Windows)")
-set_property(CACHE CGLAB_HEADLESS PROPERTY STRINGS egl glfw)
-find_package(PkgConfig REQUIRED)
-# Two sets of system libraries (docs/architecture.md, "Two libraries"): the lesson runtime's (GLFW, Dear ImGui,
-# GLX for the window's partial presentation where there is one) and the commands' (OpenImageIO, EGL).
-if(CGLAB_HEADLESS STREQUAL "egl")
-  pkg_check_modules(LESSON_DEPS REQUIRED IMPORTED_TARGET glfw3 glx imgui)
-  pkg_check_modules(COMMAND_DEPS REQUIRED IMPORTED_TARGET egl OpenImageIO)
-  set(CGLAB_GLX 1)
-elseif(CGLAB_HEADLESS STREQUAL "glfw")
-  pkg_check_modules(GLX IMPORTED_TARGET glx)  # where there is one: the window's partial presentation
-  set(CGLAB_GLX ${GLX_FOUND})
-  if(GLX_FOUND)
-    pkg_check_modules(LESSON_DEPS REQUIRED IMPORTED_TARGET glfw3 glx imgui)
-  else()
-    pkg_check_modules(LESSON_DEPS REQUIRED IMPORTED_TARGET glfw3 imgui)
-  endif()
-  pkg_check_modules(COMMAND_DEPS REQUIRED IMPORTED_TARGET OpenImageIO)
+# The browser build (`cglab web`, docs/web.md): the lesson runtime and the steps alone, compiled by Debian's
+# Emscripten for WebGL2; its dependencies come from Debian's sources and headers (cmake/web.cmake).
+if(EMSCRIPTEN)
+  include(cmake/web.cmake)
 else()
-  message(FATAL_ERROR "CGLAB_HEADLESS=${CGLAB_HEADLESS}: choose egl or glfw")
+  # Headless rendering: egl (EGL's surfaceless platform, Linux; the default) or glfw (a hidden GLFW window, where
+  # there is no EGL: macOS, Windows). The glfw path is in every build (CGLAB_HEADLESS=glfw in the environment
+  # picks it, as its tests do); -DCGLAB_HEADLESS=glfw builds without EGL and GLX (docs/architecture.md).
+  set(CGLAB_HEADLESS egl CACHE STRING "headless rendering: egl (Linux) or glfw (macOS, Windows)")
+  set_property(CACHE CGLAB_HEADLESS PROPERTY STRINGS egl glfw)
+  find_package(PkgConfig REQUIRED)
+  # Two sets of system libraries (docs/architecture.md, "Two libraries"): the lesson runtime's (GLFW, Dear ImGui,
+  # GLX for the window's partial presentation where there is one) and the commands' (OpenImageIO, EGL).
+  if(CGLAB_HEADLESS STREQUAL "egl")
+    pkg_check_modules(LESSON_DEPS REQUIRED IMPORTED_TARGET glfw3 glx imgui)
+    pkg_check_modules(COMMAND_DEPS REQUIRED IMPORTED_TARGET egl OpenImageIO)
+    set(CGLAB_GLX 1)
+  elseif(CGLAB_HEADLESS STREQUAL "glfw")
+    pkg_check_modules(GLX IMPORTED_TARGET glx)  # where there is one: the window's partial presentation
+    set(CGLAB_GLX ${GLX_FOUND})
+    if(GLX_FOUND)
+      pkg_check_modules(LESSON_DEPS REQUIRED IMPORTED_TARGET glfw3 glx imgui)
+    else()
+      pkg_check_modules(LESSON_DEPS REQUIRED IMPORTED_TARGET glfw3 imgui)
+    endif()
+    pkg_check_modules(COMMAND_DEPS REQUIRED IMPORTED_TARGET OpenImageIO)
+  else()
+    message(FATAL_ERROR "CGLAB_HEADLESS=${CGLAB_HEADLESS}: choose egl or glfw")
+  endif()
+  find_package(glm REQUIRED)
+  find_package(nlohmann_json REQUIRED)
+  find_package(CLI11 CONFIG REQUIRED)  # the command line, header-only
+  find_package(GTest REQUIRED)
+  find_package(tinyobjloader REQUIRED)
+  find_package(TinyGLTF REQUIRED)  # Debian builds tinygltf as a shared library (README.Debian)
+  find_package(ZLIB REQUIRED)  # .npz archives (the DEM asset) are zips of deflated .npy arrays
+  # the lesson runtime's libraries, as the browser build has them too (cmake/web.cmake)
+  add_library(lesson_deps INTERFACE)
+  target_link_libraries(lesson_deps INTERFACE PkgConfig::LESSON_DEPS glm::glm nlohmann_json::nlohmann_json
+                        tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF ZLIB::ZLIB)
 endif()
-find_package(glm REQUIRED)
-find_package(nlohmann_json REQUIRED)
-find_package(CLI11 CONFIG REQUIRED)  # the command line, header-only
-find_package(GTest REQUIRED)
-find_package(tinyobjloader REQUIRED)
-find_package(TinyGLTF REQUIRED)  # Debian builds tinygltf as a shared library (README.Debian)
-find_package(ZLIB REQUIRED)  # .npz archives (the DEM asset) are zips of deflated .npy arrays
 find_program(GLAD glad REQUIRED)
 
 # glad 2 loaders, generated into the build tree from Debian's python3-glad (never committed). One loader for
@@ -73,9 +83,12 @@ add_custom_command(
 add_library(glad STATIC ${GLAD_DIR}/src/gl.c)  # the GL loader: the lesson runtime's
 target_include_directories(glad PUBLIC ${GLAD_DIR}/include)
 target_link_libraries(glad PUBLIC ${CMAKE_DL_LIBS})
-add_library(glad_egl STATIC ${GLAD_DIR}/src/egl.c)  # EGL's: the headless commands' alone
-target_link_libraries(glad_egl PUBLIC glad)
-set_target_properties(glad glad_egl PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(glad PROPERTIES POSITION_INDEPENDENT_CODE ON)
+if(NOT EMSCRIPTEN)
+  add_library(glad_egl STATIC ${GLAD_DIR}/src/egl.c)  # EGL's: the headless commands' alone
+  target_link_libraries(glad_egl PUBLIC glad)
+  set_target_properties(glad_egl PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endif()
 
 # Two libraries (docs/architecture.md, "Two libraries"). The lesson runtime: the step contract, the render path,
 # the window and its panel, parameters, scene, text, images through a codec its program installs, assets, GL;
@@ -103,20 +116,16 @@ endif()
 
 add_library(cglab_lesson OBJECT ${LESSON_SOURCES})
 target_include_directories(cglab_lesson PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(cglab_lesson PUBLIC glad PkgConfig::LESSON_DEPS glm::glm nlohmann_json::nlohmann_json
-                      tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF ZLIB::ZLIB)
+target_link_libraries(cglab_lesson PUBLIC glad lesson_deps)
+if(NOT CGLAB_RUNTIME_SOURCE_DIR)  # where the runtime reads shaders/ and assets/manifest (the browser's: cmake/web.cmake)
+  set(CGLAB_RUNTIME_SOURCE_DIR ${CMAKE_SOURCE_DIR})
+endif()
 target_compile_definitions(cglab_lesson PUBLIC
-  CGLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  CGLAB_SOURCE_DIR="${CGLAB_RUNTIME_SOURCE_DIR}"
   CGLAB_VERSION="${PROJECT_VERSION}"
   CGLAB_BUILD_DIR="${CMAKE_BINARY_DIR}"
   GLFW_INCLUDE_NONE GLM_FORCE_CXX17
   CGLAB_EGL=$<BOOL:$<STREQUAL:${CGLAB_HEADLESS},egl>> CGLAB_GLX=$<BOOL:${CGLAB_GLX}>)
-
-add_library(cglab_commands OBJECT ${COMMAND_SOURCES})
-target_link_libraries(cglab_commands PUBLIC cglab_lesson PkgConfig::COMMAND_DEPS CLI11::CLI11)
-if(CGLAB_HEADLESS STREQUAL "egl")
-  target_link_libraries(cglab_commands PUBLIC glad_egl)
-endif()
 
 # A chapter's steps belong to the lesson runtime; its benchmarks (files named *_bench.cpp) to the commands.
 file(GLOB_RECURSE CHAPTER_SOURCES CONFIGURE_DEPENDS chapters/*.cpp)
@@ -126,8 +135,6 @@ set(BENCH_SOURCES ${CHAPTER_SOURCES})
 list(FILTER BENCH_SOURCES INCLUDE REGEX "_bench\\.cpp$")
 add_library(cglab_steps OBJECT ${STEP_SOURCES})
 target_link_libraries(cglab_steps PUBLIC cglab_lesson)
-add_library(cglab_benches OBJECT ${BENCH_SOURCES})
-target_link_libraries(cglab_benches PUBLIC cglab_steps cglab_commands)
 
 # The text catalogues (docs/architecture.md, "Languages"), compiled in: each folder's text.toml becomes a
 # registration in the library of that folder.
@@ -143,15 +150,31 @@ function(cglab_embed_texts target)
     target_sources(${target} PRIVATE ${out})
   endforeach()
 endfunction()
-foreach(library lesson commands)
+function(cglab_embed_folder_texts library)
   string(TOUPPER ${library} LIBRARY)
   foreach(folder ${${LIBRARY}_FOLDERS})
     file(GLOB catalogue CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/common/${folder}/text.toml)
     cglab_embed_texts(cglab_${library} ${catalogue})
   endforeach()
-endforeach()
+endfunction()
+cglab_embed_folder_texts(lesson)
 file(GLOB_RECURSE catalogues CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/chapters/*/text.toml)
 cglab_embed_texts(cglab_steps ${catalogues})
+
+if(EMSCRIPTEN)  # the browser's program: the page's loop around the window (common/web/), no commands
+  cglab_web_program()
+  return()
+endif()
+
+add_library(cglab_commands OBJECT ${COMMAND_SOURCES})
+target_link_libraries(cglab_commands PUBLIC cglab_lesson PkgConfig::COMMAND_DEPS CLI11::CLI11)
+if(CGLAB_HEADLESS STREQUAL "egl")
+  target_link_libraries(cglab_commands PUBLIC glad_egl)
+endif()
+
+add_library(cglab_benches OBJECT ${BENCH_SOURCES})
+target_link_libraries(cglab_benches PUBLIC cglab_steps cglab_commands)
+cglab_embed_folder_texts(commands)
 
 add_executable(cglab common/commands/main.cpp)
 target_link_libraries(cglab PRIVATE cglab_benches cglab_steps cglab_commands cglab_lesson)

@@ -74,6 +74,19 @@ add_test(NAME render.on.glfw COMMAND xvfb-run -a -s "-screen 0 1280x720x24" $<TA
 set_tests_properties(render.on.glfw PROPERTIES LABELS tiers TIMEOUT 1200
                      ENVIRONMENT "CGLAB_HEADLESS=glfw;CGLAB_GL_DEBUG=1;CGLAB_LANG=en;CGLAB_STATE=off")
 
+# The course in the browser (label web, docs/web.md): web.site builds the site with `cglab web` (Emscripten,
+# some minutes the first time), and every test of web_tests opens it in headless Chromium; without the site
+# they fail (a required fixture that failed fails its tests).
+file(GLOB web_sources CONFIGURE_DEPENDS web/*_test.cpp)
+add_executable(web_tests ${web_sources})
+target_link_libraries(web_tests PRIVATE cglab_benches cglab_steps cglab_commands cglab_lesson GTest::gtest_main)
+target_compile_definitions(web_tests PRIVATE ${TEST_DEFS})
+add_dependencies(web_tests cglab)
+add_test(NAME web.site COMMAND cglab web -o ${CMAKE_BINARY_DIR}/test-tmp/web-site)
+set_tests_properties(web.site PROPERTIES LABELS web TIMEOUT 1800 FIXTURES_SETUP web_site)
+gtest_discover_tests(web_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS web FIXTURES_REQUIRED web_site TIMEOUT 600
+                     ENVIRONMENT_MODIFICATION CGLAB_LANG=set:en)
+
 # The allocation count replaces operator new and delete for its whole binary: one of its own, so that the
 # other render tests keep the sanitizer's allocator and its checks. Render tests all the same.
 cglab_test_binary(allocation render)

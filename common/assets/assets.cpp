@@ -93,6 +93,12 @@ bool registerGeneratedAsset(GeneratedAsset asset) {
   return true;
 }
 
+std::vector<std::string> generatedAssetNames() {
+  std::vector<std::string> names;
+  for (const auto& g : generatedAssets()) names.push_back(g.name);
+  return names;
+}
+
 const GeneratedAsset* findGeneratedAsset(const std::string& name) {
   for (const auto& g : generatedAssets())
     if (g.name == name) return &g;

@@ -31,6 +31,7 @@ struct GeneratedAsset {
 };
 bool registerGeneratedAsset(GeneratedAsset asset);  // for static registration next to its user
 const GeneratedAsset* findGeneratedAsset(const std::string& name);
+std::vector<std::string> generatedAssetNames();  // every one registered (the browser's site bakes them: `cglab web`)
 
 // An input file for parameter `param`: an asset name gives its cache file, checked against its SHA-256;
 // a generated asset's name gives its cache file, made first if needed; anything else must be an existing file. Throws InputError naming the asset or file and the fix.

@@ -14,6 +14,7 @@
 #include "common/commands/figure.h"
 #include "common/commands/headless.h"
 #include "common/commands/normalmap_cmd.h"
+#include "common/commands/web_cmd.h"
 #include "common/commands/sequence.h"
 #include "common/commands/slides.h"
 #include "common/commands/tangents_cmd.h"
@@ -280,6 +281,7 @@ const std::vector<Command>& commands() {
       {"bench", "speed / accuracy tables; the measured series as JSON for the plots", benchCmd},
       {"normalmap", "a height map to a tangent-space normal map", runNormalmapCmd},
       {"tangents", "the generated tangents of every face corner of a mesh", runTangentsCmd},
+      {"web", "the course in the browser: the site (--serve: served on 127.0.0.1)", runWebCmd},
       {"grade", "a student's shaders scored into Gradescope's results.json", grade::runGradeCmd},
       {"assignment", "the assignments, for staff: list, make, solution, variant, check", grade::runAssignmentCmd},
       {"test", "the whole test suite", testCmd},

@@ -70,6 +70,11 @@ void expand(const fs::path& file, std::vector<fs::path>& files, std::vector<Sour
   // the lecture's `layout (binding=0) uniform sampler2D name;`, on a tier without binding qualifiers
   static const std::regex binding(R"(^(\s*)layout\s*\(\s*binding\s*=\s*(\d+)\s*\)\s*uniform\s+(sampler\w+)\s+(\w+)\s*;(.*)$)");
   const bool rewriteBindings = !capabilities().bindingQualifiers;
+  // the lecture's `out vec4 fragColor;` beside the frame's outputs at location 1 (shaders/common/aov.glsl,
+  // counters.glsl): GLSL ES 3.00 (4.3.8.2) wants a location on every output where there are several, and
+  // WebGL2's compiler (ANGLE) holds to it where Mesa's does not; 0 is where an output without one goes anyway
+  static const std::regex unlocatedOutput(R"(^(\s*)out\s+vec4\s+fragColor\s*;(.*)$)");
+  const bool locateOutputs = capabilities().es;
   std::string line;
   int n = 0;
   auto include = [&](const std::string& name) {
@@ -106,15 +111,17 @@ void expand(const fs::path& file, std::vector<fs::path>& files, std::vector<Sour
       samplers.push_back({m[4].str(), std::stoi(m[2].str())});
       line = m[1].str() + "uniform " + m[3].str() + " " + m[4].str() + ";" + m[5].str();
     }
+    if (locateOutputs && std::regex_match(line, m, unlocatedOutput))
+      line = m[1].str() + "layout(location = 0) out vec4 fragColor;" + m[2].str();
     out << line << "\n";
     lines.push_back({id, n});
   }
 }
 
-// Mesa reports "ID:LINE(COL): error: ..." with LINE counted in the expanded source: the file and line it
-// came from replace ID:LINE.
+// Mesa reports "ID:LINE(COL): error: ..." and ANGLE (WebGL2's compiler) "ERROR: ID:LINE: ...", with LINE
+// counted in the expanded source: the file and line it came from replace ID:LINE.
 std::string mapLog(const std::string& log, const std::vector<fs::path>& files, const std::vector<SourceLine>& lines) {
-  static const std::regex loc(R"((\d+):(\d+)\((\d+)\))");
+  static const std::regex loc(R"((\d+):(\d+)(?=\(\d+\):|:))");
   std::string out;
   std::istringstream in(log);
   std::string line;

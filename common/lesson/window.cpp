@@ -3,6 +3,7 @@
 // A frame pays only for what it shows: no debug context unless asked (--debug), an RGBA8 scene, one frame
 // measured every Panel::kSampleS while the panel's "measured" section is open, and no frame at all while
 // nothing changes.
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -102,6 +103,8 @@ struct Session {  // every step of the chapter, each with its own parameter valu
   double cursorX = 0, cursorY = 0, dragX = 0, dragY = 0;
   FrameClock clock;
   std::vector<UiEvent> events;  // for ImGui, in order (feedImGui)
+  bool canQuit = true;   // Esc and Ctrl+Q close the window (a browser's page has nowhere to go back to)
+  std::string dropped;   // a file dropped on the window, for the next frame's step
 };
 
 // Hands ImGui the queued events of one frame: up to the second change of one key or mouse button, a release
@@ -152,7 +155,7 @@ void onKey(GLFWwindow* w, int key, int scancode, int action, int mods) {
   Session& s = onInput(w);
   s.events.push_back({UiEvent::Key, key, scancode, action, mods});
   if (action != GLFW_PRESS || ImGui::GetCurrentContext() == nullptr || ImGui::GetIO().WantTextInput) return;
-  if (key == GLFW_KEY_Q && (mods & GLFW_MOD_CONTROL)) glfwSetWindowShouldClose(w, 1);
+  if (key == GLFW_KEY_Q && (mods & GLFW_MOD_CONTROL) && s.canQuit) glfwSetWindowShouldClose(w, 1);
   if (key == GLFW_KEY_ESCAPE && !ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) s.escape = true;
   if (key == GLFW_KEY_F1) s.toggleHelp = true;
 }
@@ -163,15 +166,54 @@ void onChar(GLFWwindow* w, unsigned codepoint) {
   if (codepoint == '?' && ImGui::GetCurrentContext() && !ImGui::GetIO().WantTextInput) s.toggleHelp = true;
 }
 
+// A file dropped on the window (the browser's page: on its canvas, or through its file picker): the last one.
+void onDrop(GLFWwindow* w, int count, const char** paths) {
+  if (count > 0) onInput(w).dropped = paths[count - 1];
+}
+
+// The parameter a dropped file is for: a mesh file the step's mesh; an image the image parameter its name
+// suggests (height, bump, dem: a height map; normal: a normal map; color, albedo, diffuse: a colour map), else
+// the step's first normal map, else its first image. nullptr: the step reads no such file.
+const ParamDecl* dropTarget(const ParamSet& p, const std::string& path) {
+  std::string name = path.substr(path.find_last_of('/') + 1);
+  for (char& c : name) c = char(std::tolower(static_cast<unsigned char>(c)));
+  const std::string ext = name.find('.') == std::string::npos ? "" : name.substr(name.find_last_of('.'));
+  const bool mesh = ext == ".obj" || ext == ".gltf" || ext == ".glb";
+  auto has = [](const std::string& text, std::initializer_list<const char*> words) {
+    for (const char* w : words)
+      if (text.find(w) != std::string::npos) return true;
+    return false;
+  };
+  const char* kind = has(name, {"height", "bump", "dem", "disp"}) ? "height"
+                     : has(name, {"normal", "nrm"})                 ? "normal"
+                     : has(name, {"color", "colour", "albedo", "diffuse"}) ? "color"
+                                                                     : "normal";
+  const ParamDecl* first = nullptr;
+  for (const ParamDecl& d : p.decls()) {
+    if (d.type != (mesh ? ParamType::Mesh : ParamType::Image)) continue;
+    if (mesh || d.name.find(kind) != std::string::npos) return &d;
+    if (!first) first = &d;
+  }
+  return first;
+}
+
+// ImGui 1.86 aborts on a frame that took no time ("Need a positive DeltaTime!"), and a browser may give two
+// frames the same clock (Chromium's virtual time, Firefox's 100 ms under resistFingerprinting): the frame
+// after the same instant counts as a microsecond.
+void newImGuiFrame() {
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  if (ImGui::GetIO().DeltaTime <= 0) ImGui::GetIO().DeltaTime = 1e-6f;
+  ImGui::NewFrame();
+}
+
 // Too small a window for the picture: the reason, where the picture would be.
 void drawTooSmall(int w, int h) {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, w, h);
   glClearColor(0, 0, 0, 1);
   glClear(GL_COLOR_BUFFER_BIT);
-  ImGui_ImplOpenGL3_NewFrame();
-  ImGui_ImplGlfw_NewFrame();
-  ImGui::NewFrame();
+  newImGuiFrame();
   ImGui::SetNextWindowPos(ImVec2(0, 0));
   ImGui::SetNextWindowSize(ImGui::GetIO().DisplaySize);
   ImGui::Begin("##too small", nullptr, ImGuiWindowFlags_NoDecoration);
@@ -234,10 +276,10 @@ void writeFrameLog(const std::string& path, const std::vector<FrameLogEntry>& lo
   });
 }
 
-// What the panel showed in its last frame, as JSON (--panel-log): each widget's rectangle, the values and the
+// What the panel showed in its last frame, as JSON (--panel-log, and the browser page's tests): each widget's rectangle, the values and the
 // entries typed, what was refused and why, the notice, the tooltip, and whether the rate or the idle line showed.
-void writePanelLog(const std::string& path, const Panel& panel, const StepInfo& info, const ParamSet& p,
-                   const LastGood& lastGood, const std::string& inputError) {
+nlohmann::json panelLogJson(const Panel& panel, const StepInfo& info, const ParamSet& p, const LastGood& lastGood,
+                            const std::string& inputError) {
   nlohmann::json j;
   j["step"] = info.id;
   for (const auto& [name, r] : panel.widgetRects()) j["widgets"][name] = {r.min.x, r.min.y, r.max.x, r.max.y};
@@ -252,14 +294,43 @@ void writePanelLog(const std::string& path, const Panel& panel, const StepInfo& 
   j["notice"] = panel.notice();
   j["tooltip"] = panel.tooltip();
   j["rate_shown"] = panel.rateShown();
-  writeTextAtomically(path, j.dump(2) + "\n");
+  return j;
 }
 
 }  // namespace
 
-int runWindow(const WindowOptions& opt) {
+// The window's state between two turns of its loop. The loop is a frame at a time (Window::frame) so that a
+// host that owns the loop, the browser's, can call it once per animation frame.
+struct Window::Loop {
+  WindowOptions opt;
   Session s;
   int current = 0;
+  std::string statePath;
+  GLFWwindow* win = nullptr;
+  UiFont font;
+  std::unique_ptr<Renderer> renderer;
+  Panel panel;
+  std::unique_ptr<PanelImage> panelImage;
+  std::unique_ptr<Presenter> presenter;
+  std::unique_ptr<gl::Framebuffer> fb;
+  int fbw = 0, fbh = 0, frame = 1;
+  double lastFileCheck = 0;
+  std::optional<Measurement> measured;  // the latest measurement of the shown step
+  unsigned long version = 1, measuredVersion = 0;  // `version` counts changes of what is shown
+  double sampledAt = -1e9;
+  std::vector<FrameLogEntry> frameLog;
+  bool continuous = false;
+  int shownStep = -1;
+  std::string inputError;  // the frame could not be drawn at all: why
+  bool drew = false;       // the last turn drew a frame
+
+  bool turn();
+};
+
+Window::Window(const WindowOptions& opt) : loop_(std::make_unique<Loop>()) {
+  Loop& l = *loop_;
+  Session& s = l.s;
+  l.opt = opt;
   for (const auto& f : steps()) {
     s.steps.push_back(f());
     s.params.emplace_back(s.steps.back()->params());
@@ -267,20 +338,20 @@ int runWindow(const WindowOptions& opt) {
     s.lastGood.emplace_back();
   }
   // a student's window remembers; one that draws a set number of frames (tests, benches, screenshots) does not
-  const std::string statePath = opt.frames > 0 || !opt.screenshot.empty() ? "" : windowStatePath();
+  l.statePath = opt.frames > 0 || !opt.screenshot.empty() || !opt.remember ? "" : windowStatePath();
   if (!opt.fresh)
-    for (const std::string& problem : loadWindowState(statePath, s.infos, s.params))
+    for (const std::string& problem : loadWindowState(l.statePath, s.infos, s.params))
       std::fprintf(stderr, "cglab: %s\n", problem.c_str());
   if (!opt.step.empty()) {
     const std::string id = makeStep(opt.step)->info().id;  // InputError for an unknown step
     for (size_t k = 0; k < s.infos.size(); ++k)
-      if (s.infos[k].id == id) current = int(k);
-    for (const auto& a : opt.sets) s.params[size_t(current)].set(a);
+      if (s.infos[k].id == id) l.current = int(k);
+    for (const auto& a : opt.sets) s.params[size_t(l.current)].set(a);
   }
   if (!glfwInit())
     throw InputError(tr("no display for a window (set DISPLAY, or run under xvfb-run); headless: cglab render"));
   std::string tried;
-  GLFWwindow* win = gl::openContextWindow(1280, 720, "CG Lab", true, gl::debugRequested(), tried);
+  GLFWwindow* win = l.win = gl::openContextWindow(1280, 720, "CG Lab", true, gl::debugRequested(), tried);
   if (!win) {
     glfwTerminate();
     throw std::runtime_error(
@@ -297,172 +368,213 @@ int runWindow(const WindowOptions& opt) {
   glfwSetMouseButtonCallback(win, onMouseButton);
   glfwSetKeyCallback(win, onKey);
   glfwSetCharCallback(win, onChar);
+  glfwSetDropCallback(win, onDrop);
   glfwSetWindowSizeCallback(win, [](GLFWwindow* w, int, int) { onInput(w); });
   glfwSetWindowRefreshCallback(win, [](GLFWwindow* w) { onInput(w).exposed = true; });
   glfwSetWindowFocusCallback(win, [](GLFWwindow* w, int focused) { onInput(w).events.push_back({UiEvent::Focus, focused}); });
   // the pointer leaving ends a hover and its tooltip: frames are drawn for ImGui to see it
   glfwSetCursorEnterCallback(win, [](GLFWwindow* w, int entered) { onInput(w).events.push_back({UiEvent::CursorEnter, entered}); });
+  s.canQuit = opt.canQuit;
 
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini litter in the user's folder
-  UiFont font;
-  if (const std::string why = font.load(panelTexts()); !why.empty())
+  if (const std::string why = l.font.load(panelTexts()); !why.empty())
     std::fprintf(stderr, "cglab: %s\n", trf("%s; the panel shows Chinese as '?'", why.c_str()).c_str());
   ImGui_ImplGlfw_InitForOpenGL(win, false);  // its callbacks are called from the queue
   ImGui_ImplOpenGL3_Init(tier == gl::Tier::Es30 ? "#version 300 es" : "#version 410 core");
-  {
-    Renderer renderer;
-    Panel panel;
-    PanelImage panelImage;
-    Presenter presenter(win, opt.frames <= 0);
-    int fbw = 0, fbh = 0;
-    gl::Framebuffer fb(gl::Framebuffer::WindowColumns{}, 1, 1);
-    double lastFileCheck = 0;
-    glfwGetCursorPos(win, &s.cursorX, &s.cursorY);
-    std::optional<Measurement> measured;  // the latest measurement of the shown step
-    unsigned long version = 1, measuredVersion = 0;  // `version` counts changes of what is shown
-    double sampledAt = -1e9;
-    std::vector<FrameLogEntry> frameLog;
-    bool continuous = false;
-    int shownStep = -1;
-    std::string inputError;  // the frame could not be drawn at all: why
-    for (int frame = 1; !glfwWindowShouldClose(win) && (opt.seconds <= 0 || glfwGetTime() < opt.seconds);) {
-      const bool animating = panel.playing() && s.params[size_t(current)].has("time");
-      // the picture changed since (and this GL can count: Renderer)
-      const bool due = panel.measuredOpen() && measuredVersion != version && measuringPossible();
-      if (opt.frames > 0 || animating || s.clock.settling() || renderer.measurementPending()) {
-        glfwPollEvents();
-      } else {
-        const double wait = due ? std::max(0.0, sampledAt + Panel::kSampleS - glfwGetTime()) : FrameClock::kFileCheckS;
-        glfwWaitEventsTimeout(std::min(wait, FrameClock::kFileCheckS));
-        continuous = false;
-      }
-      const int oldW = fbw, oldH = fbh;
-      glfwGetFramebufferSize(win, &fbw, &fbh);
-      if (fbw != oldW || fbh != oldH) ++version;  // a resized picture: the measured section measures it again
-      const int viewW = fbw - int(Panel::kWidth);  // the scene left of the panel, same pixels as headless
-      if (glfwGetWindowAttrib(win, GLFW_ICONIFIED) || fbw < 1 || fbh < 1) {  // nothing to draw into
-        s.clock.idle();
-        glfwWaitEvents();
-        continue;
-      }
-      if (fbw < kMinWidth || fbh < kMinHeight) {  // a window manager that ignores the size limits
-        feedImGui(s, win);
-        drawTooSmall(fbw, fbh);
-        presenter.presentWhole(false);
-        s.clock.idle();
-        glfwWaitEventsTimeout(FrameClock::kFileCheckS);  // --seconds still ends it
-        continue;
-      }
-      const double now = glfwGetTime();
-      if (now - lastFileCheck >= FrameClock::kFileCheckS) {  // an edited shader: rebuilt and redrawn
-        lastFileCheck = now;
-        if (renderer.resources().reloadChanged()) s.clock.input(), ++version;
-      }
-      std::optional<Measurement> arrived = renderer.poll();
-      const bool fresh = arrived.has_value();  // a measurement just read back: drawn into the panel this frame
-      if (fresh) measured = std::move(arrived);
-      // its frame built a program, mesh or map: its GPU time is mostly that, so the frame is measured again
-      if (fresh && measured->built) measuredVersion = 0;
-      const bool measureNow = due && now - sampledAt >= Panel::kSampleS && !renderer.measurementPending();
-      const bool goIdle = opt.frames <= 0 && !animating && s.clock.idleDue(now);
-      if (!(opt.frames > 0 || animating || s.clock.settling() || measureNow || renderer.measurementPending() || fresh ||
-            goIdle))
-        continue;
-      if (goIdle) s.clock.idle();
+  l.renderer = std::make_unique<Renderer>();
+  l.panelImage = std::make_unique<PanelImage>();
+  l.presenter = std::make_unique<Presenter>(win, opt.frames <= 0);
+  l.fb = std::make_unique<gl::Framebuffer>(gl::Framebuffer::WindowColumns{}, 1, 1);
+  glfwGetCursorPos(win, &s.cursorX, &s.cursorY);
+}
 
-      fb.resize(viewW, fbh);
-      Step& step = *s.steps[size_t(current)];
-      ParamSet& p = s.params[size_t(current)];
-      if (shownStep != current) {  // the title names the step
-        shownStep = current;
-        glfwSetWindowTitle(win, ("CG Lab  " + s.infos[size_t(current)].id + "  " + s.infos[size_t(current)].title).c_str());
-        measured.reset();
-      }
+bool Window::frame() { return loop_->turn(); }
+bool Window::drew() const { return loop_->drew; }
 
-      // the mouse orbits the camera where the panel does not want it
-      const ImGuiIO& io = ImGui::GetIO();
-      if (s.dragX != 0 || s.dragY != 0) orbitDrag(p, s.dragX, s.dragY), ++version;
-      if (!io.WantCaptureMouse && s.scroll != 0) orbitZoom(p, s.scroll), ++version;
-      s.scroll = 0, s.dragX = s.dragY = 0;
-      if (animating) {  // real time, wrapped to the parameter's range
-        const ParamDecl& t = p.decl("time");
-        double& time = p.edit("time")[0];
-        time += io.DeltaTime;
-        if (time > t.max) time = t.min;
-        ++version;
-      }
-
-      FrameStats stats;
-      inputError.clear();
-      try {
-        stats = s.lastGood[size_t(current)].draw(renderer, step, p, fb, measureNow ? Measure::Later : Measure::None);
-        if (measureNow) sampledAt = now, measuredVersion = version;
-      } catch (const InputError& e) {  // nothing to fall back on (a default asset that does not read): said at the top
-        inputError = e.what();
-      }
-      glBindFramebuffer(GL_FRAMEBUFFER, 0);
-      glViewport(0, 0, fbw, fbh);
-
-      if (feedImGui(s, win)) s.clock.input();  // events left: the next frame takes them
-      ImGui_ImplOpenGL3_NewFrame();
-      ImGui_ImplGlfw_NewFrame();
-      ImGui::NewFrame();
-      PanelStatus status = s.clock.status();
-      if (measured)  // in whole half seconds, for the reason status() gives
-        status.measuredAgoS = Panel::kSampleS * std::floor((now - sampledAt) / Panel::kSampleS), status.gpuMs = measured->gpuMs;
-      if (s.toggleHelp) panel.toggleHelp(), s.toggleHelp = false;
-      if (s.escape && panel.helpShown()) panel.toggleHelp();
-      else if (s.escape) glfwSetWindowShouldClose(win, 1);
-      s.escape = false;
-      const int before = current;
-      const auto notes = measured ? step.notes(measured->params, measured->counters) : step.notes(p, stats.unmeasured);
-      if (panel.draw(s.infos, current, p, stats, status, notes, inputError, s.lastGood[size_t(current)].refused()) ||
-          current != before)
-        ++version, s.clock.input();
-      ImGui::Render();
-      // the panel's columns untouched where the screen shows the kept panel; the last frame of --frames
-      // draws them, for its screenshot (read from the back buffer: llvmpipe reads a window's front as black)
-      const bool last = opt.frames > 0 && frame >= opt.frames;
-      if (s.exposed) presenter.exposed(), s.exposed = false;
-      const bool keep = presenter.panelOnScreen() && !last;
-      const bool panelDrawn = panelImage.draw(ImGui::GetDrawData(), 0, viewW, fbw - viewW, fbh, keep);
-      if (font.add(panel.takeMissingGlyphs())) {  // drawn as '?' this frame, in the next one as themselves
-        ImGui_ImplOpenGL3_DestroyFontsTexture();
-        ImGui_ImplOpenGL3_CreateFontsTexture();
-        panelImage.forget();
-        s.clock.input();
-      }
-      if (last) {
-        if (!opt.screenshot.empty()) screenshot(opt.screenshot, fbw, fbh);
-        break;
-      }
-      const bool whole = !keep || panelDrawn;
-      if (whole) presenter.presentWhole();
-      else presenter.presentScene(viewW, fbh);
-      const double done = glfwGetTime();
-      const char* counted = fresh ? countingName(measured->counters.countedBy()) : nullptr;
-      frameLog.push_back({done, continuous ? 1000 * (done - s.lastSwap) : -1, whole, p.f("cam_yaw"), p.f("cam_pitch"),
-                          p.f("cam_distance"), counted});
-      s.clock.drawn(done, stats.cpuMs, continuous);
-      s.lastSwap = done, continuous = true;
-      ++frame;
-    }
-    if (!opt.frameLog.empty()) writeFrameLog(opt.frameLog, frameLog);
-    if (!opt.panelLog.empty()) writePanelLog(opt.panelLog, panel, s.infos[size_t(current)], s.params[size_t(current)],
-                                             s.lastGood[size_t(current)], inputError);
+// One turn of the window's loop: events taken, and a frame drawn if something changed. False: the window is done.
+bool Window::Loop::turn() {
+  drew = false;
+  if (glfwWindowShouldClose(win) || (opt.seconds > 0 && glfwGetTime() >= opt.seconds)) return false;
+  const bool animating = panel.playing() && s.params[size_t(current)].has("time");
+  // the picture changed since (and this GL can count: Renderer)
+  const bool due = panel.measuredOpen() && measuredVersion != version && measuringPossible();
+  if (opt.frames > 0 || animating || s.clock.settling() || renderer->measurementPending()) {
+    glfwPollEvents();
+  } else {
+    const double wait = due ? std::max(0.0, sampledAt + Panel::kSampleS - glfwGetTime()) : FrameClock::kFileCheckS;
+    glfwWaitEventsTimeout(std::min(wait, FrameClock::kFileCheckS));
+    continuous = false;
   }
+  const int oldW = fbw, oldH = fbh;
+  glfwGetFramebufferSize(win, &fbw, &fbh);
+  if (fbw != oldW || fbh != oldH) ++version;  // a resized picture: the measured section measures it again
+  const int viewW = fbw - int(Panel::kWidth);  // the scene left of the panel, same pixels as headless
+  if (glfwGetWindowAttrib(win, GLFW_ICONIFIED) || fbw < 1 || fbh < 1) {  // nothing to draw into
+    s.clock.idle();
+    glfwWaitEvents();
+    return true;
+  }
+  if (fbw < kMinWidth || fbh < kMinHeight) {  // a window manager that ignores the size limits
+    feedImGui(s, win);
+    drawTooSmall(fbw, fbh);
+    presenter->presentWhole(false);
+    s.clock.idle();
+    glfwWaitEventsTimeout(FrameClock::kFileCheckS);  // --seconds still ends it
+    return true;
+  }
+  const double now = glfwGetTime();
+  if (now - lastFileCheck >= FrameClock::kFileCheckS) {  // an edited shader: rebuilt and redrawn
+    lastFileCheck = now;
+    if (renderer->resources().reloadChanged()) s.clock.input(), ++version;
+  }
+  std::optional<Measurement> arrived = renderer->poll();
+  const bool fresh = arrived.has_value();  // a measurement just read back: drawn into the panel this frame
+  if (fresh) measured = std::move(arrived);
+  // its frame built a program, mesh or map: its GPU time is mostly that, so the frame is measured again
+  if (fresh && measured->built) measuredVersion = 0;
+  const bool measureNow = due && now - sampledAt >= Panel::kSampleS && !renderer->measurementPending();
+  const bool goIdle = opt.frames <= 0 && !animating && s.clock.idleDue(now);
+  if (!(opt.frames > 0 || animating || s.clock.settling() || measureNow || renderer->measurementPending() || fresh ||
+        goIdle))
+    return true;
+  if (goIdle) s.clock.idle();
+
+  fb->resize(viewW, fbh);
+  Step& step = *s.steps[size_t(current)];
+  ParamSet& p = s.params[size_t(current)];
+  if (shownStep != current) {  // the title names the step
+    shownStep = current;
+    glfwSetWindowTitle(win, ("CG Lab  " + s.infos[size_t(current)].id + "  " + s.infos[size_t(current)].title).c_str());
+    measured.reset();
+  }
+  if (!s.dropped.empty()) {  // a file dropped on the window: the step's parameter of its kind takes it, as if typed
+    if (const ParamDecl* d = dropTarget(p, s.dropped)) panel.take(*d, s.dropped, p);
+    else panel.notify(trf("%s: step %s reads no such file (it reads images and meshes: .png, .jpg, .obj, .gltf, .glb)",
+                          s.dropped.c_str(), s.infos[size_t(current)].id.c_str()));
+    s.dropped.clear(), ++version, s.clock.input();
+  }
+
+  // the mouse orbits the camera where the panel does not want it
+  const ImGuiIO& io = ImGui::GetIO();
+  if (s.dragX != 0 || s.dragY != 0) orbitDrag(p, s.dragX, s.dragY), ++version;
+  if (!io.WantCaptureMouse && s.scroll != 0) orbitZoom(p, s.scroll), ++version;
+  s.scroll = 0, s.dragX = s.dragY = 0;
+  if (animating) {  // real time, wrapped to the parameter's range
+    const ParamDecl& t = p.decl("time");
+    double& time = p.edit("time")[0];
+    time += io.DeltaTime;
+    if (time > t.max) time = t.min;
+    ++version;
+  }
+
+  FrameStats stats;
+  inputError.clear();
   try {
-    saveWindowState(statePath, s.infos, s.params);
-  } catch (const std::exception& e) {  // the window closes anyway: the values are lost, and the line says why
-    std::fprintf(stderr, "cglab: %s\n", trf("%s: %s; the values set are not kept", statePath.c_str(), e.what()).c_str());
+    stats = s.lastGood[size_t(current)].draw(*renderer, step, p, *fb, measureNow ? Measure::Later : Measure::None);
+    if (measureNow) sampledAt = now, measuredVersion = version;
+  } catch (const InputError& e) {  // nothing to fall back on (a default asset that does not read): said at the top
+    inputError = e.what();
   }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, fbw, fbh);
+
+  if (feedImGui(s, win)) s.clock.input();  // events left: the next frame takes them
+  newImGuiFrame();
+  PanelStatus status = s.clock.status();
+  if (measured)  // in whole half seconds, for the reason status() gives
+    status.measuredAgoS = Panel::kSampleS * std::floor((now - sampledAt) / Panel::kSampleS), status.gpuMs = measured->gpuMs;
+  if (s.toggleHelp) panel.toggleHelp(), s.toggleHelp = false;
+  if (s.escape && panel.helpShown()) panel.toggleHelp();
+  else if (s.escape && s.canQuit) glfwSetWindowShouldClose(win, 1);
+  s.escape = false;
+  const int before = current;
+  const auto notes = measured ? step.notes(measured->params, measured->counters) : step.notes(p, stats.unmeasured);
+  if (panel.draw(s.infos, current, p, stats, status, notes, inputError, s.lastGood[size_t(current)].refused()) ||
+      current != before)
+    ++version, s.clock.input();
+  ImGui::Render();
+  // the panel's columns untouched where the screen shows the kept panel; the last frame of --frames
+  // draws them, for its screenshot (read from the back buffer: llvmpipe reads a window's front as black)
+  const bool last = opt.frames > 0 && frame >= opt.frames;
+  if (s.exposed) presenter->exposed(), s.exposed = false;
+  const bool keep = presenter->panelOnScreen() && !last;
+  const bool panelDrawn = panelImage->draw(ImGui::GetDrawData(), 0, viewW, fbw - viewW, fbh, keep);
+  if (font.add(panel.takeMissingGlyphs())) {  // drawn as '?' this frame, in the next one as themselves
+    ImGui_ImplOpenGL3_DestroyFontsTexture();
+    ImGui_ImplOpenGL3_CreateFontsTexture();
+    panelImage->forget();
+    s.clock.input();
+  }
+  drew = true;
+  if (last) {
+    if (!opt.screenshot.empty()) screenshot(opt.screenshot, fbw, fbh);
+    return false;
+  }
+  const bool whole = !keep || panelDrawn;
+  if (whole) presenter->presentWhole();
+  else presenter->presentScene(viewW, fbh);
+  const double done = glfwGetTime();
+  const char* counted = fresh ? countingName(measured->counters.countedBy()) : nullptr;
+  frameLog.push_back({done, continuous ? 1000 * (done - s.lastSwap) : -1, whole, p.f("cam_yaw"), p.f("cam_pitch"),
+                      p.f("cam_distance"), counted});
+  s.clock.drawn(done, stats.cpuMs, continuous);
+  s.lastSwap = done, continuous = true;
+  ++frame;
+  return true;
+}
+
+const StepInfo& Window::shownStep() const { return loop_->s.infos[size_t(loop_->current)]; }
+ParamSet& Window::shownParams() { return loop_->s.params[size_t(loop_->current)]; }
+void Window::changed() { loop_->s.clock.input(), ++loop_->version; }
+void Window::notify(const std::string& text) { loop_->panel.notify(text), changed(); }
+void Window::open(const std::string& path) { loop_->s.dropped = path, changed(); }
+
+void Window::select(const std::string& step) {
+  const std::string id = makeStep(step)->info().id;  // InputError for an unknown step
+  for (size_t k = 0; k < loop_->s.infos.size(); ++k)
+    if (loop_->s.infos[k].id == id) loop_->current = int(k);
+  changed();
+}
+
+std::vector<unsigned char> Window::scene(int& width, int& height) const {
+  width = loop_->fb->width(), height = loop_->fb->height();
+  return loop_->fb->readColor();
+}
+
+nlohmann::json Window::panelLog() const {
+  const Loop& l = *loop_;
+  return panelLogJson(l.panel, l.s.infos[size_t(l.current)], l.s.params[size_t(l.current)], l.s.lastGood[size_t(l.current)],
+                      l.inputError);
+}
+
+void Window::finish() {
+  Loop& l = *loop_;
+  if (!l.opt.frameLog.empty()) writeFrameLog(l.opt.frameLog, l.frameLog);
+  if (!l.opt.panelLog.empty()) writeTextAtomically(l.opt.panelLog, panelLog().dump(2) + "\n");
+  try {
+    saveWindowState(l.statePath, l.s.infos, l.s.params);
+  } catch (const std::exception& e) {  // the window closes anyway: the values are lost, and the line says why
+    std::fprintf(stderr, "cglab: %s\n", trf("%s: %s; the values set are not kept", l.statePath.c_str(), e.what()).c_str());
+  }
+  if (!l.opt.screenshot.empty()) std::printf("%s\n", trf("wrote %s", l.opt.screenshot.c_str()).c_str());
+}
+
+Window::~Window() {
+  Loop& l = *loop_;
+  l.fb.reset(), l.presenter.reset(), l.panelImage.reset(), l.renderer.reset();  // their GL objects, while the context is
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
-  glfwDestroyWindow(win);
+  glfwDestroyWindow(l.win);
   glfwTerminate();
-  if (!opt.screenshot.empty()) std::printf("%s\n", trf("wrote %s", opt.screenshot.c_str()).c_str());
+}
+
+int runWindow(const WindowOptions& options) {
+  Window window(options);
+  while (window.frame()) {
+  }
+  window.finish();
   return 0;
 }
 

@@ -42,6 +42,9 @@ class Panel {
   // of its range ("a: 5 → 2 (range [-2, 2])"), or "".
   std::map<std::string, std::string> entryErrors() const;
   const std::string& notice() const { return notice_; }
+  void notify(std::string text) { notice_ = std::move(text); }  // a line of the window's (a dropped file's)
+  // A value typed into a field, checked before it replaces the last good one; true: set (panel.cpp)
+  bool take(const ParamDecl& d, const std::string& text, ParamSet& p);
   // Every value typed into a field, in order, as the panel took it (for tests and the window's --panel-log).
   struct Entry {
     std::string param, typed;
@@ -73,7 +76,6 @@ class Panel {
   bool widget(const std::string& step, const ParamDecl& d, ParamSet& p, const LastGood::Refusal* refused);
   void forget() { refusedEntries_.clear(), editing_.clear(), notice_.clear(); }  // the entries of values now gone
   bool typed(const ParamDecl& d, ParamSet& p);  // the field of a number being typed (Ctrl+click); true: taken
-  bool take(const ParamDecl& d, const std::string& text, ParamSet& p);  // a typed value, checked; true: set
   bool table(const std::string& step, const std::string& group, ParamSet& p,
              const std::map<std::string, LastGood::Refusal>& refused);
   const char* seen(const std::string& text);
