@@ -134,6 +134,11 @@ Browser::Browser(const BrowserOptions& o) {
   session_ = answer.value("sessionId", "");
   if (session_.empty()) throw std::runtime_error(tr("chromedriver started no Chromium session"));
   command("POST", "/session/" + session_ + "/timeouts", {{"script", 300000}, {"pageLoad", 300000}});
+  // the page's viewport at the size asked for: the window is larger by what its frame takes, measured
+  command("POST", "/session/" + session_ + "/window/rect", {{"width", o.width}, {"height", o.height}});
+  const nlohmann::json inner = run("return [window.innerWidth, window.innerHeight];");
+  command("POST", "/session/" + session_ + "/window/rect",
+          {{"width", 2 * o.width - inner[0].get<int>()}, {"height", 2 * o.height - inner[1].get<int>()}});
 }
 
 Browser::~Browser() {

@@ -183,27 +183,159 @@ struct Agreement {
   const char* step;
   double share;  // of the pixels within 2/255, at least
   double psnr;   // dB, at least
+  std::vector<std::string> sets{};
+  double fromX = 0;  // the columns compared: from this fraction of the width on
 };
+
+// The columns [fromX · width, width) of an image
+Image rightPart(const Image& img, double fromX) {
+  Image out = img;
+  const int x0 = int(std::lround(fromX * img.width));
+  out.width = img.width - x0, out.pixels.clear();
+  for (int y = 0; y < img.height; ++y)
+    for (int x = x0; x < img.width; ++x)
+      for (int c = 0; c < img.channels; ++c) out.pixels.push_back(img.pixels[(size_t(y) * img.width + x) * img.channels + c]);
+  return out;
+}
 class WebStep : public Web, public ::testing::WithParamInterface<Agreement> {};
 
 TEST_P(WebStep, AtItsDefaultsIsTheNativeEs30Render) {
   const Agreement bound = GetParam();
-  ASSERT_NO_FATAL_FAILURE(open(std::string("#") + bound.step));
+  std::string address = std::string("#") + bound.step, sep = "?";
+  for (const std::string& set : bound.sets) address += sep + set, sep = "&";
+  ASSERT_NO_FATAL_FAILURE(open(address));
   const Image web = scene();
   ASSERT_EQ(web.width, kSceneW);
   ASSERT_EQ(web.height, kSceneH);
-  const Image native = nativeEs30(bound.step, {}, std::string("native_") + bound.step);
-  const double share = test::shareWithin(native, web, 2.0f / 255.0f + 1e-6f), db = psnr(native, web);
-  std::printf("step %s: %.4f %% of pixels within 2/255, PSNR %.2f dB\n", bound.step, 100 * share, db);
+  const Image native = nativeEs30(bound.step, bound.sets, std::string("native_") + bound.step);
+  std::vector<unsigned char> bytes;  // the page's picture beside the native one, for a look when they differ
+  for (const float v : web.pixels) bytes.push_back((unsigned char)std::lround(v * 255));
+  writePng((test::scratchDir("web") / (std::string("web_") + bound.step + ".png")).string(), web.width, web.height, 3, bytes);
+  const Image a = rightPart(native, bound.fromX), b = rightPart(web, bound.fromX);
+  const double share = test::shareWithin(a, b, 2.0f / 255.0f + 1e-6f), db = psnr(a, b);
+  std::printf("step %s %s from x = %.2f: %.4f %% of pixels within 2/255, PSNR %.2f dB\n", bound.step,
+              address.c_str(), bound.fromX, 100 * share, db);
   EXPECT_GE(share, bound.share);
   EXPECT_GE(db, bound.psnr);
   EXPECT_EQ(complaints(), std::vector<std::string>{});
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryStep, WebStep,
-                         ::testing::Values(Agreement{"10.1", 0.99, 40}, Agreement{"10.2", 0.0, 0}, Agreement{"10.3", 0.0, 0},
-                                           Agreement{"10.4", 0.0, 0}, Agreement{"10.5", 0.0, 0}, Agreement{"10.6", 0.0, 0}),
-                         [](const auto& info) { std::string n = info.param.step; n[2] = '_'; return "step" + n; });
+                         // measured on SwiftShader (Chromium 156) against llvmpipe (Mesa 22.3), docs/web.md: each bound
+                         // is the measured agreement less a margin (0.5 point and 2 dB; 3 points where levels differ)
+                         ::testing::Values(Agreement{"10.1", 0.99, 40}, Agreement{"10.2", 0.985, 49}, Agreement{"10.3", 0.99, 49},
+                                           // the divider splits no mipmapping (left: aliased, the texel a pixel hits
+                                           // turns on the last bits of its uv) from trilinear (right)
+                                           Agreement{"10.4", 0.35, 13.5}, Agreement{"10.4", 0.45, 15.5, {}, 0.5},
+                                           Agreement{"10.4", 0.90, 47, {"view=mip_level"}},
+                                           Agreement{"10.4", 0.84, 44, {"view=mip_level"}, 0.5},
+                                           Agreement{"10.5", 0.99, 57}, Agreement{"10.6", 0.99, 50}),
+                         [](const auto& info) {
+                           std::string n = std::string("step") + info.param.step;
+                           n[6] = '_';
+                           for (const std::string& s : info.param.sets) n += "_" + s.substr(s.find('=') + 1);
+                           if (info.param.fromX > 0) n += "_right";
+                           return n;
+                         });
+
+// A click on the slider of `a` (mouse events synthesized by WebDriver) sets it, redraws the canvas and
+// rewrites the address
+TEST_F(Web, PanelSliderChangesTheCanvasAndTheAddress) {
+  ASSERT_NO_FATAL_FAILURE(open("#10.1"));
+  const Image before = scene();
+  const json widget = panel()["widgets"]["a"];  // [x0, y0, x1, y1] in canvas pixels, one CSS pixel each
+  ASSERT_EQ(widget.size(), 4u);
+  const double x = widget[0].get<double>() + 0.8 * (widget[2].get<double>() - widget[0].get<double>());
+  const double y = (widget[1].get<double>() + widget[3].get<double>()) / 2;
+  browser_->mouse({{{"type", "pointerMove"}, {"x", int(x)}, {"y", int(y)}}, {{"type", "pointerDown"}, {"button", 0}},
+                   {{"type", "pause"}, {"duration", 100}}, {{"type", "pointerUp"}, {"button", 0}}});
+  const json p = waitForPanel([](const json& j) { return j["values"]["a"] != "0.25"; });
+  const double a = std::stod(p["values"]["a"].get<std::string>());
+  const ParamDecl decl = makeStep("10.1")->params()[0];
+  ASSERT_EQ(decl.name, "a");
+  EXPECT_NEAR((a - decl.min) / (decl.max - decl.min), 0.8, 0.05) << "a = " << a;  // where the slider was clicked
+  EXPECT_LT(test::shareWithin(before, scene(), 2.0f / 255.0f), 0.9) << "the canvas did not change";
+  const json shown = waitForPanel([&](const json& j) {
+    return browser_->run("return location.hash;").get<std::string>() == j["address"].get<std::string>();
+  });
+  EXPECT_NE(shown["address"].get<std::string>().find("a=" + p["values"]["a"].get<std::string>()), std::string::npos)
+      << shown["address"];
+  EXPECT_EQ(complaints(), std::vector<std::string>{});
+}
+
+TEST_F(Web, AddressOpensItsValues) {
+  ASSERT_NO_FATAL_FAILURE(open("#10.1?a=0.5&b=300"));
+  const json p = panel();
+  EXPECT_EQ(p["values"]["a"], "0.5");
+  EXPECT_EQ(p["values"]["b"], "300");
+  EXPECT_EQ(p["notice"], "");
+  const Image native = nativeEs30("10.1", {"a=0.5", "b=300"}, "native");
+  EXPECT_GE(test::shareWithin(native, scene(), 2.0f / 255.0f + 1e-6f), 0.99);
+}
+
+// What `--set` says of a value, in English
+std::string setMessage(const std::string& step, const std::string& assignment) {
+  ParamSet p(makeStep(step)->params());
+  try {
+    p.set(assignment);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << assignment << " was taken";
+  return "";
+}
+
+TEST_F(Web, BadValueInTheAddressIsSaidAndTheStepOpensAtItsDefaults) {
+  ASSERT_NO_FATAL_FAILURE(open("#10.1?a=99&zz=1&b=300"));
+  const json p = panel();
+  const std::string notice = p["notice"];
+  for (const std::string& bad : {"a=99", "zz=1"})
+    EXPECT_NE(notice.find(setMessage("10.1", bad)), std::string::npos) << notice;
+  const ParamSet defaults(makeStep("10.1")->params());
+  for (const auto& [name, text] : defaults.texts()) EXPECT_EQ(p["values"][name], text) << name;
+  const Image native = nativeEs30("10.1", {}, "native");
+  EXPECT_GE(test::shareWithin(native, scene(), 2.0f / 255.0f + 1e-6f), 0.99);
+}
+
+TEST_F(Web, ChineseAddressDrawsThePanelInChinese) {
+  ASSERT_NO_FATAL_FAILURE(open("#10.3?lang=zh"));
+  const json p = panel();
+  EXPECT_EQ(p["language"], "zh");
+  EXPECT_EQ(p["untranslated"], json::array());  // every text shown has its Chinese
+  EXPECT_EQ(browser_->run("return document.getElementById('copy').textContent;"), "复制链接");
+  EXPECT_EQ(complaints(), std::vector<std::string>{});  // a font without the glyphs would say so on stderr
+}
+
+// A normal map of one tilted normal, (0.6, 0, 0.8), as RGB = (N + 1) / 2
+std::string tiltedNormalMap() {
+  const std::string path = (test::scratchDir("web") / "tilted_normal.png").string();
+  std::vector<unsigned char> rgb;
+  for (int k = 0; k < 64 * 64; ++k) rgb.insert(rgb.end(), {204, 128, 230});
+  writePng(path, 64, 64, 3, rgb);
+  return slurp(path);
+}
+
+TEST_F(Web, DroppedNormalMapChangesThePicture) {
+  ASSERT_NO_FATAL_FAILURE(open("#10.2"));
+  const Image before = scene();
+  drop("tilted_normal.png", tiltedNormalMap());
+  const json p = waitForPanel([](const json& j) { return j["values"]["normal_map"] != "stone_normal"; });
+  EXPECT_EQ(p["values"]["normal_map"], "/.glfw_dropped_files/tilted_normal.png");
+  EXPECT_EQ(p["refused"], json::object());
+  EXPECT_LT(test::shareWithin(before, scene(), 2.0f / 255.0f), 0.9) << "the canvas did not change";
+  EXPECT_EQ(complaints(), std::vector<std::string>{});
+}
+
+TEST_F(Web, CorruptDroppedNormalMapShowsTheReadersMessage) {
+  ASSERT_NO_FATAL_FAILURE(open("#10.2"));
+  const Image before = scene();
+  drop("broken_normal.png", "this is not a PNG file\n");
+  const json p = waitForPanel([](const json& j) { return j["refused"].contains("normal_map"); });
+  const std::string why = p["refused"]["normal_map"]["why"];
+  EXPECT_NE(why.find("image '/.glfw_dropped_files/broken_normal.png' cannot be read"), std::string::npos) << why;
+  EXPECT_EQ(p["refused"]["normal_map"]["drawn"], "stone_normal");
+  EXPECT_GE(test::shareWithin(before, scene(), 2.0f / 255.0f + 1e-6f), 0.999) << "the last good picture is not kept";
+}
 
 }  // namespace
 }  // namespace cglab
