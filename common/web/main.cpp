@@ -19,6 +19,7 @@
 #include "common/lesson/address.h"
 #include "common/lesson/step.h"
 #include "common/lesson/window.h"
+#include "common/measure/statistics.h"
 #include "common/params/params.h"
 
 namespace {
@@ -145,18 +146,21 @@ EMSCRIPTEN_KEEPALIVE unsigned char* cglab_scene(int* width, int* height) {
   return out;
 }
 
-// `frames` frames drawn one after the other, each waited for, and their mean in ms: `cglab bench web` times
-// the page's frames so, as it times the bare WebGL2 page's (tools/bare_webgl.html, bareFramesRead). A frame
-// is waited for by reading one of its pixels: Chromium's glFinish returns before the frame is drawn.
+// `frames` frames drawn one after the other, each waited for and timed alone, and their median in ms: `cglab
+// bench web` times the page's frames so, as it times the bare WebGL2 page's (tools/bare_webgl.html). A frame is
+// waited for by reading one of its pixels: Chromium's glFinish returns before the frame is drawn. The median,
+// as `cglab bench speed` takes it: one frame in Panel::kSampleS is the measured one, with its counting passes.
 EMSCRIPTEN_KEEPALIVE double cglab_frames(int frames) {
-  const auto start = std::chrono::steady_clock::now();
+  std::vector<double> ms;
   unsigned char pixel[4];
   for (int k = 0; k < frames; ++k) {
+    const auto start = std::chrono::steady_clock::now();
     g_window->changed();
     g_window->frame();
     glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pixel);
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   }
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / frames;
+  return quantile(ms, 0.5);
 }
 
 }  // extern "C"
