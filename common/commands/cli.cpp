@@ -143,7 +143,8 @@ int renderCmd(const std::vector<std::string>& args) {
   describeCommand(app);
   std::vector<std::string> stepArgs, sets;
   std::string out, size, aovList, from, frames, dt;
-  bool filmstrip = false, mp4 = false, counters = false;
+  bool filmstrip = false, mp4 = false, counters = false, link = false;
+  std::string site = "index.html";
   addStep(app, stepArgs);
   addSets(app, sets);
   app.add_option("-o,--output", out, "the output's base path: writes PATH.png")->type_name("PATH");
@@ -156,7 +157,22 @@ int renderCmd(const std::vector<std::string>& args) {
   app.add_flag("--mp4", mp4, "with --frames: the sequence as PATH.mp4 (ffmpeg)");
   app.add_option("--from", from, "re-render a figure from the metadata of its PNG (no step then)")->type_name("FIG.png");
   app.add_flag("--counters", counters, "also PATH.counters.json: the frame measured, its counters and the panel's notes");
+  app.add_flag("--link", link, "with --from: print the address of the browser's page that shows the figure live (no render)");
+  app.add_option("--site", site, "with --link: the site's page, e.g. https://host/cglab/ (default: index.html)")->type_name("URL");
   if (!parseCommand(app, args)) return 0;
+  if (link && from.empty()) throw InputError(tr("--link needs --from FIG.png, the figure whose parameters it links"));
+  if (link) {  // the figure's step and values as the browser's page opens them (docs/web.md)
+    const Metadata m = readMetadata(from);
+    FigureSpec f;
+    if (m.count("cglab.figure")) {
+      f = FigureSpec::fromJsonText(m.at("cglab.figure"), from);
+    } else {
+      const RenderJob made = jobFromMetadata(m);
+      f.step = made.step, f.sets = made.sets;
+    }
+    f.sets.insert(f.sets.end(), sets.begin(), sets.end());
+    return std::printf("%s%s\n", site.c_str(), figureAddress(f).c_str()), 0;
+  }
 
   RenderJob job;
   if (!from.empty()) {
@@ -232,9 +248,12 @@ int slidesCmd(const std::vector<std::string>& args) {
   CLI::App app("The figures, the benches the deck names, the plots, and the HTML and PDF deck, into DIR.", "cglab slides");
   describeCommand(app);
   std::string out = "slides-out";
+  std::string site = "web/index.html";
   app.add_option("-o,--output", out, "the folder everything goes into (default: slides-out)")->type_name("DIR");
+  app.add_option("--site", site, "the browser's page each figure links to, live (default: web/index.html, the site "
+                 "`cglab web -o DIR/web` puts beside the deck)")->type_name("URL");
   if (!parseCommand(app, args)) return 0;
-  return runSlides(out);
+  return runSlides(out, site);
 }
 
 int benchCmd(const std::vector<std::string>& args) {

@@ -1,5 +1,7 @@
 #include "common/commands/figure.h"
 
+#include "common/lesson/address.h"
+
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
@@ -175,6 +177,18 @@ void renderFigure(const FigureSpec& f, const std::string& out) {
   Metadata meta = renderMetadata(*s.step, s.params, W, H);
   meta["cglab.figure"] = figureJson;
   writePng(out + ".png", W, H, 3, gl::quantizeRgb8(rgba), meta);
+}
+
+std::string figureAddress(const FigureSpec& f) {
+  const std::unique_ptr<Step> step = makeStep(f.step);
+  std::vector<std::pair<std::string, std::string>> values;
+  std::vector<std::string> sets = f.sets;
+  if (!f.panels.empty()) sets.insert(sets.end(), f.panels.front().sets.begin(), f.panels.front().sets.end());
+  for (const std::string& s : sets) {
+    const size_t eq = s.find('=');
+    if (eq != std::string::npos) values.emplace_back(s.substr(0, eq), s.substr(eq + 1));
+  }
+  return formatAddress(step->info().id, ParamSet(step->params()), values);
 }
 
 }  // namespace cglab

@@ -31,6 +31,10 @@ struct FigureSpec {
   static FigureSpec fromJsonText(const std::string& text, const std::string& source);
 };
 
+// The browser page's address of a figure (common/lesson/address.h): its step and the values its first panel
+// shows that differ from the step's defaults, "#10.1?a=0.5" (`cglab render --from F --link`, the deck's links).
+std::string figureAddress(const FigureSpec& f);
+
 // A figure's sequence is for a slide's filmstrip or film: 600 frames are 20 s at 30 fps.
 constexpr int kMaxFigureFrames = 600;
 

@@ -127,7 +127,8 @@ std::string measuredNumbers(const std::string& line, const nlohmann::json* measu
 }  // namespace
 
 std::string resolveDeck(const std::string& deckPath, const std::string& figureDir, const std::string& plotDir,
-                        const std::vector<std::string>& figureIds, bool inlineFigures, const nlohmann::json* measured) {
+                        const std::vector<std::string>& figureIds, bool inlineFigures, const nlohmann::json* measured,
+                        const std::map<std::string, std::string>& liveLinks) {
   static const std::regex code(R"re(^<!--\s*code:\s*(\S+)(?:\s+"([^"]*)"\s+"([^"]*)")?\s*-->\s*$)re");
   static const std::regex figure(R"(!\[([^\]]*)\]\((figure|plot|animation):([^)\s]+)\))");
   const std::string plotScript = readText(CGLAB_SOURCE_DIR "/slides/plots.py");
@@ -161,7 +162,9 @@ std::string resolveDeck(const std::string& deckPath, const std::string& figureDi
                              id.c_str(), png.parent_path().c_str()));
       const std::string mime = isAnimation ? "image/gif" : "image/png";
       const std::string src = inlineFigures ? "data:" + mime + ";base64," + base64(readText(png)) : png.string();
-      resolved += std::string(begin, (*it)[0].first) + "![" + (*it)[1].str() + "](" + src + ")";
+      const std::string image = "![" + (*it)[1].str() + "](" + src + ")";
+      const auto live = isPlot ? liveLinks.end() : liveLinks.find(id);
+      resolved += std::string(begin, (*it)[0].first) + (live == liveLinks.end() ? image : "[" + image + "](" + live->second + ")");
       begin = (*it)[0].second;
     }
     out += measuredNumbers(resolved + std::string(begin, line.cend()), measured, at) + "\n";
@@ -309,7 +312,7 @@ void buildDeck(const std::string& md, const std::string& html, const std::string
   std::printf("%s\n", trf("wrote %s (speaker notes as PDF notes)", pdf.c_str()).c_str());
 }
 
-int runSlides(const std::string& outDir) {
+int runSlides(const std::string& outDir, const std::string& site) {
   requireDeckTools();  // before minutes of benches
   const std::string manifest = CGLAB_SOURCE_DIR "/slides/figures.toml", deck = CGLAB_SOURCE_DIR "/slides/chapter10.md";
   std::vector<std::string> ids;
@@ -355,7 +358,9 @@ int runSlides(const std::string& outDir) {
   if (!runProcess({.argv = {"/usr/bin/python3", CGLAB_SOURCE_DIR "/slides/plots.py", json, plots}}).succeeded())
     throw InputError(tr("slides/plots.py failed; it needs Debian's python3-matplotlib (apt-get install python3-matplotlib)"));
   const fs::path md = fs::path(outDir) / "chapter10.md";
-  writeTextAtomically(md.string(), resolveDeck(deck, figures, plots, ids, true, &series));
+  std::map<std::string, std::string> live;  // each figure opens its step live in the browser's site (docs/web.md)
+  for (const auto& f : specs) live[f.id] = site + figureAddress(f);
+  writeTextAtomically(md.string(), resolveDeck(deck, figures, plots, ids, true, &series, live));
   buildDeck(md.string(), (fs::path(outDir) / "chapter10.html").string(), (fs::path(outDir) / "chapter10.pdf").string());
   return 0;
 }

@@ -8,6 +8,7 @@
 //   {{10.4_mip_bias[mip=toksvig].bias_percent:%.1f}}                       a number a bench recorded
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -21,9 +22,11 @@ namespace cglab {
 // Plots are looked for in `plotDir` (inlined) or, without inlining, must be series slides/plots.py draws.
 // A measured number, {{10.4_mip_bias[mip=toksvig].bias_percent:%.1f}}, is printed from `measured` (what
 // `cglab bench -o FILE` recorded); without it the placeholder stays, its form checked.
+// `liveLinks`: figure id -> the address of the browser's page that shows it live; each such figure is a link
+// to it (clicked in the HTML deck; the PDF keeps the still figure, its link invisible).
 std::string resolveDeck(const std::string& deckPath, const std::string& figureDir, const std::string& plotDir,
                         const std::vector<std::string>& figureIds, bool inlineFigures,
-                        const nlohmann::json* measured = nullptr);
+                        const nlohmann::json* measured = nullptr, const std::map<std::string, std::string>& liveLinks = {});
 
 // Fails (InputError, exit 2) when no font has Chinese glyphs or Chromium is missing: the deck would be
 // boxes, or could not be checked.
@@ -33,6 +36,7 @@ void requireDeckTools();
 // by number and heading, and so does Chinese drawn as boxes (InputError).
 void buildDeck(const std::string& md, const std::string& html, const std::string& pdf);
 
-int runSlides(const std::string& outDir);
+// `site`: the browser's site the figures link to (`cglab web -o OUT/web` puts it beside the deck)
+int runSlides(const std::string& outDir, const std::string& site = "web/index.html");
 
 }  // namespace cglab

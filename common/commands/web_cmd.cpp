@@ -28,7 +28,7 @@ const std::vector<std::string> kEmscriptenEnv = {"NODE_PATH=/usr/share/nodejs"};
 
 void run(std::vector<std::string> argv, const char* what) {
   const Finished f = runProcess({.argv = std::move(argv), .env = kEmscriptenEnv, .stdoutToStderr = true});
-  if (!f.succeeded()) throw std::runtime_error(trf("the browser build failed %s; see the lines above", what));
+  if (!f.succeeded()) throw std::runtime_error(trf("the browser build failed in %s; see the lines above", what));
 }
 
 // cglab.js and cglab.wasm, built from the same sources as the native build (its folder lists: CMakeLists.txt)
@@ -40,9 +40,9 @@ void buildProgram() {
                          "(apt-get source)", kWebSources.c_str()));
   if (!fs::exists(kWebBuild + "/CMakeCache.txt"))
     run({"emcmake", "cmake", "-S", CGLAB_SOURCE_DIR, "-B", kWebBuild, "-DCMAKE_BUILD_TYPE=Release",
-         "-DCGLAB_WEB_SOURCES=" + kWebSources}, "configuring");
+         "-DCGLAB_WEB_SOURCES=" + kWebSources}, "emcmake cmake");
   run({"cmake", "--build", kWebBuild, "-j" + std::to_string(std::max(1u, std::thread::hardware_concurrency())), "--",
-       "--no-print-directory"}, "compiling");
+       "--no-print-directory"}, "cmake --build");
 }
 
 // One package of every file the runtime reads at its CGLAB_SOURCE_DIR (/cglab, cmake/web.cmake) and in its
@@ -60,7 +60,7 @@ void package(const fs::path& site) {
     argv.push_back(file + "@/assets/" + fs::path(file).filename().string());
   }
   argv.insert(argv.end(), {"--js-output=" + (site / "cglab-data.js").string(), "--no-node"});
-  run(argv, "packaging the assets");
+  run(argv, "file_packager.py");
 }
 
 }  // namespace

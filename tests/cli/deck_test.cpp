@@ -245,3 +245,23 @@ TEST(Deck, MeasuredNumbersArePrintedFromTheBenchesRecords) {
             std::string::npos);
   EXPECT_NE(errorFor("{{10.4_mip_bias}}\n").find("d.md:1: a {{...}} that is not a measured number"), std::string::npos);
 }
+
+namespace cglab {
+namespace {
+
+// Each figure of the HTML deck opens its step live in the browser's site at the figure's values; plots do not
+TEST(Deck, EveryFigureLinksToItsStepLive) {
+  std::map<std::string, std::string> live;
+  for (const auto& f : readManifest(CGLAB_SOURCE_DIR "/slides/figures.toml")) live[f.id] = "web/index.html" + figureAddress(f);
+  const std::string deck = resolveDeck(kDeck, "figs", "plots", figureIds(), false, nullptr, live);
+  size_t linked = 0;
+  for (const auto& [id, url] : live)
+    if (deck.find("(figs/" + id + ".png)](" + url + ")") != std::string::npos) ++linked;
+  EXPECT_GT(linked, 10u) << "figures shown with a live link";
+  EXPECT_FALSE(std::regex_search(deck, std::regex(R"(\(plots/[^)]*\)\]\()"))) << "a plot is not a step's picture";
+  const std::string bump = live.at(readManifest(CGLAB_SOURCE_DIR "/slides/figures.toml").front().id);
+  EXPECT_EQ(bump.rfind("web/index.html#10.", 0), 0u) << bump;
+}
+
+}  // namespace
+}  // namespace cglab

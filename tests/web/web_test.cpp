@@ -306,6 +306,23 @@ TEST_F(Web, ChineseAddressDrawsThePanelInChinese) {
   EXPECT_EQ(complaints(), std::vector<std::string>{});  // a font without the glyphs would say so on stderr
 }
 
+// `cglab render --from F --link` prints the address that opens the figure's values live
+TEST_F(Web, RenderLinkOpensTheFiguresValues) {
+  const fs::path dir = test::scratchDir("web");
+  ASSERT_TRUE(runProcess({.argv = {CGLAB_BINARY, "render", "10.1", "--set", "a=0.5", "--set", "b=300", "--set", "cam_yaw=20",
+                                   "-o", (dir / "fig").string()}}).succeeded());
+  const Finished link = runProcess({.argv = {CGLAB_BINARY, "render", "--from", (dir / "fig.png").string(), "--link",
+                                             "--site", ""}, .captureStdout = true});
+  ASSERT_TRUE(link.succeeded());
+  const std::string address = link.out.substr(0, link.out.find('\n'));
+  EXPECT_EQ(address, "#10.1?a=0.5&b=300&cam_yaw=20");
+  ASSERT_NO_FATAL_FAILURE(open(address));
+  const json p = panel();
+  EXPECT_EQ(p["values"]["a"], "0.5");
+  EXPECT_EQ(p["values"]["b"], "300");
+  EXPECT_EQ(p["values"]["cam_yaw"], "20");
+}
+
 // A normal map of one tilted normal, (0.6, 0, 0.8), as RGB = (N + 1) / 2
 std::string tiltedNormalMap() {
   const std::string path = (test::scratchDir("web") / "tilted_normal.png").string();
