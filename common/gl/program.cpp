@@ -121,7 +121,7 @@ void expand(const fs::path& file, std::vector<fs::path>& files, std::vector<Sour
 // Mesa reports "ID:LINE(COL): error: ..." and ANGLE (WebGL2's compiler) "ERROR: ID:LINE: ...", with LINE
 // counted in the expanded source: the file and line it came from replace ID:LINE.
 std::string mapLog(const std::string& log, const std::vector<fs::path>& files, const std::vector<SourceLine>& lines) {
-  static const std::regex loc(R"((\d+):(\d+)(?=\(\d+\):|:))");
+  static const std::regex loc(R"((\d+):(\d+)(?:\(\d+\))?(?=:))");
   std::string out;
   std::istringstream in(log);
   std::string line;

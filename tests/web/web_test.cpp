@@ -98,11 +98,16 @@ class Web : public ::testing::Test {
     return p;
   }
 
-  // Lines of the console that are errors or warnings
+  // Lines of the console that are errors or warnings. Not Chromium's performance hints about its GL driver
+  // ("GL Driver Message (OpenGL, Performance, ...): GPU stall due to ReadPixels"): a read-back that waits for
+  // the frame is what the measured frame and these tests' own read-backs do on purpose, and whether Chromium's
+  // GPU process reports it depends on its timing (it did in 2 of 9 step tests of one run, in none of others).
   std::vector<std::string> complaints() {
     std::vector<std::string> bad;
     for (const std::string& line : browser_->console())
-      if (line.rfind("SEVERE", 0) == 0 || line.rfind("WARNING", 0) == 0) bad.push_back(line);
+      if ((line.rfind("SEVERE", 0) == 0 || line.rfind("WARNING", 0) == 0) &&
+          line.find("GL Driver Message (OpenGL, Performance") == std::string::npos)
+        bad.push_back(line);
     return bad;
   }
 
