@@ -171,12 +171,16 @@ nlohmann::json Browser::runAsync(const std::string& script, const nlohmann::json
                  {{"script", "const done = arguments[arguments.length - 1];\n" + script}, {"args", args}});
 }
 
-void Browser::mouse(const nlohmann::json& actions) {
-  nlohmann::json moves = actions;
+void Browser::mouse(const nlohmann::json& steps) {
+  nlohmann::json moves = steps;
   for (auto& a : moves)
     if (a.value("type", "") == "pointerMove") a["origin"] = "viewport", a["duration"] = a.value("duration", 0);
-  command("POST", "/session/" + session_ + "/actions",
-          {{"actions", {{{"type", "pointer"}, {"id", "mouse"}, {"parameters", {{"pointerType", "mouse"}}}, {"actions", moves}}}}});
+  actions(nlohmann::json::array({{{"type", "pointer"}, {"id", "mouse"}, {"parameters", {{"pointerType", "mouse"}}}, {"actions", moves}}}));
+}
+
+void Browser::actions(const nlohmann::json& sources) {
+  command("POST", "/session/" + session_ + "/actions", {{"actions", sources}});
+  command("DELETE", "/session/" + session_ + "/actions");  // every pointer up again for the next
 }
 
 std::vector<std::string> Browser::console() {

@@ -34,7 +34,9 @@ class Browser {
   // The same for a script that calls `done(result)` (its last argument) when it is done
   nlohmann::json runAsync(const std::string& script, const nlohmann::json& args = nlohmann::json::array());
   // W3C pointer actions of the mouse ({"type": "pointerMove", "x": ..., "y": ...}, pointerDown, pointerUp, pause)
-  void mouse(const nlohmann::json& actions);
+  void mouse(const nlohmann::json& steps);
+  // W3C input sources, each {"type": "pointer", "id": ..., "parameters": ..., "actions": [...]}, played together
+  void actions(const nlohmann::json& sources);
   // What the console showed since the last call: "LEVEL message" a line (SEVERE, WARNING, INFO)
   std::vector<std::string> console();
 

@@ -348,6 +348,52 @@ TEST_F(Web, DroppedNormalMapChangesThePicture) {
   EXPECT_EQ(complaints(), std::vector<std::string>{});
 }
 
+// The page's "open a file…" picker takes a file as a drop does (its change event, with the file set)
+TEST_F(Web, PickedNormalMapChangesThePicture) {
+  ASSERT_NO_FATAL_FAILURE(open("#10.2"));
+  const Image before = scene();
+  browser_->run(R"(
+    const bytes = Uint8Array.from(atob(arguments[0]), (c) => c.charCodeAt(0));
+    const transfer = new DataTransfer();
+    transfer.items.add(new File([bytes], 'tilted_normal.png'));
+    const input = document.getElementById('file');
+    input.files = transfer.files;
+    input.dispatchEvent(new Event('change'));)",
+                json::array({encodeBase64(tiltedNormalMap())}));
+  const json p = waitForPanel([](const json& j) { return j["values"]["normal_map"] != "stone_normal"; });
+  EXPECT_EQ(p["values"]["normal_map"], "/picked/tilted_normal.png");
+  EXPECT_EQ(p["refused"], json::object());
+  EXPECT_LT(test::shareWithin(before, scene(), 2.0f / 255.0f), 0.9) << "the canvas did not change";
+}
+
+// Touch (WebDriver's touch pointers): one finger dragged over the picture orbits, two pinched apart zoom in
+TEST_F(Web, TouchDragOrbitsAndPinchZooms) {
+  ASSERT_NO_FATAL_FAILURE(open("#10.1"));
+  auto finger = [](const std::string& id, json actions) {
+    return json{{"type", "pointer"}, {"id", id}, {"parameters", {{"pointerType", "touch"}}}, {"actions", actions}};
+  };
+  auto move = [](int x, int y, int ms = 0) { return json{{"type", "pointerMove"}, {"x", x}, {"y", y}, {"duration", ms}, {"origin", "viewport"}}; };
+  const json down = {{"type", "pointerDown"}, {"button", 0}}, up = {{"type", "pointerUp"}, {"button", 0}};
+  browser_->actions(json::array({finger("one", {move(300, 300), down, move(400, 300, 300), up})}));
+  const json orbited = waitForPanel([](const json& j) { return j["values"]["cam_yaw"] != "0"; });
+  EXPECT_EQ(orbited["values"]["cam_distance"], "2.6") << "a drag is no pinch";
+  browser_->actions(json::array({finger("one", {move(400, 300), down, move(300, 300, 300), up}),
+                                 finger("two", {move(450, 300), down, move(550, 300, 300), up})}));
+  const json zoomed = waitForPanel([](const json& j) { return j["values"]["cam_distance"] != "2.6"; });
+  EXPECT_LT(std::stod(zoomed["values"]["cam_distance"].get<std::string>()), 2.6) << "spread apart, the fingers zoom in";
+}
+
+// One notch of the wheel toward the user (100 pixels, as browsers give it) zooms out one step, as in the
+// native window (orbitZoom: the distance over 0.9 a notch)
+TEST_F(Web, WheelNotchZoomsAsTheWindowDoes) {
+  ASSERT_NO_FATAL_FAILURE(open("#10.1"));
+  browser_->actions(json::array({{{"type", "wheel"}, {"id", "wheel"},
+                                  {"actions", {{{"type", "scroll"}, {"x", 300}, {"y", 300}, {"deltaX", 0}, {"deltaY", 100},
+                                                {"origin", "viewport"}}}}}}));
+  const json p = waitForPanel([](const json& j) { return j["values"]["cam_distance"] != "2.6"; });
+  EXPECT_NEAR(std::stod(p["values"]["cam_distance"].get<std::string>()), 2.6 / 0.9, 1e-3);
+}
+
 TEST_F(Web, CorruptDroppedNormalMapShowsTheReadersMessage) {
   ASSERT_NO_FATAL_FAILURE(open("#10.2"));
   const Image before = scene();
