@@ -22,6 +22,7 @@
 #include "common/grade/grade_cmd.h"
 #include "common/i18n/text.h"
 #include "common/os/process.h"
+#include "common/params/numbers.h"
 
 namespace cglab {
 
@@ -29,9 +30,8 @@ namespace {
 
 // The value of `option`, a finite number of seconds above 0.
 double positiveSeconds(const std::string& option, const std::string& v, const std::string& fix) {
-  char* end = nullptr;
-  const double x = std::strtod(v.c_str(), &end);
-  if (v.empty() || *end || !(x > 0) || !std::isfinite(x))
+  const double x = parseNumber(v).value_or(NAN);  // the whole text a number, in any locale
+  if (!(x > 0) || !std::isfinite(x))
     throw InputError(trf("%s '%s': give %s", option.c_str(), v.c_str(), tr(fix).c_str()));
   return x;
 }

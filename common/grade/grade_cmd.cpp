@@ -1,5 +1,6 @@
 #include "common/grade/grade_cmd.h"
 
+#include <cmath>
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -8,6 +9,7 @@
 #include "common/commands/command_line.h"
 #include "common/grade/calibration.h"
 #include "common/os/atomic_file.h"
+#include "common/params/numbers.h"
 #include "common/params/params.h"
 #include "common/i18n/text.h"
 
@@ -24,9 +26,8 @@ void addTimeLimit(CLI::App& app, std::string& text) {
 
 double timeLimit(const std::string& v) {
   if (v.empty()) return 0;  // the assignment's
-  char* end = nullptr;
-  const double s = std::strtod(v.c_str(), &end);
-  if (*end || !(s > 0 && s <= 600))
+  const double s = parseNumber(v).value_or(NAN);  // the whole text a number, in any locale
+  if (!(s > 0 && s <= 600))
     throw InputError(trf("--time-limit '%s': give seconds per render, 0 < S <= 600, e.g. --time-limit 10", v.c_str()));
   return s;
 }
