@@ -1,7 +1,7 @@
 #include "common/grade/grade_cmd.h"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
