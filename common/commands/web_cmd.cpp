@@ -26,9 +26,12 @@ const std::string kWebSources = CGLAB_BUILD_DIR "/web-sources";
 // Debian's Emscripten runs its JS tools with the machine's node, which finds Debian's acorn only so
 const std::vector<std::string> kEmscriptenEnv = {"NODE_PATH=/usr/share/nodejs"};
 
-void run(std::vector<std::string> argv, const char* what) {
-  const Finished f = runProcess({.argv = std::move(argv), .env = kEmscriptenEnv, .stdoutToStderr = true});
-  if (!f.succeeded()) throw std::runtime_error(trf("the browser build failed in %s; see the lines above", what));
+// `log`: where its output goes ("": this process's standard error)
+void run(std::vector<std::string> argv, const char* what, const std::string& log = "") {
+  const Finished f = runProcess({.argv = std::move(argv), .env = kEmscriptenEnv, .stdoutFile = log, .stderrFile = log,
+                                 .stdoutToStderr = log.empty()});
+  if (!f.succeeded() && log.empty()) throw std::runtime_error(trf("the browser build failed in %s; see the lines above", what));
+  if (!f.succeeded()) throw std::runtime_error(trf("the browser build failed in %s; see %s", what, log.c_str()));
 }
 
 // cglab.js and cglab.wasm, built from the same sources as the native build (its folder lists: CMakeLists.txt)
@@ -60,7 +63,7 @@ void package(const fs::path& site) {
     argv.push_back(file + "@/assets/" + fs::path(file).filename().string());
   }
   argv.insert(argv.end(), {"--js-output=" + (site / "cglab-data.js").string(), "--no-node"});
-  run(argv, "file_packager.py");
+  run(argv, "file_packager.py", kWebBuild + "/file_packager.log");  // its advice to the build is for emcc's own use
 }
 
 }  // namespace
