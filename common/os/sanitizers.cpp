@@ -30,7 +30,12 @@ const char* __lsan_default_suppressions() {
          // matched. Our code allocates with new (it calls no calloc), so this hides no leak of ours.
          // (symbolized as calloc in cglab, as __interceptor_calloc in the lesson runtime's window linked alone)
          "leak:^calloc$\n"
-         "leak:^__interceptor_calloc$\n";
+         "leak:^__interceptor_calloc$\n"
+         // Mesa's EGL reallocs one 128-byte block a process that it keeps (libEGL_mesa, as the slow unwinder,
+         // fast_unwind_on_malloc=0, shows it); the fast one stops in a frame without a module there too. No code
+         // of ours calls realloc (grep: none in common/, chapters/, tests/; stb's is in the browser build only).
+         "leak:^realloc$\n"
+         "leak:^__interceptor_realloc$\n";
 }
 }
 #endif
