@@ -41,7 +41,7 @@ inline WindowRun runWindow(const std::string& name, const std::string& args, con
                             "wait $pid";
   std::string quoted;  // one single-quoted word: each ' in it closed, escaped, reopened
   for (char c : shell) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  const std::string cmd = "xvfb-run -a -s '-screen 0 " + screen + "' sh -c '" + quoted + "'";
+  const std::string cmd = xvfbRun(screen) + " sh -c '" + quoted + "'";
   WindowRun run;
   run.rc = std::system(cmd.c_str());
   EXPECT_EQ(run.rc, 0) << cmd << (WEXITSTATUS(run.rc) == 3 ? "\n(no window showed within 120 s)" : "");

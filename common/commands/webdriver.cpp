@@ -118,7 +118,13 @@ Browser::Browser(const BrowserOptions& o) {
   driver_ = std::make_unique<Process>(ProcessSpec{.argv = {kChromedriver, "--port=" + std::to_string(port_)},
                                                   .stdoutFile = "/dev/null", .stderrFile = "/dev/null",
                                                   .dieWithParent = true});
-  for (int k = 0; k < 200 && connectLoopback(port_) < 0; ++k) std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  for (int k = 0; k < 200; ++k) {  // until chromedriver listens, 5 s at most
+    if (const int s = connectLoopback(port_); s >= 0) {
+      ::close(s);
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  }
   std::vector<std::string> args = {"--headless=new", "--no-sandbox", "--disable-gpu-sandbox", "--use-gl=angle",
                                    "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--force-device-scale-factor=1",
                                    "--window-size=" + std::to_string(o.width) + "," + std::to_string(o.height),

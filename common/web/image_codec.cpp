@@ -18,9 +18,14 @@ namespace cglab {
 
 namespace {
 
+// What stb_image cannot read: the formats it can (the native codec, OpenImageIO, reads EXR and TIFF too)
+InputError unreadable(const std::string& path, const char* why) {
+  return InputError(trf("image '%s' cannot be read (%s); give a PNG, JPEG, BMP or TGA file", path.c_str(), why));
+}
+
 std::vector<unsigned char> slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(trf("image '%s' cannot be read (%s); give a PNG, JPEG, EXR or TIFF file", path.c_str(), "cannot open"));
+  if (!in) throw InputError(trf("image '%s' cannot be opened; check its path", path.c_str()));
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
@@ -56,7 +61,7 @@ Image stbRead(const std::string& path) {
   const std::vector<unsigned char> file = slurp(path);
   int w = 0, h = 0, n = 0;
   if (!stbi_info_from_memory(file.data(), int(file.size()), &w, &h, &n))
-    throw InputError(trf("image '%s' cannot be read (%s); give a PNG, JPEG, EXR or TIFF file", path.c_str(), stbi_failure_reason()));
+    throw unreadable(path, stbi_failure_reason());
   if (w < 1 || h < 1 || n < 1)
     throw InputError(trf("image '%s' has no pixels (%dx%d, %d channels); replace it", path.c_str(), w, h, n));
   if (w > kMaxImageSide || h > kMaxImageSide || (long long)w * h > kMaxImagePixels)
@@ -121,8 +126,9 @@ void pngWrite(const std::string& path, int w, int h, int channels, int bits, con
   chunk(png, "IDAT", packed);
   chunk(png, "IEND", "");
   std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f || std::fwrite(png.data(), 1, png.size(), f) != png.size() || std::fclose(f) != 0)
-    throw std::runtime_error(trf("cannot write %s", path.c_str()));
+  if (!f) throw std::runtime_error(trf("cannot write %s", path.c_str()));
+  const bool written = std::fwrite(png.data(), 1, png.size(), f) == png.size();
+  if (std::fclose(f) != 0 || !written) throw std::runtime_error(trf("cannot write %s", path.c_str()));
 }
 
 const bool kInstalled = installImageCodec({"stb_image", stbRead, stbMetadata, pngWrite});

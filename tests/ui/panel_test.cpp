@@ -467,7 +467,7 @@ void expectPanelBesideTorus(const Image& img, const std::string& what) {
 TEST(Window, SmokeTestUnderXvfbShowsThePanel) {
   const std::string shot = std::string(CGLAB_TEST_TMP) + "/window.png";
   std::filesystem::remove(shot);
-  const std::string cmd = "xvfb-run -a -s '-screen 0 1280x720x24' " CGLAB_BINARY " run 10.1 --frames 30 --screenshot " +
+  const std::string cmd = xvfbRun() + " " CGLAB_BINARY " run 10.1 --frames 30 --screenshot " +
                           shot + " > /dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   const Image img = readImage(shot);
@@ -505,7 +505,7 @@ TEST(Window, PresentsTheSceneAloneWhileThePanelStaysOnTheScreen) {
   const std::string script = "CGLAB_STATE=off " CGLAB_BINARY " run 10.1 --frames 400 --frame-log " + log + " > /dev/null & "
                              "xdotool search --sync --onlyvisible --name \"CG Lab\" > /dev/null; sleep 1; "
                              "xwd -root -silent > " + shot + "; wait $!";
-  const std::string cmd = "xvfb-run -a -s '-screen 0 1280x720x24' sh -c '" + script + "'";
+  const std::string cmd = xvfbRun() + " sh -c '" + script + "'";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd << " (xwd: Debian's x11-apps)";
   size_t scene = 0, frames = 0;
   for (const auto& f : nlohmann::json::parse(std::ifstream(log))) ++frames, scene += f["presented"] == "scene";
@@ -537,7 +537,7 @@ std::vector<LoggedFrame> windowFrames(const std::string& name, double seconds, c
   script += "wait $!";
   std::string quoted;  // the script as one single-quoted word: each ' in it (an env value's) closed, escaped, reopened
   for (char c : script) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  const std::string cmd = "xvfb-run -a -s '-screen 0 1280x720x24' sh -c '" + quoted + "'";
+  const std::string cmd = xvfbRun() + " sh -c '" + quoted + "'";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
   std::vector<LoggedFrame> frames;
   if (!std::filesystem::exists(log)) {
@@ -623,7 +623,7 @@ TEST(Window, EscapeClosesTheHelpBeforeItQuits) {
                              "xdotool search --sync --onlyvisible --name \"CG Lab\" windowfocus %1 sleep 1 key question sleep 1 "
                              "key Escape sleep 2; kill -0 $pid || exit 3; xdotool key Escape; wait $pid";
   const auto t0 = std::chrono::steady_clock::now();
-  const std::string cmd = "xvfb-run -a -s '-screen 0 1280x720x24' sh -c '" + script + "'";
+  const std::string cmd = xvfbRun() + " sh -c '" + script + "'";
   const int rc = std::system(cmd.c_str());
   EXPECT_NE(WEXITSTATUS(rc), 3) << "Esc with the help open quit the window";
   EXPECT_EQ(rc, 0) << cmd;
@@ -639,7 +639,7 @@ TEST(Window, EscapeOrCtrlQQuits) {
                                "xdotool search --sync --onlyvisible --name \"CG Lab\" windowfocus %1 sleep 1 key " + std::string(key) +
                                "; wait $!";
     const auto t0 = std::chrono::steady_clock::now();
-    const std::string cmd = "xvfb-run -a -s '-screen 0 1280x720x24' sh -c '" + script + "'";
+    const std::string cmd = xvfbRun() + " sh -c '" + script + "'";
     EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
     EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 30) << key << " did not quit";
   }
