@@ -44,8 +44,9 @@ class Web : public ::testing::Test {
     browser_ = std::make_unique<Browser>(BrowserOptions{kCanvasW, kCanvasH});
   }
 
-  // The page at `address` (#STEP?...), its canvas kCanvasW x kCanvasH, once it has drawn its first frame
+  // The page at `address` (#STEP?...) loaded anew, its canvas kCanvasW x kCanvasH, once it has drawn its first frame
   void open(const std::string& address) {
+    browser_->open("about:blank");  // a new page each time: only the address's fragment would change otherwise
     browser_->open(server_->url() + "index.html?size=" + std::to_string(kCanvasW) + "x" + std::to_string(kCanvasH) + address);
     const json started = browser_->runAsync(R"(
       const t0 = performance.now();
@@ -326,6 +327,32 @@ TEST_F(Web, RenderLinkOpensTheFiguresValues) {
   EXPECT_EQ(p["values"]["a"], "0.5");
   EXPECT_EQ(p["values"]["b"], "300");
   EXPECT_EQ(p["values"]["cam_yaw"], "20");
+}
+
+// Every step opens with its panel in either language: the language the address asks for, every text shown
+// translated (none left in English under zh), nothing on the console
+TEST_F(Web, EveryStepOpensInBothLanguages) {
+  for (const auto& make : steps())
+    for (const std::string lang : {"zh", "en"}) {
+      const std::string id = make()->info().id;
+      ASSERT_NO_FATAL_FAILURE(open("#" + id + "?lang=" + lang));
+      const json p = panel();
+      EXPECT_EQ(p["step"], id);
+      EXPECT_EQ(p["language"], lang) << id;
+      EXPECT_EQ(p["untranslated"], json::array()) << id << " " << lang;
+      EXPECT_EQ(p["input_error"], "") << id << " " << lang;
+      EXPECT_FALSE(p["widgets"].empty()) << id << " " << lang << ": no widget drawn";
+      EXPECT_EQ(complaints(), std::vector<std::string>{}) << id << " " << lang;
+    }
+}
+
+// An address edited in place (a hashchange, no new page) is opened: its step, values and language
+TEST_F(Web, EditedAddressIsOpened) {
+  ASSERT_NO_FATAL_FAILURE(open("#10.1"));
+  browser_->run("location.hash = '#10.2?normal_map=stone_height&lang=zh';");
+  const json p = waitForPanel([](const json& j) { return j["step"] == "10.2" && j["language"] == "zh"; });
+  EXPECT_EQ(p["values"]["normal_map"], "stone_height");
+  EXPECT_EQ(p["notice"], "");
 }
 
 // A normal map of one tilted normal, (0.6, 0, 0.8), as RGB = (N + 1) / 2
