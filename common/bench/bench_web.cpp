@@ -26,17 +26,9 @@ using namespace bench;
 constexpr int kFrames = 60, kWarm = 10, kRounds = 3;
 const std::string kSize = std::to_string(kWidth) + "x" + std::to_string(kHeight);
 
-// Waits for `ready` (a JavaScript expression) to be true in the page, at most 120 s; false if it never is
-bool await(Browser& b, const std::string& ready) {
-  return b.runAsync("const t0 = performance.now();\n(function wait() {\n  if (" + ready +
-                    ") return done(true);\n  if (performance.now() - t0 > 120000) return done(false);\n"
-                    "  setTimeout(wait, 20);\n})();")
-      .get<bool>();
-}
-
 double stepFrameMs(Browser& b, const StaticServer& server, const std::string& step) {
   b.open(server.url() + "index.html?size=" + kSize + "#" + step);
-  if (!await(b, "window.Module && Module.cglabFirstFrame"))
+  if (!b.waitFor("window.Module && Module.cglabFirstFrame"))
     throw std::runtime_error(trf("bench web: step %s drew no frame in the browser", step.c_str()));
   b.run("Module._cglab_frames(" + std::to_string(kWarm) + ");");
   return b.run("return Module._cglab_frames(" + std::to_string(kFrames) + ");").get<double>();
@@ -44,7 +36,7 @@ double stepFrameMs(Browser& b, const StaticServer& server, const std::string& st
 
 double bareFrameMs(Browser& b, const StaticServer& server) {
   b.open(server.url() + "bare_webgl.html?size=" + kSize);
-  if (!await(b, "window.bareReady || window.bareError") || !b.run("return window.bareError || '';").get<std::string>().empty())
+  if (!b.waitFor("window.bareReady || window.bareError") || !b.run("return window.bareError || '';").get<std::string>().empty())
     throw std::runtime_error(tr("bench web: the bare WebGL2 page (tools/bare_webgl.html) drew nothing"));
   b.run("bareFrames(" + std::to_string(kWarm) + ");");
   return b.run("return bareFrames(" + std::to_string(kFrames) + ");").get<double>();
@@ -67,7 +59,7 @@ void benchWeb(double) {
   for (int k = 0; k < kRounds; ++k) {
     Browser b({kWidth, kHeight});
     b.open(server.url() + "index.html?size=" + kSize + "#10.1");
-    if (!await(b, "window.Module && Module.cglabFirstFrame")) throw std::runtime_error(tr("bench web: the page drew no frame"));
+    if (!b.waitFor("window.Module && Module.cglabFirstFrame")) throw std::runtime_error(tr("bench web: the page drew no frame"));
     first.push_back(b.run("return Module.cglabFirstFrame;").get<double>());
   }
   std::printf("\n== web: time to the first frame of #10.1 on localhost, cold cache (from navigation) ==\n");

@@ -177,6 +177,12 @@ nlohmann::json Browser::runAsync(const std::string& script, const nlohmann::json
                  {{"script", "const done = arguments[arguments.length - 1];\n" + script}, {"args", args}});
 }
 
+bool Browser::waitFor(const std::string& ready, double timeoutS) {
+  return runAsync("const t0 = performance.now();\n(function wait() {\n  if (" + ready + ") return done(true);\n  if (performance.now() - t0 > " +
+                  std::to_string(timeoutS * 1000) + ") return done(false);\n  setTimeout(wait, 20);\n})();")
+      .get<bool>();
+}
+
 void Browser::mouse(const nlohmann::json& steps) {
   nlohmann::json moves = steps;
   for (auto& a : moves)

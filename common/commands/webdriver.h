@@ -33,6 +33,8 @@ class Browser {
   nlohmann::json run(const std::string& script, const nlohmann::json& args = nlohmann::json::array());
   // The same for a script that calls `done(result)` (its last argument) when it is done
   nlohmann::json runAsync(const std::string& script, const nlohmann::json& args = nlohmann::json::array());
+  // Waits until the JavaScript expression `ready` is true in the page, polled every 20 ms; false after timeoutS
+  bool waitFor(const std::string& ready, double timeoutS = 120);
   // W3C pointer actions of the mouse ({"type": "pointerMove", "x": ..., "y": ...}, pointerDown, pointerUp, pause)
   void mouse(const nlohmann::json& steps);
   // W3C input sources, each {"type": "pointer", "id": ..., "parameters": ..., "actions": [...]}, played together

@@ -73,11 +73,9 @@ Address parseAddress(const std::string& fragment) {
 }
 
 std::string formatAddress(const std::string& step, const ParamSet& p, const std::string& lang) {
-  const ParamSet defaults(p.decls());
   std::vector<std::pair<std::string, std::string>> values;
-  for (const ParamDecl& d : p.decls())
-    if (p.text(d.name) != defaults.text(d.name)) values.emplace_back(d.name, p.text(d.name));
-  return join(step, values, lang);
+  for (const ParamDecl& d : p.decls()) values.emplace_back(d.name, p.text(d.name));
+  return formatAddress(step, ParamSet(p.decls()), values, lang);
 }
 
 std::string formatAddress(const std::string& step, const ParamSet& defaults,

@@ -29,6 +29,7 @@ using namespace cglab;
 std::unique_ptr<Window> g_window;
 std::string g_address;      // the address the page shows, as last written or read
 double g_addressAt = -1e9;  // s, when it was written: at most a few a second (a drag changes every frame)
+std::string g_shownKey;     // the step, revision of its values and language the address was last made for
 bool g_firstFrame = false;
 
 std::string pageFragment() { return emscripten_run_script_string("location.hash"); }
@@ -77,9 +78,13 @@ void open(const Address& a) {
 // The address follows the panel: rewritten in place (no history entry), a few times a second at most
 // (Chromium refuses a page more than some hundred rewrites in ten seconds).
 void followPanel() {
-  const std::string address = shownAddress();
   const double now = glfwGetTime();
-  if (address == g_address || now - g_addressAt < 0.25) return;
+  const std::string key = g_window->shownStep().id + "@" + std::to_string(g_window->shownParams().revision()) + "@" +
+                          languageCode(language());
+  if (key == g_shownKey || now - g_addressAt < 0.25) return;  // an idle frame formats nothing
+  g_shownKey = key;
+  const std::string address = shownAddress();
+  if (address == g_address) return;
   EM_ASM({ history.replaceState(null, document.title, UTF8ToString($0)); }, address.c_str());
   g_address = address, g_addressAt = now;
 }

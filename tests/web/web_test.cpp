@@ -48,15 +48,11 @@ class Web : public ::testing::Test {
   void open(const std::string& address) {
     browser_->open("about:blank");  // a new page each time: only the address's fragment would change otherwise
     browser_->open(server_->url() + "index.html?size=" + std::to_string(kCanvasW) + "x" + std::to_string(kCanvasH) + address);
-    const json started = browser_->runAsync(R"(
-      const t0 = performance.now();
-      (function wait() {
-        if (window.Module && Module.cglabFirstFrame) return done('drawn');
-        const s = document.getElementById('status');
-        if (s && s.style.display === 'block') return done('failed: ' + s.textContent);
-        if (performance.now() - t0 > 120000) return done('no frame in 120 s');
-        setTimeout(wait, 50);
-      })();)");
+    const char* failed = "document.getElementById('status').style.display === 'block'";  // the page says why
+    const json started = !browser_->waitFor(std::string("(window.Module && Module.cglabFirstFrame) || ") + failed)
+                             ? json("no frame in 120 s")
+                             : browser_->run(std::string("return ") + failed +
+                                             " ? 'failed: ' + document.getElementById('status').textContent : 'drawn';");
     if (started != "drawn") {
       std::string shown;
       for (const std::string& line : browser_->console()) shown += "\n  " + line;
