@@ -250,10 +250,11 @@ void screenshot(const std::string& path, int w, int h) {
 }
 
 // Every frame drawn: when (s since the window opened), for a frame drawn right after the one before (no
-// sleep between) the ms between their presents, and whether it was presented whole or the scene alone.
+// sleep between) the ms between their presents, whether it was presented whole or the scene alone, and
+// whether its panel showed the frame rate or the idle line.
 struct FrameLogEntry {
   double at, ms;  // ms < 0: the window slept before this frame
-  bool whole;
+  bool whole, rateShown;
   double yaw, pitch, distance;  // the camera the frame was drawn with
   const char* measured;         // a measurement reached the panel in this frame: how it counted; else nullptr
 };
@@ -266,8 +267,8 @@ void writeFrameLog(const std::string& path, const std::vector<FrameLogEntry>& lo
       std::fprintf(f, "%s\n{\"t\": %.4f, \"ms\": ", k ? "," : "", log[k].at);
       if (log[k].ms < 0) std::fprintf(f, "null");
       else std::fprintf(f, "%.4f", log[k].ms);
-      std::fprintf(f, ", \"presented\": \"%s\", \"camera\": [%.6g, %.6g, %.6g], \"measured\": ", log[k].whole ? "whole" : "scene",
-                   log[k].yaw, log[k].pitch, log[k].distance);
+      std::fprintf(f, ", \"presented\": \"%s\", \"rate_shown\": %s, \"camera\": [%.6g, %.6g, %.6g], \"measured\": ",
+                   log[k].whole ? "whole" : "scene", log[k].rateShown ? "true" : "false", log[k].yaw, log[k].pitch, log[k].distance);
       if (log[k].measured) std::fprintf(f, "\"%s\"}", log[k].measured);
       else std::fprintf(f, "null}");
     }
@@ -515,9 +516,9 @@ bool Window::Loop::turn() {
   if (whole) presenter->presentWhole();
   else presenter->presentScene(viewW, fbh);
   const double done = glfwGetTime();
-  const char* counted = fresh ? countingName(measured->counters.countedBy()) : nullptr;
-  frameLog.push_back({done, continuous ? 1000 * (done - s.lastSwap) : -1, whole, p.f("cam_yaw"), p.f("cam_pitch"),
-                      p.f("cam_distance"), counted});
+  if (!opt.frameLog.empty())  // kept only for --frame-log: a student's window does not grow with every frame
+    frameLog.push_back({done, continuous ? 1000 * (done - s.lastSwap) : -1, whole, panel.rateShown(), p.f("cam_yaw"),
+                        p.f("cam_pitch"), p.f("cam_distance"), fresh ? countingName(measured->counters.countedBy()) : nullptr});
   s.clock.drawn(done, stats.cpuMs, continuous);
   s.lastSwap = done, continuous = true;
   ++frame;

@@ -121,7 +121,9 @@ TEST(Window, ValuesSetAreThereAfterQuittingAndStartingAgain) {
 }
 
 // The pointer on a slider shows its tooltip; once it leaves the window the tooltip goes, and the frame-rate
-// line gives way to the idle line (it does not stay frozen at the last rate).
+// line gives way to the idle line (it does not stay frozen at the last rate). The idle line is judged on the
+// frame the window stopped at before Ctrl+Q: the key itself draws a few frames again (Ctrl comes before Q),
+// and these may show the rate of their own short run.
 TEST(Window, NoTooltipAfterThePointerLeaves) {
   const nlohmann::json panel = layout("10.1");
   const std::string screen = "1600x900x24";  // room outside the 1280x720 window
@@ -132,7 +134,17 @@ TEST(Window, NoTooltipAfterThePointerLeaves) {
                                    "xdotool " + at(panel, "b") + " sleep 1.5 mousemove 1500 850 sleep 2 key ctrl+q",
                                    "CGLAB_LANG=zh", screen);
   EXPECT_EQ(left.panel["tooltip"], "") << "the tooltip stayed after the pointer left";
-  EXPECT_FALSE(left.panel["rate_shown"]) << "the frame-rate line stayed on a window that no longer draws";
+  // the quiet second before the key: the 2 s slept after the pointer left, less the frames that took its leave
+  const nlohmann::json& frames = left.frames;
+  size_t stopped = frames.size();
+  for (size_t k = 1; k < frames.size(); ++k)
+    if (frames[k]["t"].get<double>() - frames[k - 1]["t"].get<double>() >= 1.0) stopped = k - 1;
+  ASSERT_LT(stopped, frames.size()) << "the window never stopped drawing for a second: " << frames.dump();
+  const double quit = frames.back()["t"].get<double>() - frames[stopped + 1]["t"].get<double>();
+  ASSERT_LT(quit, 0.5) << "the window drew for " << quit << " s after its last quiet second: that was not the key's "
+                       << "frames, the window did not stop after the pointer left: " << frames.dump();
+  EXPECT_FALSE(frames[stopped]["rate_shown"]) << "the frame-rate line stayed on a window that no longer draws: "
+                                              << frames.dump();
 }
 
 // A resized window is measured again: more measurements reach the panel than in the same run without it.
