@@ -18,17 +18,19 @@
 
 namespace cglab::test {
 
-// The start of the shell command that runs a window under Xvfb (`xvfb-run -a -s '-screen 0 WxHxD'`). Under the
+// The start of the shell command that runs a window under Xvfb (`xvfb-run -a -s '-noreset -screen 0 WxHxD'`). Under the
 // sanitizers the window's own exit goes without LeakSanitizer: its tracer crashed there stopping Mesa's and
 // GLX's threads ("LeakSanitizer has encountered a fatal error") in 2 of the 20 windows of one run, as it does
 // in the render label's renders (./cglab). What the window runs is leak-checked in process by the panel tests.
+// (-noreset: the X server keeps its resources when its last client goes, so that one set with xrdb before the
+// window opens is there when it does.)
 inline std::string xvfbRun(const std::string& screen = "1280x720x24") {
 #if defined(__has_feature)
 #if __has_feature(address_sanitizer)
-  return "ASAN_OPTIONS=detect_leaks=0 xvfb-run -a -s '-screen 0 " + screen + "'";
+  return "ASAN_OPTIONS=detect_leaks=0 xvfb-run -a -s '-noreset -screen 0 " + screen + "'";
 #endif
 #endif
-  return "xvfb-run -a -s '-screen 0 " + screen + "'";
+  return "xvfb-run -a -s '-noreset -screen 0 " + screen + "'";
 }
 
 // The tests' scratch root: $CGLAB_TEST_TMP, else the build tree's test-tmp. The mutation check gives each of

@@ -26,15 +26,17 @@ struct WindowRun {
 // `cglab run ARGS` under Xvfb (a screen of `screen`), with `script` run beside it once the window shows and has
 // the keyboard (shell commands on the same display: xdotool, xwd); the window ends by the script, --seconds or
 // --frames. With no script nothing waits for the window to show (one of a few frames may be gone before it would).
-// `program` runs in place of `cglab run` where given (the lesson runtime alone, tests/lesson/lesson_window.cpp).
+// `program` runs in place of `cglab run` where given (the lesson runtime alone, tests/lesson/lesson_window.cpp);
+// `before`, shell commands on the display, before the window starts (xrdb: the X resources it reads).
 inline WindowRun runWindow(const std::string& name, const std::string& args, const std::string& script,
                            const std::string& env = "CGLAB_LANG=zh", const std::string& screen = "1280x720x24",
-                           const std::string& program = CGLAB_BINARY " run") {
+                           const std::string& program = CGLAB_BINARY " run", const std::string& before = "") {
   const std::filesystem::path dir = scratchDir("window_input");
   const std::string panel = (dir / (name + ".panel.json")).string(), frames = (dir / (name + ".frames.json")).string();
   std::filesystem::remove(panel), std::filesystem::remove(frames);
   // the user's own state file never: off unless `env` names one
-  const std::string shell = "CGLAB_STATE=off " + env + " " + program + " " + args + " --panel-log " + panel + " --frame-log " + frames +
+  const std::string shell = (before.empty() ? "" : before + "; ") + "CGLAB_STATE=off " + env + " " + program + " " + args +
+                            " --panel-log " + panel + " --frame-log " + frames +
                             " > /dev/null & pid=$!; " +
                             (script.empty() ? "" : "timeout 120 xdotool search --sync --onlyvisible --name \"CG Lab\" windowfocus %1 "
                                                    "> /dev/null || { kill $pid; exit 3; }; sleep 2; " + script + "; ") +

@@ -126,7 +126,7 @@ Browser::Browser(const BrowserOptions& o) {
     std::this_thread::sleep_for(std::chrono::milliseconds(25));
   }
   std::vector<std::string> args = {"--headless=new", "--no-sandbox", "--disable-gpu-sandbox", "--use-gl=angle",
-                                   "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--force-device-scale-factor=1",
+                                   "--use-angle=swiftshader", "--enable-unsafe-swiftshader", "--force-device-scale-factor=" + std::to_string(o.pixelRatio),
                                    "--window-size=" + std::to_string(o.width) + "," + std::to_string(o.height),
                                    "--no-first-run", "--no-default-browser-check", "--disable-extensions"};
   args.insert(args.end(), o.extraArgs.begin(), o.extraArgs.end());

@@ -15,8 +15,9 @@ namespace cglab {
 class Process;
 
 struct BrowserOptions {
-  int width = 1280, height = 720;  // the window's size in CSS pixels, one device pixel each
+  int width = 1280, height = 720;  // the window's size in CSS pixels
   std::vector<std::string> extraArgs{};
+  int pixelRatio = 1;  // device pixels per CSS pixel (2: a Retina display's)
 };
 
 class Browser {

@@ -2,6 +2,8 @@
 
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 
@@ -9,6 +11,7 @@
 #include "common/i18n/text.h"
 
 #ifdef __EMSCRIPTEN__
+#include <emscripten/html5.h>
 #include <emscripten/html5_webgl.h>
 #endif
 
@@ -40,6 +43,11 @@ void* entryPoint(const char* name) { return reinterpret_cast<void*>(glfwGetProcA
 GLFWwindow* openContextWindow(int width, int height, const char* title, bool visible, bool debug, std::string& tried) {
   glfwWindowHint(GLFW_STENCIL_BITS, 0);
   glfwWindowHint(GLFW_VISIBLE, visible);
+  // a shown window as large as it looks at 96 dpi (on Windows and X11 its pixels grow with the screen's
+  // content scale; macOS counts in points anyway); a hidden one is exactly the size asked for
+#ifndef __EMSCRIPTEN__
+  glfwWindowHint(GLFW_SCALE_TO_MONITOR, visible);
+#endif
   glfwWindowHint(GLFW_OPENGL_DEBUG_CONTEXT, debug);  // measured: +1 ms a frame
   for (Tier t : tiersToTry()) {  // the best first
     const ContextVersion v = contextVersion(t);
@@ -57,6 +65,18 @@ GLFWwindow* openContextWindow(int width, int height, const char* title, bool vis
     tried += (tried.empty() ? "" : ", ") + std::string(tierName(t));
   }
   return nullptr;
+}
+
+float contentScale(GLFWwindow* window) {
+#ifdef __EMSCRIPTEN__
+  (void)window;
+  const float scale = float(emscripten_get_device_pixel_ratio());
+#else
+  float scale = 1, vertical = 1;
+  glfwGetWindowContentScale(window, &scale, &vertical);
+#endif
+  // a platform that reports none: unscaled; a page zoomed to its ends (25 %, 500 %): text from 8 to 64 pixels
+  return std::isfinite(scale) && scale > 0 ? std::clamp(scale, 0.5f, 4.0f) : 1.0f;
 }
 
 }  // namespace cglab::gl

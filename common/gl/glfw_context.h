@@ -15,4 +15,9 @@ namespace cglab::gl {
 // them. glfwInit() must have succeeded.
 GLFWwindow* openContextWindow(int width, int height, const char* title, bool visible, bool debug, std::string& tried);
 
+// How many times larger than at 96 dpi text should be drawn in `window` (1 on most screens, 2 on a Retina
+// display or under Xft.dpi: 192, 1.5 at Windows' 150 %): GLFW's content scale, and in the browser the page's
+// device pixel ratio (which a page zoom changes too).
+float contentScale(GLFWwindow* window);
+
 }  // namespace cglab::gl

@@ -138,8 +138,14 @@ bool feedImGui(Session& s, GLFWwindow* w) {
   return !s.events.empty();
 }
 
-// The smallest window that shows a picture beside the panel; a smaller one says so instead.
-constexpr int kMinWidth = int(Panel::kWidth) + 160, kMinHeight = 360;
+// The smallest window that shows a picture beside the panel at `scale` (Panel::setScale), in framebuffer
+// pixels; a smaller one says so instead.
+struct MinimumSize {
+  int width, height;
+};
+MinimumSize minimumSize(float scale) {
+  return {int(std::ceil((Panel::kWidth + 160) * scale)), int(std::ceil(360 * scale))};
+}
 
 // Any input: the window draws the next few frames. Returns the window's session.
 Session& onInput(GLFWwindow* w) {
@@ -197,18 +203,35 @@ const ParamDecl* dropTarget(const ParamSet& p, const std::string& path) {
   return first;
 }
 
+// ImGui's frame in framebuffer pixels: where a window unit is several pixels (a Retina display's point is
+// 2), ImGui's GLFW backend gives the size and the mouse in window units and magnifies the drawing, which
+// blurs the text; the panel is laid out in pixels instead, at its scale (Panel::setScale), the font
+// rasterized at that size. Elsewhere a unit is a pixel and nothing changes.
 // ImGui 1.86 aborts on a frame that took no time ("Need a positive DeltaTime!"), and a browser may give two
 // frames the same clock (Chromium's virtual time, Firefox's 100 ms under resistFingerprinting): the frame
 // after the same instant counts as a microsecond.
 void newImGuiFrame() {
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
-  if (ImGui::GetIO().DeltaTime <= 0) ImGui::GetIO().DeltaTime = 1e-6f;
+  ImGuiIO& io = ImGui::GetIO();
+  const ImVec2 perUnit = io.DisplayFramebufferScale;
+  io.DisplaySize = ImVec2(io.DisplaySize.x * perUnit.x, io.DisplaySize.y * perUnit.y);
+  if (io.MousePos.x != -FLT_MAX) io.MousePos = ImVec2(io.MousePos.x * perUnit.x, io.MousePos.y * perUnit.y);
+  io.DisplayFramebufferScale = ImVec2(1, 1);
+  if (io.DeltaTime <= 0) io.DeltaTime = 1e-6f;
   ImGui::NewFrame();
 }
 
-// Too small a window for the picture: the reason, where the picture would be.
-void drawTooSmall(int w, int h) {
+// Framebuffer pixels per window unit: 2 on a Retina display, else 1.
+double pixelsPerUnit(GLFWwindow* w) {
+  int ww = 0, wh = 0, fw = 0, fh = 0;
+  glfwGetWindowSize(w, &ww, &wh), glfwGetFramebufferSize(w, &fw, &fh);
+  return ww > 0 && fw > 0 ? double(fw) / ww : 1.0;
+}
+
+// Too small a window for the picture: the reason, where the picture would be, and the size it needs in
+// window units (what the window system shows).
+void drawTooSmall(int w, int h, MinimumSize needed, double perUnit) {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, w, h);
   glClearColor(0, 0, 0, 1);
@@ -218,7 +241,7 @@ void drawTooSmall(int w, int h) {
   ImGui::SetNextWindowSize(ImGui::GetIO().DisplaySize);
   ImGui::Begin("##too small", nullptr, ImGuiWindowFlags_NoDecoration);
   ImGui::TextWrapped("%s", trf("The window is too small for the picture and the panel: make it at least %dx%d.",
-                               kMinWidth, kMinHeight).c_str());
+                               int(std::ceil(needed.width / perUnit)), int(std::ceil(needed.height / perUnit))).c_str());
   ImGui::End();
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
@@ -278,7 +301,8 @@ void writeFrameLog(const std::string& path, const std::vector<FrameLogEntry>& lo
 }
 
 // What the panel showed in its last frame, as JSON (--panel-log, and the browser page's tests): each widget's rectangle, the values and the
-// entries typed, what was refused and why, the notice, the tooltip, and whether the rate or the idle line showed.
+// entries typed, what was refused and why, the notice, the tooltip, whether the rate or the idle line showed,
+// and the panel's scale and font size (pixels).
 nlohmann::json panelLogJson(const Panel& panel, const StepInfo& info, const ParamSet& p, const LastGood& lastGood,
                             const std::string& inputError) {
   nlohmann::json j;
@@ -295,6 +319,8 @@ nlohmann::json panelLogJson(const Panel& panel, const StepInfo& info, const Para
   j["notice"] = panel.notice();
   j["tooltip"] = panel.tooltip();
   j["rate_shown"] = panel.rateShown();
+  j["scale"] = panel.scale();
+  j["font_pixels"] = ImGui::GetFontSize();
   return j;
 }
 
@@ -325,8 +351,27 @@ struct Window::Loop {
   std::string inputError;  // the frame could not be drawn at all: why
   bool drew = false;       // the last turn drew a frame
 
+  float scale = 0;          // the panel's (Panel::setScale); 0 before the first frame
+
   bool turn();
+  void rescale();
 };
+
+// The panel, its font and the window's smallest size at the screen's content scale, where it changed (the
+// window moved to another screen, the page zoomed).
+void Window::Loop::rescale() {
+  const float now = gl::contentScale(win);
+  if (now == scale) return;
+  scale = now;
+  panel.setScale(scale);
+  if (font.setScale(scale)) ImGui_ImplOpenGL3_DestroyFontsTexture(), ImGui_ImplOpenGL3_CreateFontsTexture();
+  panelImage->forget();
+  const MinimumSize least = minimumSize(scale);
+  const double perUnit = pixelsPerUnit(win);
+  glfwSetWindowSizeLimits(win, int(std::ceil(least.width / perUnit)), int(std::ceil(least.height / perUnit)),
+                          GLFW_DONT_CARE, GLFW_DONT_CARE);
+  ++version, s.clock.input();
+}
 
 Window::Window(const WindowOptions& opt) : loop_(std::make_unique<Loop>()) {
   Loop& l = *loop_;
@@ -359,7 +404,6 @@ Window::Window(const WindowOptions& opt) : loop_(std::make_unique<Loop>()) {
         trf("GLFW could not open a window with %s (docs/architecture.md, \"GL tiers\")", tried.c_str()));
   }
   const gl::Tier tier = gl::capabilities().tier;
-  glfwSetWindowSizeLimits(win, kMinWidth, kMinHeight, GLFW_DONT_CARE, GLFW_DONT_CARE);
   glfwSwapInterval(opt.frames > 0 ? 0 : 1);
   if (gl::debugRequested()) gl::installDebugOutput();
   glfwSetWindowUserPointer(win, &s);
@@ -385,6 +429,7 @@ Window::Window(const WindowOptions& opt) : loop_(std::make_unique<Loop>()) {
   ImGui_ImplOpenGL3_Init(tier == gl::Tier::Es30 ? "#version 300 es" : "#version 410 core");
   l.renderer = std::make_unique<Renderer>();
   l.panelImage = std::make_unique<PanelImage>();
+  l.rescale();
   l.presenter = std::make_unique<Presenter>(win, opt.frames <= 0);
   l.fb = std::make_unique<gl::Framebuffer>(gl::Framebuffer::WindowColumns{}, 1, 1);
   glfwGetCursorPos(win, &s.cursorX, &s.cursorY);
@@ -408,17 +453,18 @@ bool Window::Loop::turn() {
     continuous = false;
   }
   const int oldW = fbw, oldH = fbh;
+  rescale();
   glfwGetFramebufferSize(win, &fbw, &fbh);
   if (fbw != oldW || fbh != oldH) ++version;  // a resized picture: the measured section measures it again
-  const int viewW = fbw - int(Panel::kWidth);  // the scene left of the panel, same pixels as headless
+  const int viewW = fbw - int(panel.width());  // the scene left of the panel, same pixels as headless
   if (glfwGetWindowAttrib(win, GLFW_ICONIFIED) || fbw < 1 || fbh < 1) {  // nothing to draw into
     s.clock.idle();
     glfwWaitEvents();
     return true;
   }
-  if (fbw < kMinWidth || fbh < kMinHeight) {  // a window manager that ignores the size limits
+  if (const MinimumSize least = minimumSize(scale); fbw < least.width || fbh < least.height) {  // a window manager that ignores the size limits
     feedImGui(s, win);
-    drawTooSmall(fbw, fbh);
+    drawTooSmall(fbw, fbh, least, pixelsPerUnit(win));
     presenter->presentWhole(false);
     s.clock.idle();
     glfwWaitEventsTimeout(FrameClock::kFileCheckS);  // --seconds still ends it

@@ -44,6 +44,17 @@ bool UiFont::add(const std::set<ImWchar>& glyphs) {
   return true;
 }
 
+bool UiFont::setScale(float scale) {
+  if (scale == scale_) return false;
+  scale_ = scale;
+  if (!loaded()) {
+    ImGui::GetIO().FontGlobalScale = scale;
+    return false;
+  }
+  build();
+  return true;
+}
+
 void UiFont::build() {
   ImFontAtlas& atlas = *ImGui::GetIO().Fonts;
   atlas.Clear();
@@ -52,7 +63,7 @@ void UiFont::build() {
   for (ImWchar c : glyphs_) builder.AddChar(c);
   ranges_.clear();
   builder.BuildRanges(&ranges_);
-  atlas.AddFontFromFileTTF(file_.c_str(), 16.0f, nullptr, ranges_.Data);
+  atlas.AddFontFromFileTTF(file_.c_str(), kPixels * scale_, nullptr, ranges_.Data);
   atlas.Build();
 }
 

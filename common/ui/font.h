@@ -21,10 +21,16 @@ class UiFont {
   std::string load(const std::vector<std::string>& texts);
   // Adds glyphs the atlas lacks; true when it was rebuilt (the renderer backend must upload it again).
   bool add(const std::set<ImWchar>& glyphs);
+  // Text `scale` times its size at 96 dpi (glfw_context.h, contentScale): the atlas rasterized again at that
+  // size, so that the glyphs stay sharp (ImGui's own font, without the asset, is magnified instead). True when
+  // the atlas was rebuilt.
+  bool setScale(float scale);
   bool loaded() const { return !file_.empty(); }
+  static constexpr float kPixels = 16;  // the text's height at scale 1
 
  private:
   void build();
+  float scale_ = 1;
   std::string file_;
   std::set<ImWchar> glyphs_;
   ImVector<ImWchar> ranges_;  // must outlive the atlas build

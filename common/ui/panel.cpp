@@ -188,7 +188,7 @@ bool Panel::table(const std::string& step, const std::string& group, ParamSet& p
                   const std::map<std::string, LastGood::Refusal>& refused) {
   bool changed = false;
   if (!ImGui::BeginTable(("##params " + group).c_str(), 2, ImGuiTableFlags_SizingStretchProp)) return false;
-  ImGui::TableSetupColumn("name", ImGuiTableColumnFlags_WidthFixed, 185);
+  ImGui::TableSetupColumn("name", ImGuiTableColumnFlags_WidthFixed, 185 * scale_);
   ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch);
   for (const auto& d : p.decls()) {
     if (d.group != group) continue;
@@ -197,6 +197,14 @@ bool Panel::table(const std::string& step, const std::string& group, ParamSet& p
   }
   ImGui::EndTable();
   return changed;
+}
+
+void Panel::setScale(float scale) {
+  scale_ = scale;
+  ImGuiStyle style;  // ImGui's default, dark, at 96 dpi: scaled from it, never from a style scaled before
+  ImGui::StyleColorsDark(&style);
+  style.ScaleAllSizes(scale);
+  ImGui::GetStyle() = style;
 }
 
 std::map<std::string, std::string> Panel::entryErrors() const {
@@ -209,8 +217,8 @@ bool Panel::draw(const std::vector<StepInfo>& stepList, int& current, ParamSet& 
                  const PanelStatus& status, const std::vector<Note>& notes, const std::string& inputError,
                  const std::map<std::string, LastGood::Refusal>& refused) {
   const ImVec2 display = ImGui::GetIO().DisplaySize;
-  ImGui::SetNextWindowPos(ImVec2(display.x - kWidth, 0), ImGuiCond_Always);
-  ImGui::SetNextWindowSize(ImVec2(kWidth, display.y), ImGuiCond_Always);
+  ImGui::SetNextWindowPos(ImVec2(display.x - width(), 0), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(width(), display.y), ImGuiCond_Always);
   ImGui::Begin("CG Lab", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
   tooltip_.clear();
   // a slider's handle see-through, so that the value drawn over it stays readable
@@ -222,7 +230,7 @@ bool Panel::draw(const std::vector<StepInfo>& stepList, int& current, ParamSet& 
   const StepInfo& info = stepList[size_t(current)];
 
   // the step, the language, the help line
-  ImGui::SetNextItemWidth(kWidth - 150);
+  ImGui::SetNextItemWidth((kWidth - 150) * scale_);
   const bool switching = ImGui::BeginCombo("##step", (info.id + "  " + info.slug).c_str());
   rects_["(step)"] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
   if (switching) {
@@ -263,7 +271,7 @@ bool Panel::draw(const std::vector<StepInfo>& stepList, int& current, ParamSet& 
     section(tr("shader error (last good program still running)"));
     wrapped(e, &kErrorColour);
   }
-  rects_["(errors)"] = {errorsTop, ImVec2(errorsTop.x + kWidth, ImGui::GetCursorScreenPos().y)};
+  rects_["(errors)"] = {errorsTop, ImVec2(errorsTop.x + width(), ImGui::GetCursorScreenPos().y)};
   ImGui::Separator();
   rateShown_ = status.fps > 0;
   if (rateShown_)

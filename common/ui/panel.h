@@ -4,6 +4,7 @@
 // tests drive it headless.
 #pragma once
 
+#include <cmath>
 #include <map>
 #include <set>
 #include <string>
@@ -65,7 +66,12 @@ class Panel {
   const std::map<std::string, Rect>& labelRects() const { return labelRects_; }  // a parameter's label and name
   // For a step with a `time` parameter: whether the window should advance it every frame.
   bool playing() const { return playing_; }
-  static constexpr float kWidth = 380;  // panel width in pixels
+  static constexpr float kWidth = 380;  // panel width in pixels at scale 1
+  // The panel `scale` times its size at 96 dpi (glfw_context.h, contentScale): its width, its columns and
+  // ImGui's style (paddings, spacings, roundings) scaled, the font set to match (UiFont::setScale).
+  void setScale(float scale);
+  float scale() const { return scale_; }
+  float width() const { return std::round(kWidth * scale_); }  // in whole pixels
   void toggleHelp() { helpShown_ = !helpShown_; }
   bool helpShown() const { return helpShown_; }
   // Characters the panel drew that the font atlas lacks (a typed or pasted path, say): the window adds them
@@ -95,6 +101,7 @@ class Panel {
   std::vector<Entry> entries_;
   std::string tooltip_;
   bool rateShown_ = false;
+  float scale_ = 1;
   std::set<ImWchar> missing_;
 };
 

@@ -243,12 +243,21 @@ TEST(Panel, TheFontHasEveryGlyphOfEveryText) {
 
 namespace {
 
-// Each step's panel at 1280x720 in `lang`, with an input error shown, the font loaded as the window loads it.
+// The content scales of the screens the panel is checked on: 96 dpi, Windows' 150 %, a Retina display.
+constexpr float kScales[] = {1, 1.5f, 2};
+
+// Each step's panel in `lang`, with an input error shown, the font loaded as the window loads it: at 1280x720,
+// or at `scale` (a dense screen's content scale, Panel::setScale) the window's size there, 1280x720 times it.
 struct StepPanels {
   HeadlessImGui ui;
   UiFont font;
-  gl::Framebuffer fb{1280, 720};
-  StepPanels() { EXPECT_EQ(font.load(panelTexts()), ""); }
+  float scale;
+  gl::Framebuffer fb;
+  explicit StepPanels(float scale = 1) : scale(scale), fb(int(1280 * scale), int(720 * scale)) {
+    EXPECT_EQ(font.load(panelTexts()), "");
+    font.setScale(scale);
+    ImGui::GetIO().DisplaySize = ImVec2(float(fb.width()), float(fb.height()));
+  }
   template <class F>
   void forEachStep(Lang lang, F check) {
     setLanguage(lang);
@@ -257,6 +266,7 @@ struct StepPanels {
       std::vector<StepInfo> infos = {s.step->info()};
       int current = 0;
       Panel panel;
+      panel.setScale(scale);
       ui.inputError = trf("parameter '%s': empty; give %s", "normal_map", "an asset name or a file path");
       for (int k = 0; k < 3; ++k) ui.frame(panel, infos, current, s.params, ImVec2(0, 0), false, fb);
       check(s, panel);
@@ -371,52 +381,59 @@ TEST(PanelImage, CopiesThePanelAsDrawnAndDrawsAgainOnlyWhenItChanges) {
 
 // No label is cut, in either language: a parameter's display name and the lecture's name beside it (or under
 // it, where the name column cannot hold both: 10.6's "地形高度贴图 terrain_heightmap") end before the column
-// of its widget begins; and in Chinese the step's title begins with its Chinese name.
+// of its widget begins, at every scale the panel is checked on; and in Chinese the step's title begins with
+// its Chinese name.
 TEST(Panel, EveryLabelFitsItsColumnInBothLanguages) {
-  StepPanels panels;
-  for (Lang lang : {Lang::En, Lang::Zh})
-    panels.forEachStep(lang, [&](PreparedStep& s, Panel& panel) {
-      const auto &rects = panel.widgetRects(), &labels = panel.labelRects();
-      const std::string where = s.step->info().id + std::string(" ") + languageCode(lang);
-      size_t own = 0;
-      for (const auto& d : s.params.decls()) {
-        if (!d.group.empty()) continue;  // folded: not drawn
-        ++own;
-        ASSERT_TRUE(labels.count(d.name) && rects.count(d.name)) << where << " " << d.name;
-        EXPECT_LT(labels.at(d.name).max.x, rects.at(d.name).min.x) << where << " " << d.name << " is cut";
-      }
-      EXPECT_GT(own, 3u) << where;
-      const std::string& title = s.step->info().title;
-      const std::string first = shownTitle(title).substr(0, shownTitle(title).find(" ("));
-      EXPECT_EQ(first, lang == Lang::Zh ? title.substr(title.rfind(" (") + 2, title.size() - title.rfind(" (") - 3)
-                                        : title.substr(0, title.rfind(" (")))
-          << where;
-      EXPECT_EQ(displayWidth(first) < first.size(), lang == Lang::Zh) << where << ": " << first;  // wide: 3 bytes, 2 columns
-    });
+  for (float scale : kScales) {
+    StepPanels panels(scale);
+    for (Lang lang : {Lang::En, Lang::Zh})
+      panels.forEachStep(lang, [&](PreparedStep& s, Panel& panel) {
+        const auto &rects = panel.widgetRects(), &labels = panel.labelRects();
+        const std::string where = s.step->info().id + std::string(" ") + languageCode(lang) + " at scale " + std::to_string(scale);
+        size_t own = 0;
+        for (const auto& d : s.params.decls()) {
+          if (!d.group.empty()) continue;  // folded: not drawn
+          ++own;
+          ASSERT_TRUE(labels.count(d.name) && rects.count(d.name)) << where << " " << d.name;
+          EXPECT_LT(labels.at(d.name).max.x, rects.at(d.name).min.x) << where << " " << d.name << " is cut";
+        }
+        EXPECT_GT(own, 3u) << where;
+        const std::string& title = s.step->info().title;
+        const std::string first = shownTitle(title).substr(0, shownTitle(title).find(" ("));
+        EXPECT_EQ(first, lang == Lang::Zh ? title.substr(title.rfind(" (") + 2, title.size() - title.rfind(" (") - 3)
+                                          : title.substr(0, title.rfind(" (")))
+            << where;
+        EXPECT_EQ(displayWidth(first) < first.size(), lang == Lang::Zh) << where << ": " << first;  // wide: 3 bytes, 2 columns
+      });
+  }
 }
 
 // At 1280x720, in both languages, the frame rate, an input error and every parameter of the step's own (the
-// shared light and camera ones are folded) are on the screen without scrolling.
-TEST(Panel, FitsAt1280x720InBothLanguages) {
-  StepPanels panels;
-  for (Lang lang : {Lang::En, Lang::Zh})
-    panels.forEachStep(lang, [&](PreparedStep& s, Panel& panel) {
-      const auto& rects = panel.widgetRects();
-      const std::string where = s.step->info().id + std::string(" ") + languageCode(lang);
-      for (const char* r : {"(cost)", "(errors)", "(step)", "(language)"}) {
-        ASSERT_TRUE(rects.count(r)) << where << " " << r;
-        EXPECT_LE(rects.at(r).max.y, 720) << where << " " << r;
-      }
-      EXPECT_GT(rects.at("(errors)").max.y - rects.at("(errors)").min.y, 20) << where << ": no error shown";
-      size_t own = 0;
-      for (const auto& d : s.params.decls()) {
-        if (!d.group.empty()) continue;
-        ++own;
-        ASSERT_TRUE(rects.count(d.name)) << where << " " << d.name;
-        EXPECT_LE(rects.at(d.name).max.y, 720) << where << " " << d.name << " is below the window";
-      }
-      EXPECT_GE(own, 4u) << where;
-    });
+// shared light and camera ones are folded) are on the screen without scrolling; on a dense screen too, in the
+// window's size there.
+TEST(Panel, FitsAt1280x720InBothLanguagesAndOnDenseScreens) {
+  for (float scale : kScales) {
+    StepPanels panels(scale);
+    const float bottom = 720 * scale;
+    for (Lang lang : {Lang::En, Lang::Zh})
+      panels.forEachStep(lang, [&](PreparedStep& s, Panel& panel) {
+        const auto& rects = panel.widgetRects();
+        const std::string where = s.step->info().id + std::string(" ") + languageCode(lang) + " at scale " + std::to_string(scale);
+        for (const char* r : {"(cost)", "(errors)", "(step)", "(language)"}) {
+          ASSERT_TRUE(rects.count(r)) << where << " " << r;
+          EXPECT_LE(rects.at(r).max.y, bottom) << where << " " << r;
+        }
+        EXPECT_GT(rects.at("(errors)").max.y - rects.at("(errors)").min.y, 20 * scale) << where << ": no error shown";
+        size_t own = 0;
+        for (const auto& d : s.params.decls()) {
+          if (!d.group.empty()) continue;
+          ++own;
+          ASSERT_TRUE(rects.count(d.name)) << where << " " << d.name;
+          EXPECT_LE(rects.at(d.name).max.y, bottom) << where << " " << d.name << " is below the window";
+        }
+        EXPECT_GE(own, 4u) << where;
+      });
+  }
 }
 
 // A path in Chinese (typed, pasted, or in an error) joins the font atlas: one frame shows '?', the next the

@@ -1,6 +1,6 @@
 // The window a student cannot break, under Xvfb with xdotool: a bad value keeps the last good picture, a
 // typed value says what was used, Enter right after typing is never lost, the values are kept across runs,
-// a tooltip ends when the pointer leaves, and a resize is measured again.
+// a tooltip ends when the pointer leaves, a resize is measured again, and a dense screen gets a panel of its size.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/image/image_io.h"
+#include "common/lesson/step.h"
 #include "tests/support.h"
 #include "tests/window_run.h"
 
@@ -145,6 +146,43 @@ TEST(Window, NoTooltipAfterThePointerLeaves) {
                        << "frames, the window did not stop after the pointer left: " << frames.dump();
   EXPECT_FALSE(frames[stopped]["rate_shown"]) << "the frame-rate line stayed on a window that no longer draws: "
                                               << frames.dump();
+}
+
+// On a screen of twice the density (Xft.dpi: 192, a HiDPI laptop's desktop) the window opens twice as large in
+// pixels, its panel laid out twice as large with the font rasterized at twice the size (sharp, not magnified):
+// every widget where it is at 96 dpi, times two, within `kRounding`; a click at 80 % of a slider sets 80 % of
+// its range there too (the mouse lands where the panel sees it).
+TEST(Window, OnATwiceDenseScreenThePanelIsTwiceAsLargeAndTakesClicks) {
+  // ImGui rounds each row's height and each item's position to whole pixels: a row at twice the size may sit a
+  // pixel off twice its place, and the rows add up (0 and 1 px measured; the twenty rows of 10.1's panel: 4)
+  constexpr double kRounding = 4;
+  const nlohmann::json once = layout("10.1");
+  const std::string dense = "echo Xft.dpi: 192 | xrdb -nocpp -merge", screen = "2600x1500x24";
+  const WindowRun twice = runWindow("dense_layout", "10.1 --seconds 3", "", "CGLAB_LANG=zh", screen, CGLAB_BINARY " run", dense);
+  EXPECT_EQ(twice.panel["scale"], 2.0) << "GLFW read no content scale from Xft.dpi (xrdb: Debian's x11-xserver-utils)";
+  EXPECT_EQ(twice.panel["font_pixels"], 2 * once["font_pixels"].get<double>());
+  ASSERT_TRUE(once["widgets"].is_object());
+  for (const auto& [name, r] : once["widgets"].items()) {
+    ASSERT_TRUE(twice.panel["widgets"].contains(name)) << name;
+    for (size_t k = 0; k < (name == "(cost)" ? 2u : 4u); ++k)  // the rate line ends where its digits, measured, end
+      EXPECT_NEAR(twice.panel["widgets"][name][k].get<double>(), 2 * r[k].get<double>(), kRounding) << name << " [" << k << "]";
+  }
+  // a click at 80 % of a's slider at either density: the same value, within a pixel of the slider at 96 dpi
+  const ParamDecl decl = makeStep("10.1")->params()[0];
+  ASSERT_EQ(decl.name, "a");
+  auto clickAt80 = [&](const std::string& name, const nlohmann::json& panel, const std::string& before) {
+    const auto& a = panel["widgets"]["a"];
+    const int x = int(a[0].get<double>() + 0.8 * (a[2].get<double>() - a[0].get<double>()));
+    const int y = int((a[1].get<double>() + a[3].get<double>()) / 2);
+    const WindowRun run = runWindow(name, "10.1 --seconds 60", "xdotool mousemove " + std::to_string(x) + " " +
+                                    std::to_string(y) + " click 1 sleep 1 key ctrl+q", "CGLAB_LANG=zh", screen,
+                                    CGLAB_BINARY " run", before);
+    return (std::stod(run.panel["values"]["a"].get<std::string>()) - decl.min) / (decl.max - decl.min);
+  };
+  const double pixel = 1 / (once["widgets"]["a"][2].get<double>() - once["widgets"]["a"][0].get<double>());
+  const double atOnce = clickAt80("click", once, ""), atTwice = clickAt80("dense_click", twice.panel, dense);
+  EXPECT_NEAR(atOnce, 0.8, 0.05) << "the click at 96 dpi did not set a";  // the handle's half width off 80 %
+  EXPECT_NEAR(atTwice, atOnce, pixel) << "the click landed elsewhere on the dense screen";
 }
 
 // A resized window is measured again: more measurements reach the panel than in the same run without it.

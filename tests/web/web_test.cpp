@@ -44,10 +44,12 @@ class Web : public ::testing::Test {
     browser_ = std::make_unique<Browser>(BrowserOptions{kCanvasW, kCanvasH});
   }
 
-  // The page at `address` (#STEP?...) loaded anew, its canvas kCanvasW x kCanvasH, once it has drawn its first frame
-  void open(const std::string& address) {
+  // The page at `address` (#STEP?...) loaded anew, its canvas kCanvasW x kCanvasH CSS pixels of `pixelRatio`
+  // device pixels each (the browser's: BrowserOptions), once it has drawn its first frame
+  void open(const std::string& address, int pixelRatio = 1) {
     browser_->open("about:blank");  // a new page each time: only the address's fragment would change otherwise
-    browser_->open(server_->url() + "index.html?size=" + std::to_string(kCanvasW) + "x" + std::to_string(kCanvasH) + address);
+    browser_->open(server_->url() + "index.html?size=" + std::to_string(kCanvasW * pixelRatio) + "x" +
+                   std::to_string(kCanvasH * pixelRatio) + address);
     const char* failed = "document.getElementById('status').style.display === 'block'";  // the page says why
     const json started = !browser_->waitFor(std::string("(window.Module && Module.cglabFirstFrame) || ") + failed)
                              ? json("no frame in 120 s")
@@ -142,6 +144,20 @@ class Web : public ::testing::Test {
     return out;
   }
 
+  // A click (mouse events synthesized by WebDriver) at 80 % of the slider of `a`, of `pixelRatio` canvas pixels a
+  // CSS pixel; the panel once it shows another value than the default's 0.25
+  json clickAt80OfA(int pixelRatio = 1) {
+    const json widget = panel()["widgets"]["a"];  // [x0, y0, x1, y1] in canvas pixels
+    EXPECT_EQ(widget.size(), 4u);
+    if (widget.size() != 4) return panel();
+    const double x = widget[0].get<double>() + 0.8 * (widget[2].get<double>() - widget[0].get<double>());
+    const double y = (widget[1].get<double>() + widget[3].get<double>()) / 2;
+    browser_->mouse({{{"type", "pointerMove"}, {"x", int(x / pixelRatio)}, {"y", int(y / pixelRatio)}},
+                     {{"type", "pointerDown"}, {"button", 0}}, {{"type", "pause"}, {"duration", 100}},
+                     {{"type", "pointerUp"}, {"button", 0}}});
+    return waitForPanel([](const json& j) { return j["values"]["a"] != "0.25"; });
+  }
+
   std::unique_ptr<StaticServer> server_;
   std::unique_ptr<Browser> browser_;
 };
@@ -152,10 +168,11 @@ std::string slurp(const std::string& path) {
 }
 
 // The native render on the ES 3.0 tier (Mesa's llvmpipe) of the same step, values and size
-Image nativeEs30(const std::string& step, const std::vector<std::string>& sets, const std::string& name) {
+Image nativeEs30(const std::string& step, const std::vector<std::string>& sets, const std::string& name, int width = kSceneW,
+                 int height = kSceneH) {
   const fs::path dir = test::scratchDir("web");
   std::vector<std::string> argv = {CGLAB_BINARY, "--gl", "es3.0", "render", step, "--size",
-                                   std::to_string(kSceneW) + "x" + std::to_string(kSceneH), "-o", (dir / name).string()};
+                                   std::to_string(width) + "x" + std::to_string(height), "-o", (dir / name).string()};
   for (const std::string& s : sets) argv.insert(argv.end(), {"--set", s});
   const Finished f = runProcess({.argv = argv, .env = {CGLAB_TIER_ENV_ES30}});
   EXPECT_TRUE(f.succeeded()) << "cglab render " << step << " failed";
@@ -240,18 +257,11 @@ INSTANTIATE_TEST_SUITE_P(EveryStep, WebStep,
                            return n;
                          });
 
-// A click on the slider of `a` (mouse events synthesized by WebDriver) sets it, redraws the canvas and
-// rewrites the address
+// A click on the slider of `a` sets it, redraws the canvas and rewrites the address
 TEST_F(Web, PanelSliderChangesTheCanvasAndTheAddress) {
   ASSERT_NO_FATAL_FAILURE(open("#10.1"));
   const Image before = scene();
-  const json widget = panel()["widgets"]["a"];  // [x0, y0, x1, y1] in canvas pixels, one CSS pixel each
-  ASSERT_EQ(widget.size(), 4u);
-  const double x = widget[0].get<double>() + 0.8 * (widget[2].get<double>() - widget[0].get<double>());
-  const double y = (widget[1].get<double>() + widget[3].get<double>()) / 2;
-  browser_->mouse({{{"type", "pointerMove"}, {"x", int(x)}, {"y", int(y)}}, {{"type", "pointerDown"}, {"button", 0}},
-                   {{"type", "pause"}, {"duration", 100}}, {{"type", "pointerUp"}, {"button", 0}}});
-  const json p = waitForPanel([](const json& j) { return j["values"]["a"] != "0.25"; });
+  const json p = clickAt80OfA();
   const double a = std::stod(p["values"]["a"].get<std::string>());
   const ParamDecl decl = makeStep("10.1")->params()[0];
   ASSERT_EQ(decl.name, "a");
@@ -262,6 +272,42 @@ TEST_F(Web, PanelSliderChangesTheCanvasAndTheAddress) {
   });
   EXPECT_NE(shown["address"].get<std::string>().find("a=" + p["values"]["a"].get<std::string>()), std::string::npos)
       << shown["address"];
+  EXPECT_EQ(complaints(), std::vector<std::string>{});
+}
+
+// On a display of two device pixels per CSS pixel (a Retina MacBook's) the canvas has twice the pixels, and the
+// panel is laid out twice as large with its font rasterized at twice the size: it reads at the size it has on
+// other displays, sharp. Every widget lies where it does at one pixel each, times two (within the rounding of
+// the native window's test, Window.OnATwiceDenseScreenThePanelIsTwiceAsLargeAndTakesClicks: 4 px); the scene is
+// the native ES 3.0 render at its size; a click at 80 % of a slider sets what it sets at one pixel each.
+TEST_F(Web, OnARetinaDisplayThePanelIsTwiceAsLargeAndTakesClicks) {
+  constexpr double kRounding = 4;
+  ASSERT_NO_FATAL_FAILURE(open("#10.1"));
+  const json once = panel();
+  const json clickedOnce = clickAt80OfA();
+  browser_ = std::make_unique<Browser>(BrowserOptions{kCanvasW, kCanvasH, {}, 2});
+  ASSERT_NO_FATAL_FAILURE(open("#10.1", 2));
+  EXPECT_EQ(browser_->run("return window.devicePixelRatio;"), 2);
+  const json twice = panel();
+  EXPECT_EQ(twice["scale"], 2.0);
+  EXPECT_EQ(twice["font_pixels"], 2 * once["font_pixels"].get<double>());
+  ASSERT_TRUE(once["widgets"].is_object());
+  for (const auto& [name, r] : once["widgets"].items()) {
+    ASSERT_TRUE(twice["widgets"].contains(name)) << name;
+    for (size_t k = 0; k < (name == "(cost)" ? 2u : 4u); ++k)  // the rate line ends where its digits, measured, end
+      EXPECT_NEAR(twice["widgets"][name][k].get<double>(), 2 * r[k].get<double>(), kRounding) << name << " [" << k << "]";
+  }
+  const int sceneW = 2 * kCanvasW - 2 * int(Panel::kWidth), sceneH = 2 * kCanvasH;
+  const Image shown = scene();
+  ASSERT_EQ(shown.width, sceneW);
+  ASSERT_EQ(shown.height, sceneH);
+  EXPECT_GE(test::shareWithin(nativeEs30("10.1", {}, "native_retina", sceneW, sceneH), shown, 2.0f / 255.0f + 1e-6f), 0.99);
+  const ParamDecl decl = makeStep("10.1")->params()[0];
+  const double range = decl.max - decl.min;
+  const double pixel = range / (once["widgets"]["a"][2].get<double>() - once["widgets"]["a"][0].get<double>());
+  EXPECT_NEAR(std::stod(clickAt80OfA(2)["values"]["a"].get<std::string>()),
+              std::stod(clickedOnce["values"]["a"].get<std::string>()), pixel)
+      << "the click landed elsewhere than at one pixel each";
   EXPECT_EQ(complaints(), std::vector<std::string>{});
 }
 
@@ -291,7 +337,7 @@ TEST_F(Web, BadValueInTheAddressIsSaidAndTheStepOpensAtItsDefaults) {
   ASSERT_NO_FATAL_FAILURE(open("#10.1?a=99&zz=1&b=300"));
   const json p = panel();
   const std::string notice = p["notice"];
-  for (const std::string& bad : {"a=99", "zz=1"})
+  for (const char* bad : {"a=99", "zz=1"})
     EXPECT_NE(notice.find(setMessage("10.1", bad)), std::string::npos) << notice;
   const ParamSet defaults(makeStep("10.1")->params());
   for (const auto& [name, text] : defaults.texts()) EXPECT_EQ(p["values"][name], text) << name;
