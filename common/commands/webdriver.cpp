@@ -195,6 +195,10 @@ void Browser::actions(const nlohmann::json& sources) {
   command("DELETE", "/session/" + session_ + "/actions");  // every pointer up again for the next
 }
 
+void Browser::grant(const std::string& permission) {
+  command("POST", "/session/" + session_ + "/permissions", {{"descriptor", {{"name", permission}}}, {"state", "granted"}});
+}
+
 std::vector<std::string> Browser::console() {
   std::vector<std::string> lines;
   for (const auto& e : command("POST", "/session/" + session_ + "/se/log", {{"type", "browser"}}))

@@ -40,6 +40,8 @@ class Browser {
   void mouse(const nlohmann::json& steps);
   // W3C input sources, each {"type": "pointer", "id": ..., "parameters": ..., "actions": [...]}, played together
   void actions(const nlohmann::json& sources);
+  // A permission the page would ask the user for ("clipboard-read"), granted (W3C Permissions, set)
+  void grant(const std::string& permission);
   // What the console showed since the last call: "LEVEL message" a line (SEVERE, WARNING, INFO)
   std::vector<std::string> console();
 

@@ -311,6 +311,26 @@ TEST_F(Web, OnARetinaDisplayThePanelIsTwiceAsLargeAndTakesClicks) {
   EXPECT_EQ(complaints(), std::vector<std::string>{});
 }
 
+// "copy link" (a real click on the page's button) puts the address, with the values the panel shows, on the
+// clipboard (read back with the permission a user would give).
+TEST_F(Web, CopyLinkCopiesTheAddressWithItsValues) {
+  ASSERT_NO_FATAL_FAILURE(open("#10.1?a=0.5&b=300"));
+  browser_->grant("clipboard-read");
+  const json shown = waitForPanel([&](const json& j) {
+    return browser_->run("return location.hash;").get<std::string>() == j["address"].get<std::string>();
+  });
+  const json button = browser_->run("const r = document.getElementById('copy').getBoundingClientRect();"
+                                    "return [r.left + r.width / 2, r.top + r.height / 2, r.width];");
+  ASSERT_GT(button[2].get<double>(), 0) << "no copy button shown";
+  browser_->mouse({{{"type", "pointerMove"}, {"x", int(button[0].get<double>())}, {"y", int(button[1].get<double>())}},
+                   {{"type", "pointerDown"}, {"button", 0}}, {{"type", "pointerUp"}, {"button", 0}}});
+  const json copied = browser_->runAsync("navigator.clipboard.readText().then(done, (e) => done('not read: ' + e));");
+  EXPECT_EQ(copied, browser_->run("return location.href;"));
+  EXPECT_NE(copied.get<std::string>().find(shown["address"].get<std::string>()), std::string::npos) << copied;
+  EXPECT_NE(copied.get<std::string>().find("a=0.5"), std::string::npos) << copied;
+  EXPECT_EQ(complaints(), std::vector<std::string>{});
+}
+
 TEST_F(Web, AddressOpensItsValues) {
   ASSERT_NO_FATAL_FAILURE(open("#10.1?a=0.5&b=300"));
   const json p = panel();
