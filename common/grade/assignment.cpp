@@ -13,6 +13,7 @@
 #include "common/lesson/toml_text.h"
 #include "common/gl/program.h"
 #include "common/i18n/text.h"
+#include "common/params/numbers.h"
 
 namespace cglab::grade {
 
@@ -165,18 +166,14 @@ std::string scriptHeader(const Assignment& a, const Bilingual& what) {
          "  esac\n  exit 2\nfi\n";
 }
 
+// Six significant digits, not the shortest text: a share times 100 is not exact in binary (0.07 · 100 =
+// 7.000000000000001), and six digits give back the percentage the assignment's author wrote.
 std::string percent(double share) {
   std::ostringstream s;
   s << share * 100 << " %";
   return s.str();
 }
 
-
-std::string number(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
 
 // The README's last section, from the assignment itself, so it cannot drift from what is graded; in the
 // current language.
@@ -189,7 +186,7 @@ std::string gradingSection(const Assignment& a) {
            "once the second share fails, and a linear part of the credit in between; where colour is compared, its\n"
            "PSNR must also reach the first value (no credit at the second). A test scores its points times the mean\n"
            "of its sets' credit. A shader that does not compile scores 0.\n\n",
-           a.width, a.height, number(a.timeLimitS).c_str())
+           a.width, a.height, shortestText(a.timeLimitS).c_str())
     << tr("| test | points | compares | parameter sets | a pixel fails when | full / no credit |") << "\n"
     << "|---|---|---|---|---|---|\n";
   for (const auto& t : a.tests) {
@@ -198,7 +195,7 @@ std::string gradingSection(const Assignment& a) {
     std::string f;
     if (t.normal)
       f = trf("N is more than %s° off, its length off by more than %s, or one render only covers it",
-              number(t.limits.maxAngleDeg).c_str(), number(t.limits.lengthTol).c_str());
+              shortestText(t.limits.maxAngleDeg).c_str(), shortestText(t.limits.lengthTol).c_str());
     if (t.color) f += (t.normal ? tr("; ") : "") + trf("a colour channel off by more than %d.5/255", t.limits.levels);
     s << "| " << t.name.shown() << " | " << t.points << " | "
       << (t.normal ? t.color ? tr("normal, colour") : tr("normal") : tr("colour")) << " | " << sets << " | " << f << " | "
