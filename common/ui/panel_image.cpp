@@ -1,9 +1,12 @@
 #include "common/ui/panel_image.h"
 
 #include <cstring>
+#include <stdexcept>
 
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
+
+#include "common/gl/tier.h"
 
 namespace cglab {
 
@@ -41,11 +44,71 @@ bool rightOf(const ImDrawData* d, float x) {
   return true;
 }
 
+// PanelCopy::Triangle: one triangle over the viewport (the panel's columns), each pixel fetching its texel.
+const char* kCopyVertex = R"(
+void main() {  // the corners (-1,-1), (3,-1), (-1,3): a triangle whose inside covers the viewport
+  vec2 corner = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
+  gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
+})";
+const char* kCopyFragment = R"(
+uniform sampler2D panel;
+uniform int left;  // the viewport's first column: the texture's column 0
+out vec4 colour;
+void main() { colour = texelFetch(panel, ivec2(gl_FragCoord.xy) - ivec2(left, 0), 0); })";
+
+GLuint compiled(GLenum stage, const char* body) {
+  const char* version = gl::capabilities().es ? "#version 300 es\nprecision highp float;\nprecision highp int;\n"
+                                                "precision highp sampler2D;\n"
+                                              : "#version 410 core\n";
+  const char* parts[] = {version, body};
+  const GLuint shader = glCreateShader(stage);
+  glShaderSource(shader, 2, parts, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) throw std::logic_error("the panel's copy shader does not compile on this GL");  // ours: fixed in the source
+  return shader;
+}
+
 }  // namespace
 
 PanelImage::~PanelImage() {
   glDeleteFramebuffers(1, &fbo_);
   glDeleteTextures(1, &colour_);
+  glDeleteProgram(program_);
+  glDeleteVertexArrays(1, &vao_);
+}
+
+void PanelImage::copyInto(GLuint target, int left, int width, int height) {
+  if (copy_ == PanelCopy::Blit) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+    glBlitFramebuffer(0, 0, width, height, left, 0, left + width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, target);
+    return;
+  }
+  if (!program_) {
+    program_ = glCreateProgram();
+    const GLuint vertex = compiled(GL_VERTEX_SHADER, kCopyVertex), fragment = compiled(GL_FRAGMENT_SHADER, kCopyFragment);
+    glAttachShader(program_, vertex), glAttachShader(program_, fragment);
+    glLinkProgram(program_);
+    glDeleteShader(vertex), glDeleteShader(fragment);
+    GLint ok = 0;
+    glGetProgramiv(program_, GL_LINK_STATUS, &ok);
+    if (!ok) throw std::logic_error("the panel's copy shader does not link on this GL");
+    leftLocation_ = glGetUniformLocation(program_, "left");
+    glUseProgram(program_);
+    glUniform1i(glGetUniformLocation(program_, "panel"), 0);
+    glGenVertexArrays(1, &vao_);  // no attributes: core profiles draw only with one bound
+  }
+  glViewport(left, 0, width, height);
+  glDisable(GL_DEPTH_TEST), glDisable(GL_BLEND), glDisable(GL_CULL_FACE), glDisable(GL_SCISSOR_TEST);
+  glUseProgram(program_);
+  glUniform1i(leftLocation_, left);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, colour_);
+  glBindVertexArray(vao_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindVertexArray(0);
 }
 
 void PanelImage::resize(int width, int height) {
@@ -91,9 +154,7 @@ bool PanelImage::draw(ImDrawData* d, GLuint target, int left, int width, int hei
   }
   glBindFramebuffer(GL_FRAMEBUFFER, target);
   if (!redraw && onScreen) return false;
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
-  glBlitFramebuffer(0, 0, width, height, left, 0, left + width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, target);
+  copyInto(target, left, width, height);
   return redraw;
 }
 

@@ -14,9 +14,20 @@ struct ImDrawData;
 
 namespace cglab {
 
+// How the kept texture reaches the window: glBlitFramebuffer, or a triangle that fetches each texel. Each is
+// the faster where it is the default, measured on 10.1's 380x720 panel: on llvmpipe the blit takes 0.02 ms
+// and the triangle 0.5-0.9 ms; in Chromium's WebGL2 (ANGLE on SwiftShader) the blit made 10.1's frame
+// 11.1 ms and the triangle 9.25 ms (`cglab bench web`, docs/web.md "Speed").
+enum class PanelCopy { Blit, Triangle };
+#ifdef __EMSCRIPTEN__
+constexpr PanelCopy kPanelCopy = PanelCopy::Triangle;
+#else
+constexpr PanelCopy kPanelCopy = PanelCopy::Blit;
+#endif
+
 class PanelImage {
  public:
-  PanelImage() = default;
+  explicit PanelImage(PanelCopy copy = kPanelCopy) : copy_(copy) {}
   ~PanelImage();
   PanelImage(const PanelImage&) = delete;
   PanelImage& operator=(const PanelImage&) = delete;
@@ -25,15 +36,20 @@ class PanelImage {
   // framebuffer pixels high: the columns from `left` to `left + width` from the kept texture when that holds
   // these lists, all of it directly when anything lies left of `left`. Returns whether the lists were drawn
   // (not copied) this frame. With `onScreen` (the screen shows the kept texture: Presenter::panelOnScreen)
-  // unchanged lists leave `target` alone, and the frame presents the scene alone. Leaves `target` bound.
+  // unchanged lists leave `target` alone, and the frame presents the scene alone. Leaves `target` bound (and
+  // after a PanelCopy::Triangle depth test, blending, culling and the scissor off: the scene pass sets them).
   bool draw(ImDrawData* d, GLuint target, int left, int width, int height, bool onScreen = false);
   // The font atlas changed: the same lists now show other glyphs.
   void forget() { drawn_.clear(); }
 
  private:
   void resize(int width, int height);
+  void copyInto(GLuint target, int left, int width, int height);  // the texture into `target`'s columns from `left`
+  PanelCopy copy_;
   std::vector<char> drawn_, next_;  // the draw lists the texture holds, and this frame's, as bytes
   GLuint fbo_ = 0, colour_ = 0;
+  GLuint program_ = 0, vao_ = 0;  // PanelCopy::Triangle's program, made on first use, and its empty vertex array
+  GLint leftLocation_ = -1;
   int w_ = 0, h_ = 0;
 };
 

@@ -331,52 +331,55 @@ bool drawByImage(PanelImage& image, ImDrawData* d, gl::Framebuffer& fb, int left
 }  // namespace
 
 // The kept panel is the panel: in the frame that draws it into the texture, in the frames that only copy it
-// (into a back buffer that lost it), and after a change, which draws it again. An open tooltip over the
-// picture goes straight to the window, over the scene.
+// (into a back buffer that lost it), and after a change, which draws it again; by either copy. An open tooltip
+// over the picture goes straight to the window, over the scene.
 TEST(PanelImage, CopiesThePanelAsDrawnAndDrawsAgainOnlyWhenItChanges) {
-  HeadlessImGui ui;
-  PreparedStep s = prepare("10.1", {});
-  std::vector<StepInfo> infos = {s.step->info()};
-  int current = 0;
-  Panel panel;
-  const int left = 1280 - int(Panel::kWidth);
-  gl::Framebuffer direct(1280, 720), kept(1280, 720);
-  PanelImage image;
-  const ImVec2 away(10, 10);  // over the picture: hovers nothing
-  for (int settle = 0; settle < 3; ++settle) ui.lists(panel, infos, current, s.params, away, false);
+  for (PanelCopy copy : {PanelCopy::Blit, PanelCopy::Triangle}) {  // each copy, the window's and the browser's
+    SCOPED_TRACE(copy == PanelCopy::Blit ? "blit" : "triangle");
+    HeadlessImGui ui;
+    PreparedStep s = prepare("10.1", {});
+    std::vector<StepInfo> infos = {s.step->info()};
+    int current = 0;
+    Panel panel;
+    const int left = 1280 - int(Panel::kWidth);
+    gl::Framebuffer direct(1280, 720), kept(1280, 720);
+    PanelImage image(copy);
+    const ImVec2 away(10, 10);  // over the picture: hovers nothing
+    for (int settle = 0; settle < 3; ++settle) ui.lists(panel, infos, current, s.params, away, false);
 
-  drawDirectly(ui.lists(panel, infos, current, s.params, away, false), direct, 0);
-  ImDrawData* d = ui.lists(panel, infos, current, s.params, away, false);
-  drawDirectly(d, direct, left);
-  EXPECT_TRUE(drawByImage(image, d, kept, left)) << "the first frame draws the panel";
-  const auto shown = direct.readColor();
-  expectSamePicture(kept.readColor(), shown, "the panel drawn into the texture");
-  for (int frame = 0; frame < 2; ++frame) {
-    EXPECT_FALSE(drawByImage(image, ui.lists(panel, infos, current, s.params, away, false), kept, left))
-        << "unchanged lists are drawn again";
-    expectSamePicture(kept.readColor(), shown, "the copied panel");
+    drawDirectly(ui.lists(panel, infos, current, s.params, away, false), direct, 0);
+    ImDrawData* d = ui.lists(panel, infos, current, s.params, away, false);
+    drawDirectly(d, direct, left);
+    EXPECT_TRUE(drawByImage(image, d, kept, left)) << "the first frame draws the panel";
+    const auto shown = direct.readColor();
+    expectSamePicture(kept.readColor(), shown, "the panel drawn into the texture");
+    for (int frame = 0; frame < 2; ++frame) {
+      EXPECT_FALSE(drawByImage(image, ui.lists(panel, infos, current, s.params, away, false), kept, left))
+          << "unchanged lists are drawn again";
+      expectSamePicture(kept.readColor(), shown, "the copied panel");
+    }
+
+    s.params.setValue("a", {1.25, 0, 0});  // the slider shows another value
+    d = ui.lists(panel, infos, current, s.params, away, false);
+    drawDirectly(d, direct, left);
+    EXPECT_TRUE(drawByImage(image, d, kept, left)) << "a changed value is not drawn";
+    EXPECT_NE(direct.readColor(), shown);
+    expectSamePicture(kept.readColor(), direct.readColor(), "the panel drawn again after a change");
+
+    ASSERT_TRUE(panel.widgetRects().count("a"));
+    const Panel::Rect r = panel.widgetRects().at("a");  // a's row: its tooltip, pushed left of the screen's edge
+    const ImVec2 onA(r.min.x + 4, (r.min.y + r.max.y) / 2);
+    for (int settle = 0; settle < 3; ++settle) ui.lists(panel, infos, current, s.params, onA, false);
+    d = ui.lists(panel, infos, current, s.params, onA, false);
+    drawDirectly(d, direct, left);
+    EXPECT_TRUE(drawByImage(image, d, kept, left));
+    const auto withTip = kept.readColor();
+    expectSamePicture(withTip, direct.readColor(), "the panel with a tooltip over the picture");
+    size_t overPicture = 0;  // pixels left of the panel that are not the scene colour any more
+    for (size_t k = 0; k < withTip.size(); k += 3)
+      overPicture += int(k / 3 % 1280) < left && withTip[k + 2] != 153;
+    EXPECT_GT(overPicture, 100u) << "the tooltip does not reach over the picture: the test shows nothing";
   }
-
-  s.params.setValue("a", {1.25, 0, 0});  // the slider shows another value
-  d = ui.lists(panel, infos, current, s.params, away, false);
-  drawDirectly(d, direct, left);
-  EXPECT_TRUE(drawByImage(image, d, kept, left)) << "a changed value is not drawn";
-  EXPECT_NE(direct.readColor(), shown);
-  expectSamePicture(kept.readColor(), direct.readColor(), "the panel drawn again after a change");
-
-  ASSERT_TRUE(panel.widgetRects().count("a"));
-  const Panel::Rect r = panel.widgetRects().at("a");  // a's row: its tooltip, pushed left of the screen's edge
-  const ImVec2 onA(r.min.x + 4, (r.min.y + r.max.y) / 2);
-  for (int settle = 0; settle < 3; ++settle) ui.lists(panel, infos, current, s.params, onA, false);
-  d = ui.lists(panel, infos, current, s.params, onA, false);
-  drawDirectly(d, direct, left);
-  EXPECT_TRUE(drawByImage(image, d, kept, left));
-  const auto withTip = kept.readColor();
-  expectSamePicture(withTip, direct.readColor(), "the panel with a tooltip over the picture");
-  size_t overPicture = 0;  // pixels left of the panel that are not the scene colour any more
-  for (size_t k = 0; k < withTip.size(); k += 3)
-    overPicture += int(k / 3 % 1280) < left && withTip[k + 2] != 153;
-  EXPECT_GT(overPicture, 100u) << "the tooltip does not reach over the picture: the test shows nothing";
 }
 
 // No label is cut, in either language: a parameter's display name and the lecture's name beside it (or under
