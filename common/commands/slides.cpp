@@ -16,6 +16,7 @@
 #include "common/commands/image_files.h"
 #include "common/i18n/text.h"
 #include "common/os/atomic_file.h"
+#include "common/os/environment.h"
 #include "common/os/process.h"
 #include "common/bench/bench.h"
 #include "common/params/params.h"
@@ -176,15 +177,27 @@ namespace {
 
 const char* kChromium = "/usr/bin/chromium";
 
-// Marp CLI: pinned, installed once into the build tree (npm registry), never committed.
+// Marp CLI: pinned, installed once into the build tree (npm registry), never committed. The install goes into
+// a folder of this process's own and is renamed into place whole: two builds of a deck at once (the tests run
+// two at a time) each installed into the same folder, and one ran Marp from a tree the other was still
+// writing (its mathjax without mhchemparser). The folder, once there, is a whole install.
 std::string marpCli() {
-  const std::string tools = CGLAB_BUILD_DIR "/slides-tools", marp = tools + "/node_modules/.bin/marp";
-  if (!fs::exists(marp) &&
-      !runProcess({.argv = {"npm", "install", "--silent", "--no-audit", "--no-fund", "--prefix", tools, "@marp-team/marp-cli@4.5.1"},
+  const fs::path tools = CGLAB_BUILD_DIR "/slides-tools";
+  const std::string marp = (tools / "node_modules/.bin/marp").string();
+  if (fs::exists(tools)) return marp;
+  const fs::path mine = tools.string() + ".tmp-" + std::to_string(processId());
+  fs::remove_all(mine);
+  if (!runProcess({.argv = {"npm", "install", "--silent", "--no-audit", "--no-fund", "--prefix", mine.string(),
+                            "@marp-team/marp-cli@4.5.1"},
                    .stdoutToStderr = true})
-           .succeeded())
+           .succeeded()) {
+    fs::remove_all(mine);
     throw InputError(tr("Marp CLI could not be installed with npm (@marp-team/marp-cli@4.5.1); install npm (apt-get install "
                         "npm) and check access to its registry"));
+  }
+  std::error_code taken;  // another build put its whole install there first: that one is used
+  fs::rename(mine, tools, taken);
+  if (taken) fs::remove_all(mine);
   return marp;
 }
 
