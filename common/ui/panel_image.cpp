@@ -7,6 +7,7 @@
 #include <imgui.h>
 
 #include "common/gl/tier.h"
+#include "common/i18n/text.h"
 
 namespace cglab {
 
@@ -56,6 +57,9 @@ uniform int left;  // the viewport's first column: the texture's column 0
 out vec4 colour;
 void main() { colour = texelFetch(panel, ivec2(gl_FragCoord.xy) - ivec2(left, 0), 0); })";
 
+// GLSL ES 3.00 and GLSL 4.10 compile it; a GL that does not is refused in these words
+const char* kCopyRefused = "this GL does not build the panel's copy shader; update the browser or the GPU driver, or try another browser";
+
 GLuint compiled(GLenum stage, const char* body) {
   const char* version = gl::capabilities().es ? "#version 300 es\nprecision highp float;\nprecision highp int;\n"
                                                 "precision highp sampler2D;\n"
@@ -66,7 +70,7 @@ GLuint compiled(GLenum stage, const char* body) {
   glCompileShader(shader);
   GLint ok = 0;
   glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) throw std::logic_error("the panel's copy shader does not compile on this GL");  // ours: fixed in the source
+  if (!ok) throw std::runtime_error(tr(kCopyRefused));
   return shader;
 }
 
@@ -94,7 +98,7 @@ void PanelImage::copyInto(GLuint target, int left, int width, int height) {
     glDeleteShader(vertex), glDeleteShader(fragment);
     GLint ok = 0;
     glGetProgramiv(program_, GL_LINK_STATUS, &ok);
-    if (!ok) throw std::logic_error("the panel's copy shader does not link on this GL");
+    if (!ok) throw std::runtime_error(tr(kCopyRefused));
     leftLocation_ = glGetUniformLocation(program_, "left");
     glUseProgram(program_);
     glUniform1i(glGetUniformLocation(program_, "panel"), 0);

@@ -153,8 +153,9 @@ TEST(Window, NoTooltipAfterThePointerLeaves) {
 // every widget where it is at 96 dpi, times two, within `kRounding`; a click at 80 % of a slider sets 80 % of
 // its range there too (the mouse lands where the panel sees it).
 TEST(Window, OnATwiceDenseScreenThePanelIsTwiceAsLargeAndTakesClicks) {
-  // ImGui rounds each row's height and each item's position to whole pixels: a row at twice the size may sit a
-  // pixel off twice its place, and the rows add up (0 and 1 px measured; the twenty rows of 10.1's panel: 4)
+  // ImGui rounds each row's height and each item's position to whole pixels: an item at twice the size may sit
+  // a pixel off twice its place, and the rows' offsets may add up down the panel (measured: at most 1 px over
+  // 10.1's 11 widgets; 4 leaves room for four rows' worth)
   constexpr double kRounding = 4;
   const nlohmann::json once = layout("10.1");
   const std::string dense = "echo Xft.dpi: 192 | xrdb -nocpp -merge", screen = "2600x1500x24";
