@@ -11,6 +11,7 @@
 
 #include <glm/glm.hpp>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "common/commands/headless.h"
 #include "common/scene/camera.h"
@@ -159,6 +160,23 @@ inline void expectFiniteEverywhere(const std::string& step, const std::vector<st
     drawn += covered >= r.pixels() / 20;
   }
   EXPECT_GE(drawn, cases.size() / 2) << "fewer than half of the cases drew the object on a twentieth of the frame";
+}
+
+// Two panel logs (--panel-log, the page's cglab_panel_log) of one step at scale 1 and at scale 2: the font twice
+// the size, and every widget at twice its place. ImGui rounds each row's height and each item's position to
+// whole pixels, so an item at twice the size may sit a pixel off twice its place, and the rows' offsets may add
+// up down the panel: within 4 px (measured: at most 1 px over 10.1's 11 widgets). The rate line's right end
+// is left out: it ends where its digits, measured, end.
+inline void expectPanelTwiceAsLarge(const nlohmann::json& once, const nlohmann::json& twice) {
+  constexpr double kRounding = 4;
+  EXPECT_EQ(twice["scale"], 2.0);
+  EXPECT_EQ(twice["font_pixels"], 2 * once["font_pixels"].get<double>());
+  ASSERT_TRUE(once["widgets"].is_object());
+  for (const auto& [name, r] : once["widgets"].items()) {
+    ASSERT_TRUE(twice["widgets"].contains(name)) << name;
+    for (size_t k = 0; k < (name == "(cost)" ? 2u : 4u); ++k)
+      EXPECT_NEAR(twice["widgets"][name][k].get<double>(), 2 * r[k].get<double>(), kRounding) << name << " [" << k << "]";
+  }
 }
 
 }  // namespace cglab::test

@@ -138,13 +138,13 @@ bool feedImGui(Session& s, GLFWwindow* w) {
   return !s.events.empty();
 }
 
-// The smallest window that shows a picture beside the panel at `scale` (Panel::setScale), in framebuffer
-// pixels; a smaller one says so instead.
+// The smallest window that shows a picture beside the panel at `scale` (Panel::setScale), in units of
+// `perUnit` framebuffer pixels (pixelsPerUnit: the window system's units); a smaller one says so instead.
 struct MinimumSize {
   int width, height;
 };
-MinimumSize minimumSize(float scale) {
-  return {int(std::ceil((Panel::kWidth + 160) * scale)), int(std::ceil(360 * scale))};
+MinimumSize minimumSize(float scale, double perUnit = 1) {
+  return {int(std::ceil((Panel::kWidth + 160) * scale / perUnit)), int(std::ceil(360 * scale / perUnit))};
 }
 
 // Any input: the window draws the next few frames. Returns the window's session.
@@ -230,8 +230,8 @@ double pixelsPerUnit(GLFWwindow* w) {
 }
 
 // Too small a window for the picture: the reason, where the picture would be, and the size it needs in
-// window units (what the window system shows).
-void drawTooSmall(int w, int h, MinimumSize needed, double perUnit) {
+// window units (`needed`: what the window system shows).
+void drawTooSmall(int w, int h, MinimumSize needed) {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, w, h);
   glClearColor(0, 0, 0, 1);
@@ -241,7 +241,7 @@ void drawTooSmall(int w, int h, MinimumSize needed, double perUnit) {
   ImGui::SetNextWindowSize(ImGui::GetIO().DisplaySize);
   ImGui::Begin("##too small", nullptr, ImGuiWindowFlags_NoDecoration);
   ImGui::TextWrapped("%s", trf("The window is too small for the picture and the panel: make it at least %dx%d.",
-                               int(std::ceil(needed.width / perUnit)), int(std::ceil(needed.height / perUnit))).c_str());
+                               needed.width, needed.height).c_str());
   ImGui::End();
   ImGui::Render();
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
@@ -351,25 +351,20 @@ struct Window::Loop {
   std::string inputError;  // the frame could not be drawn at all: why
   bool drew = false;       // the last turn drew a frame
 
-  float scale = 0;          // the panel's (Panel::setScale); 0 before the first frame
-
   bool turn();
-  void rescale();
+  void rescale(bool first = false);
 };
 
-// The panel, its font and the window's smallest size at the screen's content scale, where it changed (the
-// window moved to another screen, the page zoomed).
-void Window::Loop::rescale() {
-  const float now = gl::contentScale(win);
-  if (now == scale) return;
-  scale = now;
+// The panel, its font and the window's smallest size at the screen's content scale: at the start, and where
+// it changed (the window moved to another screen, the page zoomed).
+void Window::Loop::rescale(bool first) {
+  const float scale = gl::contentScale(win);
+  if (!first && scale == panel.scale()) return;
   panel.setScale(scale);
   if (font.setScale(scale)) ImGui_ImplOpenGL3_DestroyFontsTexture(), ImGui_ImplOpenGL3_CreateFontsTexture();
   panelImage->forget();
-  const MinimumSize least = minimumSize(scale);
-  const double perUnit = pixelsPerUnit(win);
-  glfwSetWindowSizeLimits(win, int(std::ceil(least.width / perUnit)), int(std::ceil(least.height / perUnit)),
-                          GLFW_DONT_CARE, GLFW_DONT_CARE);
+  const MinimumSize least = minimumSize(scale, pixelsPerUnit(win));
+  glfwSetWindowSizeLimits(win, least.width, least.height, GLFW_DONT_CARE, GLFW_DONT_CARE);
   ++version, s.clock.input();
 }
 
@@ -429,7 +424,7 @@ Window::Window(const WindowOptions& opt) : loop_(std::make_unique<Loop>()) {
   ImGui_ImplOpenGL3_Init(tier == gl::Tier::Es30 ? "#version 300 es" : "#version 410 core");
   l.renderer = std::make_unique<Renderer>();
   l.panelImage = std::make_unique<PanelImage>();
-  l.rescale();
+  l.rescale(true);
   l.presenter = std::make_unique<Presenter>(win, opt.frames <= 0);
   l.fb = std::make_unique<gl::Framebuffer>(gl::Framebuffer::WindowColumns{}, 1, 1);
   glfwGetCursorPos(win, &s.cursorX, &s.cursorY);
@@ -462,9 +457,9 @@ bool Window::Loop::turn() {
     glfwWaitEvents();
     return true;
   }
-  if (const MinimumSize least = minimumSize(scale); fbw < least.width || fbh < least.height) {  // a window manager that ignores the size limits
+  if (const MinimumSize least = minimumSize(panel.scale()); fbw < least.width || fbh < least.height) {  // a window manager that ignores the size limits
     feedImGui(s, win);
-    drawTooSmall(fbw, fbh, least, pixelsPerUnit(win));
+    drawTooSmall(fbw, fbh, minimumSize(panel.scale(), pixelsPerUnit(win)));
     presenter->presentWhole(false);
     s.clock.idle();
     glfwWaitEventsTimeout(FrameClock::kFileCheckS);  // --seconds still ends it

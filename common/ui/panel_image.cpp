@@ -57,20 +57,21 @@ uniform int left;  // the viewport's first column: the texture's column 0
 out vec4 colour;
 void main() { colour = texelFetch(panel, ivec2(gl_FragCoord.xy) - ivec2(left, 0), 0); })";
 
-// GLSL ES 3.00 and GLSL 4.10 compile it; a GL that does not is refused in these words
+// GLSL ES 3.00 and GLSL 4.10 to 4.50 compile it; a GL that does not is refused in these words
 const char* kCopyRefused = "this GL does not build the panel's copy shader; update the browser or the GPU driver, or try another browser";
 
 GLuint compiled(GLenum stage, const char* body) {
-  const char* version = gl::capabilities().es ? "#version 300 es\nprecision highp float;\nprecision highp int;\n"
-                                                "precision highp sampler2D;\n"
-                                              : "#version 410 core\n";
-  const char* parts[] = {version, body};
+  const std::string header = gl::shaderHeader();  // the tier's #version and precisions, as every shader's
+  const char* parts[] = {header.c_str(), body};
   const GLuint shader = glCreateShader(stage);
   glShaderSource(shader, 2, parts, nullptr);
   glCompileShader(shader);
   GLint ok = 0;
   glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) throw std::runtime_error(tr(kCopyRefused));
+  if (!ok) {
+    glDeleteShader(shader);
+    throw std::runtime_error(tr(kCopyRefused));
+  }
   return shader;
 }
 

@@ -150,24 +150,14 @@ TEST(Window, NoTooltipAfterThePointerLeaves) {
 
 // On a screen of twice the density (Xft.dpi: 192, a HiDPI laptop's desktop) the window opens twice as large in
 // pixels, its panel laid out twice as large with the font rasterized at twice the size (sharp, not magnified):
-// every widget where it is at 96 dpi, times two, within `kRounding`; a click at 80 % of a slider sets 80 % of
+// every widget where it is at 96 dpi, times two (expectPanelTwiceAsLarge); a click at 80 % of a slider sets 80 % of
 // its range there too (the mouse lands where the panel sees it).
 TEST(Window, OnATwiceDenseScreenThePanelIsTwiceAsLargeAndTakesClicks) {
-  // ImGui rounds each row's height and each item's position to whole pixels: an item at twice the size may sit
-  // a pixel off twice its place, and the rows' offsets may add up down the panel (measured: at most 1 px over
-  // 10.1's 11 widgets; 4 leaves room for four rows' worth)
-  constexpr double kRounding = 4;
   const nlohmann::json once = layout("10.1");
   const std::string dense = "echo Xft.dpi: 192 | xrdb -nocpp -merge", screen = "2600x1500x24";
   const WindowRun twice = runWindow("dense_layout", "10.1 --seconds 3", "", "CGLAB_LANG=zh", screen, CGLAB_BINARY " run", dense);
-  EXPECT_EQ(twice.panel["scale"], 2.0) << "GLFW read no content scale from Xft.dpi (xrdb: Debian's x11-xserver-utils)";
-  EXPECT_EQ(twice.panel["font_pixels"], 2 * once["font_pixels"].get<double>());
-  ASSERT_TRUE(once["widgets"].is_object());
-  for (const auto& [name, r] : once["widgets"].items()) {
-    ASSERT_TRUE(twice.panel["widgets"].contains(name)) << name;
-    for (size_t k = 0; k < (name == "(cost)" ? 2u : 4u); ++k)  // the rate line ends where its digits, measured, end
-      EXPECT_NEAR(twice.panel["widgets"][name][k].get<double>(), 2 * r[k].get<double>(), kRounding) << name << " [" << k << "]";
-  }
+  ASSERT_EQ(twice.panel["scale"], 2.0) << "GLFW read no content scale from Xft.dpi (xrdb: Debian's x11-xserver-utils)";
+  expectPanelTwiceAsLarge(once, twice.panel);
   // a click at 80 % of a's slider at either density: the same value, within a pixel of the slider at 96 dpi
   const ParamDecl decl = makeStep("10.1")->params()[0];
   ASSERT_EQ(decl.name, "a");

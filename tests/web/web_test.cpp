@@ -277,26 +277,17 @@ TEST_F(Web, PanelSliderChangesTheCanvasAndTheAddress) {
 
 // On a display of two device pixels per CSS pixel (a Retina MacBook's) the canvas has twice the pixels, and the
 // panel is laid out twice as large with its font rasterized at twice the size: it reads at the size it has on
-// other displays, sharp. Every widget lies where it does at one pixel each, times two (within the rounding of
-// the native window's test, Window.OnATwiceDenseScreenThePanelIsTwiceAsLargeAndTakesClicks: 4 px); the scene is
+// other displays, sharp. Every widget lies where it does at one pixel each, times two (expectPanelTwiceAsLarge,
+// as in the native window's Window.OnATwiceDenseScreenThePanelIsTwiceAsLargeAndTakesClicks); the scene is
 // the native ES 3.0 render at its size; a click at 80 % of a slider sets what it sets at one pixel each.
 TEST_F(Web, OnARetinaDisplayThePanelIsTwiceAsLargeAndTakesClicks) {
-  constexpr double kRounding = 4;
   ASSERT_NO_FATAL_FAILURE(open("#10.1"));
   const json once = panel();
   const json clickedOnce = clickAt80OfA();
   browser_ = std::make_unique<Browser>(BrowserOptions{kCanvasW, kCanvasH, {}, 2});
   ASSERT_NO_FATAL_FAILURE(open("#10.1", 2));
   EXPECT_EQ(browser_->run("return window.devicePixelRatio;"), 2);
-  const json twice = panel();
-  EXPECT_EQ(twice["scale"], 2.0);
-  EXPECT_EQ(twice["font_pixels"], 2 * once["font_pixels"].get<double>());
-  ASSERT_TRUE(once["widgets"].is_object());
-  for (const auto& [name, r] : once["widgets"].items()) {
-    ASSERT_TRUE(twice["widgets"].contains(name)) << name;
-    for (size_t k = 0; k < (name == "(cost)" ? 2u : 4u); ++k)  // the rate line ends where its digits, measured, end
-      EXPECT_NEAR(twice["widgets"][name][k].get<double>(), 2 * r[k].get<double>(), kRounding) << name << " [" << k << "]";
-  }
+  ASSERT_NO_FATAL_FAILURE(test::expectPanelTwiceAsLarge(once, panel()));
   const int sceneW = 2 * kCanvasW - 2 * int(Panel::kWidth), sceneH = 2 * kCanvasH;
   const Image shown = scene();
   ASSERT_EQ(shown.width, sceneW);
